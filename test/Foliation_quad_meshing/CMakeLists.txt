@@ -1,0 +1,18 @@
+# Boost.Test suites, one executable per pipeline stage (few translation units: CGAL compiles slowly).
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+
+# fqm_add_test(name [LABELS ...]): builds name.cpp and registers it with ctest; the working
+# directory is this source folder, so tests read data/*.off by relative path.
+function(fqm_add_test name)
+  cmake_parse_arguments(ARG "" "" "LABELS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${name} PRIVATE CGAL::Foliation_quad_meshing Boost::unit_test_framework)
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
+  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  if(ARG_LABELS)
+    set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
+  endif()
+endfunction()
+
+fqm_add_test(test_foundation LABELS fast)
