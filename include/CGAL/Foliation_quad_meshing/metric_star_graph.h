@@ -29,7 +29,7 @@ namespace Foliation_quad_meshing {
 
   Node `0` is the centre; boundary `i` is the edge from the centre to node `i + 1`.
   A point of the star is a pair (edge, `t` in `[0, w_e]`), `t = 0` being the centre; the
-  distance is `|t - t'|` on one edge and `t + t'` across edges.
+  distance is <code>|t - t'|</code> on one edge and <code>t + t'</code> across edges.
 */
 struct Metric_star_graph
 {

@@ -42,7 +42,7 @@ Status make_partial_double_cover(const TriangleMesh& tm, const Feasibility_repor
 /*!
   \ingroup PkgFoliationQuadMeshingRef
   \brief the partial double cover `D` of an input mesh `M` (step 3 of the method): `M` glued
-  to its orientation-reversed copy `M'` along the *tagged* boundary segments.
+  to its orientation-reversed copy <code>M'</code> along the *tagged* boundary segments.
 
   The corners cut the cornered boundary loop into segments; every other segment is tagged
   (the two alternatives are the taggings `0` and `1`). `D` is built on `S`, a copy of `M` in a
