@@ -16,3 +16,4 @@ function(fqm_add_test name)
 endfunction()
 
 fqm_add_test(test_foundation LABELS fast)
+fqm_add_test(test_quad_mesh_quality LABELS fast)

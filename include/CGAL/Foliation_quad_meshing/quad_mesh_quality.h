@@ -1,0 +1,292 @@
+// Copyright (c) 2026 The Foliation_quad_meshing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// An independent check of a quad mesh against the triangle mesh it claims to mesh: the
+// quality bar of the method (DESIGN section 5), usable on quad meshes from any source.
+
+#ifndef CGAL_FOLIATION_QUAD_MESHING_QUAD_MESH_QUALITY_H
+#define CGAL_FOLIATION_QUAD_MESHING_QUAD_MESH_QUALITY_H
+
+#include <CGAL/Foliation_quad_meshing/feasibility.h>
+#include <CGAL/Foliation_quad_meshing/parameters.h>
+#include <CGAL/Foliation_quad_meshing/internal/boundary_loops.h>
+#include <CGAL/Foliation_quad_meshing/internal/mesh_checks.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_halfedge_graph_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/bounding_box.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/Dynamic_property_map.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <vector>
+
+namespace CGAL {
+namespace Foliation_quad_meshing {
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief the result of `evaluate_quad_mesh_quality()`: every structural and geometric check of
+  the method's quality bar, as numbers a user can inspect.
+
+  Distances are relative to the diagonal of the input's bounding box.
+*/
+struct Quad_mesh_quality
+{
+  /// numbers of vertices and faces of the quad mesh
+  std::size_t number_of_vertices = 0;
+  /// number of faces of the quad mesh
+  std::size_t number_of_faces = 0;
+  /// `true` iff every face has four sides
+  bool pure_quads = false;
+  /// `true` iff the mesh is a valid polygon mesh whose vertices are all manifold
+  bool manifold = false;
+  /// number of connected components
+  std::size_t number_of_components = 0;
+  /// `V - E + F` of the quad mesh
+  int euler_characteristic = 0;
+  /// `V - E + F` of the input
+  int input_euler_characteristic = 0;
+  /// number of boundary loops of the quad mesh
+  std::size_t number_of_boundary_loops = 0;
+  /// number of boundary loops of the input
+  std::size_t input_number_of_boundary_loops = 0;
+
+  /// number of interior vertices of each valence (number of incident edges)
+  std::map<int, std::size_t> interior_valences;
+  /// number of non-corner boundary vertices with each number of incident quads
+  std::map<int, std::size_t> boundary_quad_counts;
+  /// number of interior vertices of odd valence (3, 5, ...), which the method never creates
+  std::size_t odd_interior_vertices = 0;
+  /// `sum(valence - 4)` over interior vertices
+  int interior_defect = 0;
+  /// `sum(q - 2)` over boundary vertices that are not input corners, `q` their quad count
+  int boundary_defect = 0;
+  /// `-2 Q` of the input (the value `interior_defect + boundary_defect` must have)
+  int expected_defect = 0;
+
+  /// number of input corners (boundary vertices with target `n != 0`) considered
+  std::size_t number_of_corners = 0;
+  /// number of input corners that are a quad mesh vertex with `2 - n` incident quads
+  std::size_t preserved_corners = 0;
+  /// number of input corners that no quad mesh vertex matches (within `1e-6` relative)
+  std::size_t missing_corners = 0;
+
+  /// smallest scaled Jacobian over all quad corners (`1` for a rectangle, `<= 0` inverted)
+  double min_scaled_jacobian = std::numeric_limits<double>::infinity();
+  /// mean scaled Jacobian over all quad corners
+  double mean_scaled_jacobian = 0;
+  /// number of quad corners with scaled Jacobian `<= 0`
+  std::size_t inverted_corners = 0;
+  /// largest ratio, over the quads, of the longest to the shortest edge
+  double max_aspect_ratio = 0;
+  /// mean of that ratio
+  double mean_aspect_ratio = 0;
+  /// largest distance of a quad mesh vertex to the input surface
+  double max_distance_to_surface = 0;
+  /// largest distance of a boundary vertex of the quad mesh to the input boundary
+  double max_boundary_distance = 0;
+
+  /// `true` iff the structural checks hold: pure quads, manifold, one component, the input's
+  /// Euler characteristic and boundary loop count, no odd interior valence, defects summing to
+  /// `expected_defect`, every corner preserved, no inverted corner
+  bool is_structurally_valid() const
+  {
+    return pure_quads && manifold && number_of_components == 1 && euler_characteristic == input_euler_characteristic &&
+           number_of_boundary_loops == input_number_of_boundary_loops && odd_interior_vertices == 0 &&
+           interior_defect + boundary_defect == expected_defect && preserved_corners == number_of_corners &&
+           inverted_corners == 0;
+  }
+};
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief checks a quad mesh against the triangle mesh it meshes, independently of how it was made.
+
+  The input's corners and `Q` come from `analyze_corner_preserving_feasibility(tm, np_tm)`
+  (or `analyze_plain_foliation_feasibility()` when `method == Method::PLAIN`, so that every
+  boundary vertex is expected to have two quads). A corner with target `n` is preserved if a
+  quad mesh vertex lies at it (within `1e-6` of the bounding box diagonal) with `2 - n` quads.
+
+  The scaled Jacobian at a quad corner `p` with neighbours `a` (next) and `b` (previous) is
+  `((a - p) x (b - p)) . N / (|a - p| |b - p|)`, `N` the unit normal of the input face nearest
+  to the quad's centroid: it is `1` at a right angle and not positive where the quad folds
+  over or turns against the input's orientation.
+
+  \tparam QuadMesh a model of `FaceListGraph`
+  \tparam TriangleMesh a model of `FaceListGraph`
+  \param quads the quad mesh
+  \param tm the input triangle mesh
+  \param method which method's boundary expectations apply
+  \param np_quads optional named parameters for `quads`: `vertex_point_map`
+  \param np_tm optional named parameters for `tm`: `vertex_point_map`, `geom_traits`, and
+     the corner classification parameters of `classify_boundary_corners()`
+  \return the measures; if `quads` is not a valid polygon mesh, only the counts and
+     `manifold == false`.
+  \pre `tm` is a valid triangle mesh (see `analyze_corner_preserving_feasibility()`)
+*/
+template <typename QuadMesh, typename TriangleMesh,
+          typename NamedParametersQ = parameters::Default_named_parameters,
+          typename NamedParametersT = parameters::Default_named_parameters>
+Quad_mesh_quality evaluate_quad_mesh_quality(const QuadMesh& quads, const TriangleMesh& tm,
+                                             Method method = Method::CORNER_PRESERVING,
+                                             const NamedParametersQ& np_quads = parameters::default_values(),
+                                             const NamedParametersT& np_tm = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename internal::Get_traits<TriangleMesh, NamedParametersT>::type GT;
+  typedef typename GT::Point_3 Point_3;
+  typedef typename GT::Vector_3 Vector_3;
+  typedef typename GetVertexPointMap<TriangleMesh, NamedParametersT>::const_type VPM_T;
+  const VPM_T vpm_t = choose_parameter(get_parameter(np_tm, internal_np::vertex_point),
+                                       get_const_property_map(vertex_point, tm));
+  const auto vpm_q = choose_parameter(get_parameter(np_quads, internal_np::vertex_point),
+                                      get_const_property_map(vertex_point, quads));
+  auto point_q = [&](typename boost::graph_traits<QuadMesh>::vertex_descriptor v) {
+    const auto& p = get(vpm_q, v);
+    return Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
+
+  Quad_mesh_quality q;
+  q.number_of_vertices = vertices(quads).size();
+  q.number_of_faces = faces(quads).size();
+  q.euler_characteristic = int(q.number_of_vertices) - int(edges(quads).size()) + int(q.number_of_faces);
+
+  const auto report = method == Method::PLAIN ? analyze_plain_foliation_feasibility(tm, np_tm)
+                                              : analyze_corner_preserving_feasibility(tm, np_tm);
+  q.input_euler_characteristic = report.euler_characteristic;
+  q.input_number_of_boundary_loops = report.boundary_loops.size();
+  q.expected_defect = -report.twice_Q;
+
+  q.manifold = is_valid_polygon_mesh(quads) && internal::all_vertices_are_manifold(quads);
+  if(!q.manifold) return q;
+  q.pure_quads = true;
+  for(auto f : faces(quads)) {
+    std::size_t sides = 0;
+    for(auto h : halfedges_around_face(halfedge(f, quads), quads)) { (void)h; ++sides; }
+    if(sides != 4) q.pure_quads = false;
+  }
+  const auto vim = get_initialized_vertex_index_map(quads, np_quads);
+  q.number_of_components = internal::number_of_vertex_components(quads, vim);
+  q.number_of_boundary_loops = internal::ordered_boundary_loops(quads, vim).size();
+
+  // Geometry of the input: the diagonal, the surface and the boundary as AABB trees.
+  std::vector<Point_3> input_points;
+  for(auto v : vertices(tm)) input_points.push_back(get(vpm_t, v));
+  const auto box = CGAL::bounding_box(input_points.begin(), input_points.end());
+  const double diagonal = std::sqrt(CGAL::to_double(CGAL::squared_distance(box.min(), box.max())));
+
+  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM_T> Face_primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<typename GT::Kernel, Face_primitive> > Face_tree;
+  Face_tree face_tree(faces(tm).first, faces(tm).second, tm, vpm_t);
+  face_tree.accelerate_distance_queries();
+  std::vector<typename boost::graph_traits<TriangleMesh>::edge_descriptor> border_edges;
+  for(auto e : edges(tm))
+    if(is_border(e, tm)) border_edges.push_back(e);
+  typedef CGAL::AABB_halfedge_graph_segment_primitive<TriangleMesh, VPM_T> Edge_primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<typename GT::Kernel, Edge_primitive> > Edge_tree;
+  Edge_tree edge_tree(border_edges.begin(), border_edges.end(), tm, vpm_t);
+  edge_tree.accelerate_distance_queries();
+
+  for(auto v : vertices(quads)) {
+    const Point_3 p = point_q(v);
+    q.max_distance_to_surface = (std::max)(q.max_distance_to_surface,
+      std::sqrt(CGAL::to_double(face_tree.squared_distance(p))) / diagonal);
+    if(is_border(v, quads))
+      q.max_boundary_distance = (std::max)(q.max_boundary_distance,
+        std::sqrt(CGAL::to_double(edge_tree.squared_distance(p))) / diagonal);
+  }
+
+  // Corners: the quad mesh vertex nearest to each input corner (vertices sorted for lookup).
+  const int not_a_corner = std::numeric_limits<int>::min();
+  auto corner_target = get(CGAL::dynamic_vertex_property_t<int>(), quads);
+  for(auto v : vertices(quads)) put(corner_target, v, not_a_corner);
+  std::vector<std::pair<Point_3, typename boost::graph_traits<QuadMesh>::vertex_descriptor> > quad_points;
+  for(auto v : vertices(quads)) quad_points.emplace_back(point_q(v), v);
+  auto quad_count = [&](typename boost::graph_traits<QuadMesh>::vertex_descriptor v) {
+    int n = 0;
+    for(auto f : faces_around_target(halfedge(v, quads), quads))
+      if(f != boost::graph_traits<QuadMesh>::null_face()) ++n;
+    return n;
+  };
+  for(const auto& loop : report.boundary_loops)
+    for(std::size_t i : loop.corners) {
+      ++q.number_of_corners;
+      const Point_3 c = get(vpm_t, loop.vertices[i]);
+      auto best = quad_points.end();
+      double best_d = std::numeric_limits<double>::infinity();
+      for(auto it = quad_points.begin(); it != quad_points.end(); ++it) {
+        const double d = CGAL::to_double(CGAL::squared_distance(it->first, c));
+        if(d < best_d) { best_d = d; best = it; }
+      }
+      if(best == quad_points.end() || std::sqrt(best_d) > 1e-6 * diagonal || !is_border(best->second, quads)) {
+        ++q.missing_corners;
+        continue;
+      }
+      put(corner_target, best->second, loop.targets[i]);
+      if(quad_count(best->second) == 2 - loop.targets[i]) ++q.preserved_corners;
+    }
+
+  // Valences and boundary quad counts.
+  for(auto v : vertices(quads)) {
+    if(is_border(v, quads)) {
+      if(get(corner_target, v) != not_a_corner) continue;
+      const int n = quad_count(v);
+      ++q.boundary_quad_counts[n];
+      q.boundary_defect += n - 2;
+    } else {
+      const int valence = int(degree(v, quads));
+      ++q.interior_valences[valence];
+      q.interior_defect += valence - 4;
+      if(valence % 2 != 0) ++q.odd_interior_vertices;
+    }
+  }
+
+  // Scaled Jacobians and aspect ratios.
+  std::size_t corners = 0;
+  double sum_sj = 0, sum_aspect = 0;
+  for(auto f : faces(quads)) {
+    std::vector<Point_3> p;
+    for(auto v : vertices_around_face(halfedge(f, quads), quads)) p.push_back(point_q(v));
+    const std::size_t k = p.size();
+    double cx = 0, cy = 0, cz = 0;
+    for(const auto& x : p) { cx += x.x(); cy += x.y(); cz += x.z(); }
+    const Point_3 centroid(cx / k, cy / k, cz / k);
+    const auto closest = face_tree.closest_point_and_primitive(centroid);
+    const auto tf = closest.second;
+    const auto th = halfedge(tf, tm);
+    const Point_3 a = get(vpm_t, source(th, tm)), b = get(vpm_t, target(th, tm)), c = get(vpm_t, target(next(th, tm), tm));
+    Vector_3 normal = CGAL::cross_product(b - a, c - a);
+    normal = normal / std::sqrt(CGAL::to_double(normal.squared_length()));
+    double shortest = std::numeric_limits<double>::infinity(), longest = 0;
+    for(std::size_t i = 0; i < k; ++i) {
+      const Vector_3 e1 = p[(i + 1) % k] - p[i], e2 = p[(i + k - 1) % k] - p[i];
+      const double l1 = std::sqrt(CGAL::to_double(e1.squared_length())), l2 = std::sqrt(CGAL::to_double(e2.squared_length()));
+      const double sj = (l1 > 0 && l2 > 0) ? CGAL::to_double(CGAL::cross_product(e1, e2) * normal) / (l1 * l2) : 0.;
+      q.min_scaled_jacobian = (std::min)(q.min_scaled_jacobian, sj);
+      sum_sj += sj;
+      ++corners;
+      if(sj <= 0) ++q.inverted_corners;
+      shortest = (std::min)(shortest, l1);
+      longest = (std::max)(longest, l1);
+    }
+    const double aspect = shortest > 0 ? longest / shortest : std::numeric_limits<double>::infinity();
+    q.max_aspect_ratio = (std::max)(q.max_aspect_ratio, aspect);
+    sum_aspect += aspect;
+  }
+  if(corners > 0) q.mean_scaled_jacobian = sum_sj / double(corners);
+  if(q.number_of_faces > 0) q.mean_aspect_ratio = sum_aspect / double(q.number_of_faces);
+  return q;
+}
+
+} // namespace Foliation_quad_meshing
+} // namespace CGAL
+
+#endif // CGAL_FOLIATION_QUAD_MESHING_QUAD_MESH_QUALITY_H

@@ -1,0 +1,157 @@
+// Copyright (c) 2026 The Foliation_quad_meshing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The independent quad mesh checker, on quad meshes whose properties are known by
+// construction: grids, polar grids, a triangle split into three quads, broken variants.
+
+#define BOOST_TEST_MODULE foliation_quad_meshing_quad_mesh_quality
+#include <boost/test/unit_test.hpp>
+
+#include "fqm_test_meshes.h"
+
+#include <CGAL/Foliation_quad_meshing/quad_mesh_quality.h>
+
+namespace FQM = CGAL::Foliation_quad_meshing;
+using namespace fqm_test;
+
+namespace {
+
+// The nx x ny quad grid of a w x h rectangle, on the same vertices as rectangle_grid().
+Soup quad_rectangle(double w, double h, int nx, int ny)
+{
+  Soup s = rectangle_grid(w, h, nx, ny);
+  s.faces.clear();
+  for(int j = 0; j < ny; ++j)
+    for(int i = 0; i < nx; ++i) {
+      const std::size_t a = std::size_t(j * (nx + 1) + i);
+      s.faces.push_back({a, a + 1, a + std::size_t(nx) + 2, a + std::size_t(nx) + 1});
+    }
+  return s;
+}
+
+// A polar grid of the annulus r1 < r < r2 (nr rings of cells, nt sectors), as quads or triangles.
+Soup polar_grid(double r1, double r2, int nr, int nt, bool triangles)
+{
+  Soup s;
+  for(int j = 0; j <= nr; ++j)
+    for(int i = 0; i < nt; ++i) {
+      const double r = r1 + (r2 - r1) * j / nr, a = 2 * pi * i / nt;
+      s.points.emplace_back(r * std::cos(a), r * std::sin(a), 0);
+    }
+  auto id = [nt](int i, int j) { return std::size_t(j * nt + (i % nt)); };
+  for(int j = 0; j < nr; ++j)
+    for(int i = 0; i < nt; ++i) {
+      if(triangles) {
+        s.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        s.faces.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else
+        s.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return s;
+}
+
+} // namespace
+
+typedef boost::mpl::list<std::pair<Surface_mesh, Surface_mesh>, std::pair<Polyhedron, Surface_mesh>,
+                         std::pair<Surface_mesh, Polyhedron> > Pairs;
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(regular_grid_is_perfect, P, Pairs)
+{
+  typedef typename P::first_type Quads;
+  typedef typename P::second_type Tris;
+  const Quads quads = to_mesh<Quads>(quad_rectangle(2, 1, 8, 3));
+  const Tris tris = to_mesh<Tris>(rectangle_grid(2, 1, 8, 3));
+  const auto q = FQM::evaluate_quad_mesh_quality(quads, tris);
+  BOOST_TEST(q.is_structurally_valid());
+  BOOST_TEST(q.number_of_faces == 24u);
+  BOOST_TEST(q.number_of_corners == 4u);
+  BOOST_TEST(q.preserved_corners == 4u);
+  BOOST_TEST(q.expected_defect == 0);
+  BOOST_TEST(q.interior_defect == 0);
+  BOOST_TEST(q.interior_valences.size() == 1u);
+  BOOST_TEST(q.interior_valences.at(4) == 7u * 2u);
+  BOOST_TEST(q.boundary_quad_counts.at(2) == 2u * 7u + 2u * 2u);
+  BOOST_TEST(std::abs(q.min_scaled_jacobian - 1) < 1e-12);
+  BOOST_TEST(std::abs(q.mean_scaled_jacobian - 1) < 1e-12);
+  BOOST_TEST(std::abs(q.max_aspect_ratio - (1. / 3) / 0.25) < 1e-12); // cells 0.25 x 1/3
+  BOOST_TEST(q.max_distance_to_surface < 1e-15);
+  BOOST_TEST(q.max_boundary_distance < 1e-15);
+
+  // The plain method expects two quads at every boundary vertex: the four corners have one.
+  const auto plain = FQM::evaluate_quad_mesh_quality(quads, tris, FQM::Method::PLAIN);
+  BOOST_TEST(plain.number_of_corners == 0u);
+  BOOST_TEST(plain.boundary_quad_counts.at(1) == 4u);
+  // Gauss-Bonnet holds for every quad mesh of the rectangle: -4 = -2 Q with Q = 2 chi = 2.
+  BOOST_TEST(plain.interior_defect + plain.boundary_defect == plain.expected_defect);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(curved_grid, Mesh, Mesh_types)
+{
+  auto bend = [](const Point_3& p) { return on_cylinder(p, 0.8); };
+  const Mesh quads = to_mesh<Mesh>(mapped(quad_rectangle(2, 1, 16, 6), bend));
+  const Mesh tris = to_mesh<Mesh>(mapped(rectangle_grid(2, 1, 16, 6), bend));
+  const auto q = FQM::evaluate_quad_mesh_quality(quads, tris);
+  BOOST_TEST(q.is_structurally_valid());
+  // Each quad is a planar rectangle; the nearest triangle's normal is within half a cell's bend.
+  BOOST_TEST(q.min_scaled_jacobian > std::cos(0.125 / 0.8));
+  BOOST_TEST(q.max_distance_to_surface < 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(annulus_plain_method, Mesh, Mesh_types)
+{
+  const Mesh quads = to_mesh<Mesh>(polar_grid(0.5, 1, 4, 32, false));
+  const Mesh tris = to_mesh<Mesh>(polar_grid(0.5, 1, 4, 32, true));
+  const auto q = FQM::evaluate_quad_mesh_quality(quads, tris, FQM::Method::PLAIN);
+  BOOST_TEST(q.is_structurally_valid());
+  BOOST_TEST(q.euler_characteristic == 0);
+  BOOST_TEST(q.number_of_boundary_loops == 2u);
+  BOOST_TEST(q.boundary_quad_counts.at(2) == 64u);
+  BOOST_TEST(q.min_scaled_jacobian > 0.99); // a polar cell's angle is pi/2 - pi/32 at most
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(broken_quad_meshes_are_flagged, Mesh, Mesh_types)
+{
+  const Mesh tris = to_mesh<Mesh>(rectangle_grid(2, 1, 8, 4));
+
+  // An interior vertex pushed past its neighbour folds its quads.
+  Soup folded = quad_rectangle(2, 1, 8, 4);
+  folded.points[std::size_t(2 * 9 + 4)] = Point_3(1.6, 0.5, 0);
+  const auto f = FQM::evaluate_quad_mesh_quality(to_mesh<Mesh>(folded), tris);
+  BOOST_TEST(f.inverted_corners > 0u);
+  BOOST_TEST(f.min_scaled_jacobian <= 0);
+  BOOST_TEST(!f.is_structurally_valid());
+
+  // A vertex lifted off the plane by 0.1.
+  Soup lifted = quad_rectangle(2, 1, 8, 4);
+  lifted.points[std::size_t(2 * 9 + 4)] = Point_3(1, 0.5, 0.1);
+  const auto l = FQM::evaluate_quad_mesh_quality(to_mesh<Mesh>(lifted), tris);
+  BOOST_TEST(std::abs(l.max_distance_to_surface - 0.1 / std::sqrt(5.)) < 1e-12);
+
+  // Triangles are not quads.
+  const auto t = FQM::evaluate_quad_mesh_quality(tris, tris);
+  BOOST_TEST(!t.pure_quads);
+  BOOST_TEST(!t.is_structurally_valid());
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(triangle_split_into_three_quads, Mesh, Mesh_types)
+{
+  // An equilateral triangle: corners n = 1 (curvature 2pi/3), Q = 2 - 3/2. Its three quads meet
+  // at a valence-3 centre, the defect -1 that Gauss-Bonnet requires, which the method never makes.
+  const double s3 = std::sqrt(3.);
+  Soup tri;
+  tri.points = {Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(0.5, s3 / 2, 0)};
+  tri.faces = {{0, 1, 2}};
+  Soup quads;
+  quads.points = {Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(0.5, s3 / 2, 0), Point_3(0.5, 0, 0),
+                  Point_3(0.75, s3 / 4, 0), Point_3(0.25, s3 / 4, 0), Point_3(0.5, s3 / 6, 0)};
+  quads.faces = {{0, 3, 6, 5}, {3, 1, 4, 6}, {6, 4, 2, 5}};
+  const auto q = FQM::evaluate_quad_mesh_quality(to_mesh<Mesh>(quads), to_mesh<Mesh>(tri));
+  BOOST_TEST(q.expected_defect == -1);
+  BOOST_TEST(q.preserved_corners == 3u);
+  BOOST_TEST(q.interior_valences.at(3) == 1u);
+  BOOST_TEST(q.odd_interior_vertices == 1u);
+  BOOST_TEST(q.interior_defect + q.boundary_defect == q.expected_defect);
+  BOOST_TEST(!q.is_structurally_valid());
+  BOOST_TEST(q.inverted_corners == 0u);
+  BOOST_TEST(std::abs(q.min_scaled_jacobian - std::sin(pi / 3)) < 1e-12); // 60 and 120 degree corners
+}
