@@ -517,6 +517,17 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(metric_star_graphs, Mesh, Mesh_types)
   BOOST_TEST((FQM::make_metric_star_graph(cover, FQM::parameters::boundary_weights(std::vector<double>{1, -1, 1, 1, 1, 1})).status ==
               Status::INVALID_PARAMETER));
 
+  // Copies own their edges: Boost's undirected edge descriptors point into their graph.
+  const std::vector<double> w0 = {1, 2, 0.5, 0.5, 3, 3};
+  FQM::Metric_star_graph copy;
+  {
+    FQM::Metric_star_graph original = FQM::make_metric_star_graph(cover, FQM::parameters::boundary_weights(w0));
+    copy = original;
+    FQM::Metric_star_graph moved(std::move(original));
+    BOOST_TEST(moved.weight(4) == 3.0);
+  }
+  for(std::size_t i = 0; i < 6; ++i) BOOST_TEST(copy.weight(i) == w0[i]);
+
   // The plain method: one edge per input loop, nobody swapped.
   const auto plain = FQM::make_plain_metric_star_graph(FQM::analyze_plain_foliation_feasibility(plate));
   BOOST_TEST(plain.number_of_edges() == 3u);

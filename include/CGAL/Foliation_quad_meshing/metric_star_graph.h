@@ -55,10 +55,55 @@ struct Metric_star_graph
   /// what went wrong, or a summary
   std::string message;
 
+  Metric_star_graph() = default;
+  /// copies `other`; the edge descriptors are looked up again in the copied graph (Boost's
+  /// undirected edge descriptors point into the graph that made them)
+  Metric_star_graph(const Metric_star_graph& other)
+    : graph(other.graph), center(other.center), partner(other.partner), status(other.status), message(other.message)
+  {
+    relink(other.boundary_edges.size());
+  }
+  /// move constructor, with the same relinking
+  Metric_star_graph(Metric_star_graph&& other)
+    : graph(std::move(other.graph)), center(other.center), partner(std::move(other.partner)), status(other.status),
+      message(std::move(other.message))
+  {
+    relink(other.boundary_edges.size());
+  }
+  /// assignment, with the same relinking
+  Metric_star_graph& operator=(const Metric_star_graph& other)
+  {
+    if(this != &other) {
+      Metric_star_graph copy(other);
+      *this = std::move(copy);
+    }
+    return *this;
+  }
+  /// move assignment, with the same relinking
+  Metric_star_graph& operator=(Metric_star_graph&& other)
+  {
+    const std::size_t n = other.boundary_edges.size();
+    graph = std::move(other.graph);
+    center = other.center;
+    partner = std::move(other.partner);
+    status = other.status;
+    message = std::move(other.message);
+    relink(n);
+    return *this;
+  }
+
   /// the number of edges (= boundaries)
   std::size_t number_of_edges() const { return boundary_edges.size(); }
   /// the weight (length) of the edge of boundary `i`
   double weight(std::size_t i) const { return get(boost::edge_weight, graph, boundary_edges[i]); }
+
+private:
+  void relink(std::size_t n)
+  {
+    boundary_edges.clear();
+    for(std::size_t i = 0; i < n; ++i)
+      boundary_edges.push_back(boost::edge(center, vertex_descriptor(i + 1), graph).first);
+  }
 };
 
 /*!
