@@ -16,4 +16,5 @@ function(fqm_add_test name)
 endfunction()
 
 fqm_add_test(test_foundation LABELS fast)
+fqm_add_test(test_harmonic_map LABELS fast)
 fqm_add_test(test_quad_mesh_quality LABELS fast)

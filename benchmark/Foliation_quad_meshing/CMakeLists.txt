@@ -1,0 +1,5 @@
+# Benchmarks (not tests): built with -DFQM_BUILD_BENCHMARKS=ON.
+# SPDX-License-Identifier: GPL-3.0-or-later
+add_executable(benchmark_harmonic_map benchmark_harmonic_map.cpp)
+target_include_directories(benchmark_harmonic_map PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../test/Foliation_quad_meshing/include)
+target_link_libraries(benchmark_harmonic_map PRIVATE CGAL::Foliation_quad_meshing)
