@@ -12,3 +12,7 @@ if(FQM_BUILD_TESTS)
   add_test(NAME example_unreadable_input COMMAND foliation_quad_mesh /nonexistent.off)
   set_tests_properties(example_unreadable_input PROPERTIES WILL_FAIL TRUE)
 endif()
+
+add_executable(foliation_picture foliation_picture.cpp)
+target_link_libraries(foliation_picture PRIVATE CGAL::Foliation_quad_meshing)
+target_compile_definitions(foliation_picture PRIVATE FQM_EXAMPLE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -34,7 +34,9 @@ enum class Status
   NO_CORNERS,                ///< the corner-preserving cover needs a loop with corners; without corners use the plain method
   STITCHING_FAILED,          ///< internal check: the partial double cover could not be glued as required
   SOLVER_FAILED,             ///< the sparse linear solver failed (factorisation or solve) in the harmonic map
-  NOT_CONVERGED              ///< the harmonic map did not reach its tolerance within the iteration limits
+  NOT_CONVERGED,             ///< the harmonic map did not reach its tolerance within the iteration limits
+  INVALID_FOLIATION,         ///< step 6: the critical graph does not cut the surface into annuli (cylinders), or a conjugate solve failed
+  QUAD_EXTRACTION_FAILED     ///< step 7: the quantisation or the construction of the quad mesh failed (see the report's message)
 };
 
 /// \ingroup PkgFoliationQuadMeshingRef
@@ -60,6 +62,8 @@ inline const char* status_name(Status s)
     case Status::STITCHING_FAILED: return "STITCHING_FAILED";
     case Status::SOLVER_FAILED: return "SOLVER_FAILED";
     case Status::NOT_CONVERGED: return "NOT_CONVERGED";
+    case Status::INVALID_FOLIATION: return "INVALID_FOLIATION";
+    case Status::QUAD_EXTRACTION_FAILED: return "QUAD_EXTRACTION_FAILED";
   }
   return "UNKNOWN";
 }

@@ -1,0 +1,803 @@
+// Copyright (c) 2026 The Foliation_quad_meshing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Step 6 of the method: the holomorphic quadratic differential of the harmonic map, its
+// zeros, the critical graph and the cylinders with their natural coordinates.
+
+#ifndef CGAL_FOLIATION_QUAD_MESHING_QUADRATIC_DIFFERENTIAL_H
+#define CGAL_FOLIATION_QUAD_MESHING_QUADRATIC_DIFFERENTIAL_H
+
+#include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
+#include <CGAL/Foliation_quad_meshing/metric_star_graph.h>
+#include <CGAL/Foliation_quad_meshing/parameters.h>
+#include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
+#include <CGAL/Foliation_quad_meshing/status.h>
+#include <CGAL/Foliation_quad_meshing/internal/quadratic_differential_cylinders.h>
+#include <CGAL/Foliation_quad_meshing/internal/quadratic_differential_refinement.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Foliation_quad_meshing {
+
+namespace fqm_np {
+enum level_tolerance_t { level_tolerance };
+} // namespace fqm_np
+
+namespace parameters {
+#ifndef DOXYGEN_RUNNING
+CGAL_FQM_ADD_NAMED_PARAMETER(level_tolerance, level_tolerance)
+#endif
+} // namespace parameters
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief the kind of a zero of the quadratic differential.
+*/
+enum class Zero_kind
+{
+  BRANCH_POINT, ///< a vertex of the zero level set (the preimage of the centre) where three or more critical leaves meet
+  SADDLE        ///< a saddle of the height inside a region (a zero of even order, `2` for a simple saddle)
+};
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief the foliation structure of a graph-valued harmonic map (step 6 of the method): the
+  holomorphic quadratic differential `Phi = (df + i *df)^2`, its zeros, the critical graph,
+  the cylinders and, on each cylinder, the natural coordinate `zeta = g + i f` with
+  `Phi = dzeta^2`.
+
+  Everything refers to the <em>refined mesh</em> `refined_mesh`, a refinement of the base
+  mesh `T` (the triangle mesh the map was given on: the input for the plain method, the
+  partial double cover for the corner-preserving method) in which every critical leaf is a
+  chain of edges and every triangle belongs to exactly one cylinder. Its vertices map back to
+  `T` by `vertex_origins`, its faces by `face_origins`.
+
+  A critical leaf is a level set of the height through a zero, or a closed level set
+  separating two cylinders (the level between the two cylinders of an annulus).  The critical
+  graph is the union of the critical leaves; its edges, the <em>critical edges</em>, are its
+  maximal chains between zeros, or closed loops without a zero.
+
+  \tparam Point_3 the point type of the refined mesh
+*/
+template <typename Point_3>
+struct Foliation_structure
+{
+  /// the type of the refined mesh
+  typedef CGAL::Surface_mesh<Point_3> Mesh;
+  /// vertex of the refined mesh
+  typedef typename Mesh::Vertex_index Vertex;
+  /// halfedge of the refined mesh
+  typedef typename Mesh::Halfedge_index Halfedge;
+  /// face of the refined mesh
+  typedef typename Mesh::Face_index Face;
+
+  /// where a vertex of the refined mesh lies on the base mesh `T`
+  struct Vertex_origin
+  {
+    /// the index of a face of `T` containing it
+    std::size_t base_face;
+    /// its barycentric coordinates in that face, for the face's vertices in the order of
+    /// `halfedges_around_face(halfedge(f))` (targets), starting at `halfedge(f)`
+    std::array<double, 3> barycentric;
+    /// the index of the vertex of `T` it copies, or `-1` if it was inserted
+    long base_vertex;
+  };
+
+  /// a zero of the quadratic differential
+  struct Zero
+  {
+    /// its position
+    Point_3 point;
+    /// its vertex of the refined mesh
+    Vertex vertex;
+    /// its order `k`: `k + 2` critical leaves (prongs) leave it; `1` for a simple zero
+    /// (three regions meet, a valence-6 vertex of the quad mesh), `2` for a simple saddle
+    int order;
+    /// how it was found
+    Zero_kind kind;
+    /// `true` iff it lies on the fixed-point set of the involution (a glued segment of the
+    /// partial double cover); such a zero counts one half on the input's sheet
+    bool on_fixed_point_set;
+  };
+
+  /// a critical edge: a chain of refined-mesh edges between two zeros, or a closed loop
+  struct Critical_edge
+  {
+    /// its halfedges in order; the <em>left</em> side is the side of their faces
+    std::vector<Halfedge> halfedges;
+    /// its vertices in order (for a closed loop the first vertex is not repeated)
+    std::vector<Vertex> vertices;
+    /// its polyline (for a closed loop the first point is not repeated)
+    std::vector<Point_3> points;
+    /// `true` iff it is a closed loop (no zero on it)
+    bool closed;
+    /// its level: the centre (`Star_point::center_edge`) or a point `(leg, t)` on a leg (a
+    /// saddle's critical level)
+    Star_point level;
+    /// the cylinders on its left (`0`) and right (`1`) sides (indices in `cylinders`)
+    std::array<std::size_t, 2> cylinders;
+    /// its flat length measured in each of the two cylinders: the extent of the conjugate
+    /// height `g` of that cylinder along it.  The two values agree up to discretisation error.
+    std::array<double, 2> lengths;
+  };
+
+  /// a cylinder: an edge of the leaf space, foliated by closed leaves `f = const`
+  struct Cylinder
+  {
+    /// the leg of the star its height lies on
+    std::size_t leg;
+    /// the smallest height realised on it
+    double t_min;
+    /// the largest height realised on it
+    double t_max;
+    /// the realised height `t_max - t_min` (not necessarily the star's weight: saddles split legs)
+    double height() const { return t_max - t_min; }
+    /// the period `L` of the conjugate (signed as computed, see `corner_zeta`)
+    double period;
+    /// the circumference `|L|`: the flux of `grad f` through any leaf
+    double circumference;
+    /// the relative least-squares residual of the conjugate,
+    /// `sum_faces A |grad g - grad f x n|^2 / sum_faces A |grad f|^2`
+    double conjugate_residual;
+    /// its faces in the refined mesh
+    std::vector<Face> faces;
+    /// for each face of `faces`, the natural coordinate `zeta = g + i f` at its three corners (in
+    /// the order of `halfedges_around_face(halfedge(f))`, targets), continuous on the cylinder
+    /// cut open along `seam`: `g` jumps by `period` across the seam
+    std::vector<std::array<std::complex<double>, 3> > corner_zeta;
+    /// the vertices of the cylinder, one per refined vertex and face fan (a vertex that the
+    /// cylinder's boundary visits twice has two entries)
+    std::vector<Vertex> vertices;
+    /// `zeta` at each entry of `vertices` (on one side of the seam)
+    std::vector<std::complex<double> > zeta;
+    /// the halfedges of the refined mesh along the seam, from the lower to the upper side or conversely
+    std::vector<Halfedge> seam;
+    /// the critical edges (indices in `critical_edges`) on its lower side (`t = t_min`)
+    std::vector<std::size_t> lower_edges;
+    /// the critical edges on its upper side (`t = t_max`); empty if that side is a boundary of `T`
+    std::vector<std::size_t> upper_edges;
+    /// the leg of the boundary of `T` forming its upper side, or `-1`
+    long boundary;
+  };
+
+  /// `Status::OK`; `Status::INVALID_PARAMETER` (the map is not a map to `star` with every boundary
+  /// vertex off the centre); `Status::INVALID_FOLIATION` (the critical graph does not cut the
+  /// surface into annuli, or a conjugate solve failed); the other fields are then partial
+  Status status = Status::INVALID_PARAMETER;
+  /// a sentence describing the result or the failure
+  std::string message;
+  /// the refined mesh (no garbage)
+  Mesh refined_mesh;
+  /// the value of the map at each refined vertex
+  std::vector<Star_point> vertex_values;
+  /// where each refined vertex lies on `T`
+  std::vector<Vertex_origin> vertex_origins;
+  /// the face of `T` containing each refined face
+  std::vector<std::size_t> face_origins;
+  /// the cylinder of each refined face
+  std::vector<std::size_t> face_cylinder;
+  /// `true` for each refined edge on the critical graph
+  std::vector<bool> edge_is_critical;
+  /// the zeros
+  std::vector<Zero> zeros;
+  /// the critical edges
+  std::vector<Critical_edge> critical_edges;
+  /// the cylinders
+  std::vector<Cylinder> cylinders;
+  /// the saddle levels inserted, as points of the star
+  std::vector<Star_point> saddle_levels;
+  /// the number of critical-graph vertices of degree `0` or `1` (an isolated or dangling
+  /// critical leaf: a pole, which a harmonic map to a star does not have; `0` expected)
+  std::size_t number_of_poles = 0;
+  /// the number of edges split (at the zero level set and at the saddles' levels)
+  std::size_t number_of_split_edges = 0;
+  /// the number of junction vertices inserted (in triangles whose vertices lie on three legs)
+  std::size_t number_of_junction_vertices = 0;
+  /// the number of faces with three vertices at the centre (given the region of a neighbouring face)
+  std::size_t number_of_center_faces = 0;
+  /// seconds spent refining (zero level set, saddles, saddle levels)
+  double time_refinement = 0;
+  /// seconds spent on the critical graph and the cylinders
+  double time_cylinders = 0;
+  /// seconds spent computing the conjugates
+  double time_conjugate = 0;
+  /// total seconds
+  double time_total = 0;
+
+  /// `true` iff `status == Status::OK`
+  bool ok() const { return status == Status::OK; }
+  /// the sum of the orders of the zeros (`2 beta - 4` on a genus-0 surface with `beta` boundaries)
+  int total_order() const
+  {
+    int s = 0;
+    for(const Zero& z : zeros) s += z.order;
+    return s;
+  }
+};
+
+namespace internal {
+
+inline double qd_seconds(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Steps (1)-(5) on W (already holding R = T with values), filling `out`.
+template <typename Point_3>
+void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_graph& star, double level_tol,
+                               bool verbose, Foliation_structure<Point_3>& out)
+{
+  typedef Foliation_structure<Point_3> Result;
+  typedef typename Refined_foliation<Point_3>::Mesh Mesh;
+  typedef typename Mesh::Vertex_index Vertex;
+  typedef typename Mesh::Halfedge_index Halfedge;
+  typedef typename Mesh::Face_index Face;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::ostringstream msg;
+  auto fail = [&](Status s, const std::string& m) {
+    out.status = s;
+    out.message = m;
+    out.time_total = qd_seconds(t0);
+    if(verbose) std::cerr << "[quadratic differential] " << m << std::endl;
+  };
+
+  // ---- (0) check the map
+  Mesh& R = W.R;
+  const std::size_t m = star.number_of_edges();
+  double max_weight = 0;
+  for(std::size_t e = 0; e < m; ++e) max_weight = (std::max)(max_weight, star.weight(e));
+  for(Vertex v : vertices(R)) {
+    const std::size_t i = std::size_t(v);
+    if(W.leg[i] >= int(m) || !(std::isfinite)(W.t[i]) || W.t[i] < 0) {
+      msg << "vertex " << i << " is not mapped to a point of the star";
+      return fail(Status::INVALID_PARAMETER, msg.str());
+    }
+    if(W.leg[i] >= 0 && !(W.t[i] > 0)) W.leg[i] = -1; // (e, 0) is the centre
+    if(W.leg[i] < 0) W.t[i] = 0;
+    if(W.leg[i] < 0 && is_border(v, R)) {
+      msg << "boundary vertex " << i << " is mapped to the centre; every boundary must be a leaf (t > 0)";
+      return fail(Status::INVALID_PARAMETER, msg.str());
+    }
+  }
+
+  // ---- (1) the zero level set, (2) saddles and their levels
+  W.insert_zero_level();
+  if(!W.compute_regions()) return fail(Status::INVALID_FOLIATION, "a refined face has vertices on two legs");
+  const std::vector<std::pair<std::size_t, int> > saddles = W.find_saddles();
+  const double tol = level_tol * max_weight;
+  std::vector<std::pair<int, double> > levels; // (leg, t), merged within tol
+  std::vector<std::size_t> saddle_level(saddles.size());
+  for(std::size_t k = 0; k < saddles.size(); ++k) {
+    const std::size_t v = saddles[k].first;
+    std::size_t j = 0;
+    for(; j < levels.size(); ++j)
+      if(levels[j].first == W.leg[v] && std::abs(levels[j].second - W.t[v]) <= tol) break;
+    if(j == levels.size()) levels.emplace_back(W.leg[v], W.t[v]);
+    saddle_level[k] = j;
+  }
+  for(std::size_t k = 0; k < saddles.size(); ++k) W.t[saddles[k].first] = levels[saddle_level[k]].second;
+  for(const auto& l : levels) W.insert_level(l.first, l.second, tol);
+  if(!W.compute_regions()) return fail(Status::INVALID_FOLIATION, "a refined face has vertices on two legs");
+  out.time_refinement = qd_seconds(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+
+  // ---- (3) the critical graph
+  const std::size_t nv = R.number_of_vertices(), nf = R.number_of_faces(), ne = R.number_of_edges();
+  std::vector<char> all_center(nf, 0);
+  for(Face f : faces(R)) {
+    bool c = true;
+    for(Halfedge h : halfedges_around_face(halfedge(f, R), R)) c = c && W.leg[std::size_t(target(h, R))] < 0;
+    all_center[std::size_t(f)] = c;
+  }
+  std::vector<char> critical(ne, 0);
+  for(auto e : edges(R)) {
+    if(is_border(e, R)) continue;
+    const Halfedge h = halfedge(e, R);
+    const std::size_t u = std::size_t(source(h, R)), v = std::size_t(target(h, R));
+    if(W.leg[u] >= 0 || W.leg[v] >= 0) continue;
+    const std::size_t f = std::size_t(face(h, R)), g = std::size_t(face(opposite(h, R), R));
+    if(W.region[f] != W.region[g] || (!all_center[f] && !all_center[g])) critical[std::size_t(e)] = 1;
+  }
+  for(std::size_t j = 0; j < levels.size(); ++j) {
+    const int a = levels[j].first;
+    const double s = levels[j].second;
+    Union_find uf(nv);
+    std::vector<std::size_t> cand;
+    for(auto e : edges(R)) {
+      if(is_border(e, R)) continue;
+      const Halfedge h = halfedge(e, R);
+      const std::size_t u = std::size_t(source(h, R)), v = std::size_t(target(h, R));
+      if(W.leg[u] == a && W.leg[v] == a && W.t[u] == s && W.t[v] == s) {
+        cand.push_back(std::size_t(e));
+        uf.unite(u, v);
+      }
+    }
+    std::set<std::size_t> roots;
+    for(std::size_t k = 0; k < saddles.size(); ++k)
+      if(saddle_level[k] == j) roots.insert(uf.find(saddles[k].first));
+    for(std::size_t e : cand)
+      if(roots.count(uf.find(std::size_t(source(halfedge(typename Mesh::Edge_index(typename Mesh::size_type(e)), R), R)))))
+        critical[e] = 1;
+    out.saddle_levels.push_back(Star_point{std::size_t(a), s});
+  }
+  auto is_critical = [&](Halfedge h) { return critical[std::size_t(edge(h, R))] != 0; };
+  std::vector<int> degree(nv, 0);
+  for(auto e : edges(R))
+    if(critical[std::size_t(e)]) {
+      ++degree[std::size_t(source(halfedge(e, R), R))];
+      ++degree[std::size_t(target(halfedge(e, R), R))];
+    }
+
+  // ---- (4) cylinders: faces connected across non-critical edges; vertex copies per face fan
+  Union_find fuf(nf);
+  Union_find corner(R.number_of_halfedges());
+  for(auto e : edges(R)) {
+    if(is_border(e, R) || critical[std::size_t(e)]) continue;
+    const Halfedge h = halfedge(e, R), o = opposite(h, R);
+    fuf.unite(std::size_t(face(h, R)), std::size_t(face(o, R)));
+    corner.unite(std::size_t(h), std::size_t(prev(o, R)));
+    corner.unite(std::size_t(prev(h, R)), std::size_t(o));
+  }
+  std::map<std::size_t, std::size_t> cyl_of_root;
+  out.face_cylinder.assign(nf, 0);
+  for(Face f : faces(R)) {
+    const std::size_t r = fuf.find(std::size_t(f));
+    auto it = cyl_of_root.find(r);
+    if(it == cyl_of_root.end()) it = cyl_of_root.emplace(r, cyl_of_root.size()).first;
+    out.face_cylinder[std::size_t(f)] = it->second;
+  }
+  const std::size_t nc = cyl_of_root.size();
+  out.cylinders.assign(nc, typename Result::Cylinder());
+  std::vector<std::size_t> index_in_cylinder(nf);
+  for(Face f : faces(R)) {
+    typename Result::Cylinder& C = out.cylinders[out.face_cylinder[std::size_t(f)]];
+    index_in_cylinder[std::size_t(f)] = C.faces.size();
+    C.faces.push_back(f);
+  }
+
+  // ---- the conjugate on each cylinder
+  double time_conj = 0;
+  std::vector<std::array<double, 3> > face_g(nf, std::array<double, 3>{{0., 0., 0.}});
+  std::string cylinder_error;
+  for(std::size_t c = 0; c < nc; ++c) {
+    typename Result::Cylinder& C = out.cylinders[c];
+    C.leg = std::size_t(W.region[std::size_t(C.faces.front())]);
+    C.t_min = std::numeric_limits<double>::infinity();
+    C.t_max = -C.t_min;
+    C.boundary = -1;
+    Mesh L;
+    std::map<std::size_t, Vertex> local; // corner class -> local vertex
+    std::vector<double> f;
+    for(Face fr : C.faces) {
+      std::array<Vertex, 3> lv;
+      int k = 0;
+      for(Halfedge h : halfedges_around_face(halfedge(fr, R), R)) {
+        const std::size_t cls = corner.find(std::size_t(h));
+        auto it = local.find(cls);
+        if(it == local.end()) {
+          const Vertex v = target(h, R);
+          it = local.emplace(cls, L.add_vertex(R.point(v))).first;
+          C.vertices.push_back(v);
+          f.push_back(W.height(std::size_t(v)));
+          C.t_min = (std::min)(C.t_min, f.back());
+          C.t_max = (std::max)(C.t_max, f.back());
+        }
+        lv[std::size_t(k++)] = it->second;
+        if(is_border(opposite(h, R), R)) C.boundary = W.leg[std::size_t(target(h, R))];
+      }
+      if(L.add_face(lv[0], lv[1], lv[2]) == Mesh::null_face()) {
+        cylinder_error = "a cylinder is not a manifold surface";
+        break;
+      }
+    }
+    if(!cylinder_error.empty()) break;
+    const auto tc = std::chrono::steady_clock::now();
+    Cylinder_conjugate<Point_3> cc;
+    const bool ok = cc.compute(L, f);
+    time_conj += qd_seconds(tc);
+    if(!ok) {
+      std::ostringstream e;
+      e << cc.error << " (cylinder " << c << ", " << C.faces.size() << " faces, leg " << C.leg << ")";
+      cylinder_error = e.str();
+      break;
+    }
+    C.period = cc.period;
+    C.circumference = std::abs(cc.period);
+    C.conjugate_residual = cc.residual;
+    for(std::size_t k = 0; k < C.vertices.size(); ++k) C.zeta.emplace_back(cc.g[k], f[k]);
+    // corner values, in the refined face's order
+    C.corner_zeta.resize(C.faces.size());
+    for(std::size_t lf = 0; lf < C.faces.size(); ++lf) {
+      const Face fr = C.faces[lf];
+      const typename Mesh::Face_index fl{typename Mesh::size_type(lf)};
+      std::array<Vertex, 3> lverts;
+      int k = 0;
+      for(Halfedge h : halfedges_around_face(halfedge(fl, L), L)) lverts[std::size_t(k++)] = target(h, L);
+      k = 0;
+      for(Halfedge h : halfedges_around_face(halfedge(fr, R), R)) {
+        const Vertex lvx = local[corner.find(std::size_t(h))];
+        int j = 0;
+        while(lverts[std::size_t(j)] != lvx) ++j;
+        const double g = cc.corner_g[lf][std::size_t(j)];
+        face_g[std::size_t(fr)][std::size_t(k)] = g;
+        C.corner_zeta[lf][std::size_t(k)] = std::complex<double>(g, W.height(std::size_t(target(h, R))));
+        ++k;
+      }
+    }
+    // the seam in the refined mesh: the face of each local seam halfedge is a refined face
+    for(typename Mesh::Halfedge_index hl : cc.seam) {
+      const Face fr = C.faces[std::size_t(face(hl, L))];
+      for(Halfedge h : halfedges_around_face(halfedge(fr, R), R))
+        if(local[corner.find(std::size_t(h))] == target(hl, L) && local[corner.find(std::size_t(prev(h, R)))] == source(hl, L))
+          C.seam.push_back(h);
+    }
+  }
+  if(!cylinder_error.empty()) {
+    out.refined_mesh = R;
+    return fail(Status::INVALID_FOLIATION, cylinder_error);
+  }
+
+  // ---- (5) critical edges: maximal chains between vertices of degree != 2, and loops
+  std::vector<char> visited(ne, 0);
+  auto corner_g = [&](Halfedge h) { // g at target(h) in face(h)
+    const Face f = face(h, R);
+    int k = 0;
+    for(Halfedge g : halfedges_around_face(halfedge(f, R), R)) {
+      if(g == h) return face_g[std::size_t(f)][std::size_t(k)];
+      ++k;
+    }
+    return 0.;
+  };
+  auto walk = [&](Halfedge h0) {
+    typename Result::Critical_edge E;
+    E.closed = false;
+    Halfedge h = h0;
+    for(;;) {
+      visited[std::size_t(edge(h, R))] = 1;
+      E.halfedges.push_back(h);
+      const Vertex v = target(h, R);
+      if(degree[std::size_t(v)] != 2) break;
+      Halfedge next_h = Mesh::null_halfedge();
+      for(Halfedge g : halfedges_around_source(v, R))
+        if(is_critical(g) && edge(g, R) != edge(h, R)) next_h = g;
+      if(visited[std::size_t(edge(next_h, R))]) { E.closed = true; break; } // back at the start of a loop
+      h = next_h;
+    }
+    for(Halfedge g : E.halfedges) E.vertices.push_back(source(g, R));
+    if(!E.closed) E.vertices.push_back(target(E.halfedges.back(), R));
+    for(Vertex v : E.vertices) E.points.push_back(R.point(v));
+    // the level: of an interior vertex of the chain if any, else of an endpoint off the centre
+    E.level = Star_point();
+    for(Vertex v : E.vertices)
+      if(W.leg[std::size_t(v)] >= 0) E.level = Star_point{std::size_t(W.leg[std::size_t(v)]), W.t[std::size_t(v)]};
+    double len[2] = {0., 0.};
+    for(Halfedge g : E.halfedges) {
+      len[0] += corner_g(g) - corner_g(prev(g, R));                               // left: face(g)
+      const Halfedge o = opposite(g, R);
+      len[1] += corner_g(prev(o, R)) - corner_g(o);                               // right: face(o), from source(g) to target(g)
+    }
+    E.cylinders = {{out.face_cylinder[std::size_t(face(h0, R))], out.face_cylinder[std::size_t(face(opposite(h0, R), R))]}};
+    E.lengths = {{std::abs(len[0]), std::abs(len[1])}};
+    out.critical_edges.push_back(E);
+  };
+  for(Vertex v : vertices(R))
+    if(degree[std::size_t(v)] != 2 && degree[std::size_t(v)] > 0)
+      for(Halfedge g : halfedges_around_source(v, R))
+        if(is_critical(g) && !visited[std::size_t(edge(g, R))]) walk(g);
+  for(auto e : edges(R))
+    if(critical[std::size_t(e)] && !visited[std::size_t(e)]) walk(halfedge(e, R));
+
+  // sides of the cylinders
+  for(std::size_t k = 0; k < out.critical_edges.size(); ++k) {
+    const typename Result::Critical_edge& E = out.critical_edges[k];
+    const double h = E.level.is_center() ? 0. : E.level.t;
+    for(int s = 0; s < 2; ++s) {
+      typename Result::Cylinder& C = out.cylinders[E.cylinders[std::size_t(s)]];
+      if(s == 1 && E.cylinders[0] == E.cylinders[1]) break;
+      (std::abs(h - C.t_min) <= std::abs(h - C.t_max) ? C.lower_edges : C.upper_edges).push_back(k);
+    }
+  }
+
+  // ---- zeros
+  for(Vertex v : vertices(R)) {
+    const std::size_t i = std::size_t(v);
+    if(degree[i] == 2) continue;
+    if(degree[i] < 2) {
+      if(degree[i] == 1 || W.leg[i] < 0) ++out.number_of_poles;
+      if(degree[i] == 1 || W.leg[i] < 0)
+        if(verbose) std::cerr << "[quadratic differential] pole-like critical vertex " << i << std::endl;
+      continue;
+    }
+    typename Result::Zero z;
+    z.point = R.point(v);
+    z.vertex = v;
+    z.order = degree[i] - 2;
+    z.kind = W.leg[i] < 0 ? Zero_kind::BRANCH_POINT : Zero_kind::SADDLE;
+    z.on_fixed_point_set = W.fixed[i] != 0;
+    out.zeros.push_back(z);
+  }
+
+  // ---- maps
+  out.vertex_values.resize(nv);
+  out.vertex_origins.resize(nv);
+  for(std::size_t i = 0; i < nv; ++i) {
+    Star_point p;
+    if(W.leg[i] >= 0) { p.edge = std::size_t(W.leg[i]); p.t = W.t[i]; }
+    out.vertex_values[i] = p;
+    out.vertex_origins[i] = typename Result::Vertex_origin{W.loc[i].face, W.loc[i].b, W.loc[i].vertex};
+  }
+  out.face_origins = W.parent;
+  out.edge_is_critical.assign(critical.begin(), critical.end());
+  out.number_of_split_edges = W.split_edges;
+  out.number_of_junction_vertices = W.junctions;
+  out.number_of_center_faces = W.center_faces;
+  out.refined_mesh = R;
+  out.time_conjugate = time_conj;
+  out.time_cylinders = qd_seconds(t1) - time_conj;
+  out.time_total = qd_seconds(t0);
+  out.status = Status::OK;
+  msg << out.zeros.size() << " zeros (total order " << out.total_order() << "), " << out.critical_edges.size()
+      << " critical edges, " << nc << " cylinders, " << levels.size() << " saddle levels; refined mesh "
+      << nv << " vertices, " << nf << " faces";
+  if(out.number_of_poles) msg << "; " << out.number_of_poles << " pole-like critical vertices";
+  out.message = msg.str();
+  if(verbose) std::cerr << "[quadratic differential] " << out.message << std::endl;
+}
+
+template <typename Point_3, typename GetPoint>
+void setup_base(Refined_foliation<Point_3>& W, std::size_t nv, GetPoint point)
+{
+  W.base_points.resize(nv);
+  for(std::size_t i = 0; i < nv; ++i) W.base_points[i] = point(i);
+  W.base_fixed.assign(nv, 0);
+}
+
+// Fills W.R = T (a Surface_mesh with the base indices), the values and the locations.
+template <typename Point_3>
+void finish_base(Refined_foliation<Point_3>& W)
+{
+  typedef typename Refined_foliation<Point_3>::Mesh Mesh;
+  Mesh& R = W.R;
+  W.parent.resize(R.number_of_faces());
+  W.base_faces.resize(R.number_of_faces());
+  W.loc.resize(R.number_of_vertices());
+  W.is_new.assign(R.number_of_vertices(), 0);
+  W.junction.assign(R.number_of_vertices(), 0);
+  W.fixed.resize(R.number_of_vertices(), 0);
+  for(auto f : faces(R)) {
+    W.parent[std::size_t(f)] = std::size_t(f);
+    int k = 0;
+    for(auto h : halfedges_around_face(halfedge(f, R), R)) {
+      const std::size_t v = std::size_t(target(h, R));
+      W.base_faces[std::size_t(f)][std::size_t(k)] = v;
+      Base_location& l = W.loc[v];
+      if(l.vertex < 0) {
+        l.vertex = long(v);
+        l.face = std::size_t(f);
+        l.b = {{0., 0., 0.}};
+        l.b[std::size_t(k)] = 1;
+      }
+      ++k;
+    }
+  }
+  for(std::size_t i = 0; i < W.fixed.size(); ++i) W.fixed[i] = W.base_fixed[i];
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief computes the foliation structure (step 6 of the method) of a map `phi` from a triangle
+  mesh `tm` to a metric star graph, normally the harmonic map of `compute_plain_harmonic_map()`
+  or `compute_graph_valued_harmonic_map()`.
+
+  On each region `R_e` (the vertices mapped into leg `e`) the height `f = t` is harmonic, and
+  `Phi = (df + i *df)^2` is the Hopf differential of the map. The function
+  -# refines `tm` so that the zero level set (the preimage of the centre) is a union of edges:
+     every edge between two legs is split where the star geodesic between its values crosses
+     the centre, and a triangle whose vertices lie on three legs gets a junction vertex at the
+     centroid of its three split points. A triangle with its three vertices at the centre is
+     given the region of a neighbouring face (`number_of_center_faces` counts them).
+  -# finds the piecewise-linear saddles of `f` inside the regions (`2k >= 4` sign changes of
+     `f(n) - f(v)` around a vertex, ties broken by vertex index) and inserts each saddle's level
+     in its region (splitting the edges that cross it), so that the regions between two critical
+     levels ("bridges") are cylinders of their own; a saddle with `2k` sign changes is a zero of
+     order `2k - 2`. The leaf space is therefore computed, not assumed to be the star.
+  -# takes as critical graph the edges at the centre separating two regions (or inside one) and
+     the edges of the level sets through the saddles; the zeros are its vertices of degree
+     `d >= 3`, of order `d - 2`.
+  -# takes as cylinders the components of faces after cutting along the critical graph, with
+     one vertex per face fan where a cylinder's boundary visits a vertex twice (a pinch), and on
+     each computes the conjugate height `g`: the least-squares solution of
+     `grad g = grad f x n` (so that `zeta = g + i f` is holomorphic for the orientation of `tm`)
+     on the cylinder cut open along a seam (a `CGAL::Seam_mesh`), the period `L` across the
+     seam being an unknown. `|L|` is the circumference, the flux of `grad f` through the
+     cylinder.
+  -# measures each critical edge's flat length as the extent of `g` along it, in each of the two
+     cylinders it bounds.
+
+  Base indices (see `Foliation_structure::Vertex_origin`) are positions in `vertices(tm)` and
+  `faces(tm)`.
+
+  \tparam TriangleMesh a model of `FaceListGraph`
+  \tparam StarPointMap a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+          as key type and `Star_point` as value type
+  \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  \param tm the triangle mesh the map is defined on
+  \param star the star graph
+  \param phi the map
+  \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{a property map associating points to the vertices of `tm`}
+      \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+                     as key type and `%Point_3` as value type}
+      \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{an instance of a geometric traits class}
+      \cgalParamType{a model of `FoliationQuadMeshTraits_3`}
+      \cgalParamDefault{a \cgal kernel deduced from the point type}
+    \cgalParamNEnd
+    \cgalParamNBegin{level_tolerance}
+      \cgalParamDescription{relative to the largest star weight: saddles whose heights differ by less are put
+        on one level, and vertices of the saddle's region that close to the level are moved onto it
+        (instead of splitting an edge next to its endpoint)}
+      \cgalParamType{`double`}
+      \cgalParamDefault{`1e-9`}
+    \cgalParamNEnd
+    \cgalParamNBegin{verbose}
+      \cgalParamDescription{if `true`, a summary is written to `std::cerr`}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`false`}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+  \pre `tm` is a triangle mesh; every vertex is mapped to a point of `star`, and no boundary vertex to the centre
+    (`Status::INVALID_PARAMETER` otherwise).
+  \return the foliation structure, with its status
+*/
+template <typename TriangleMesh, typename StarPointMap, typename NamedParameters = parameters::Default_named_parameters>
+#ifdef DOXYGEN_RUNNING
+Foliation_structure<Point_3>
+#else
+Foliation_structure<typename internal::Get_traits<TriangleMesh, NamedParameters>::type::Point_3>
+#endif
+compute_foliation_structure(const TriangleMesh& tm, const Metric_star_graph& star, StarPointMap phi,
+                            const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename internal::Get_traits<TriangleMesh, NamedParameters>::type GT;
+  typedef typename GT::Point_3 Point_3;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
+  const double tol = choose_parameter(get_parameter(np, fqm_np::level_tolerance), 1e-9);
+  const bool verbose = choose_parameter(get_parameter(np, internal_np::verbose), false);
+  Foliation_structure<Point_3> out;
+  if(star.status != Status::OK || star.number_of_edges() == 0) {
+    out.message = "the star graph is not usable";
+    return out;
+  }
+  if(!is_triangle_mesh(tm)) {
+    out.message = "the mesh is not a triangle mesh";
+    return out;
+  }
+  internal::Refined_foliation<Point_3> W;
+  auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
+  std::vector<vertex_descriptor> vs;
+  for(vertex_descriptor v : vertices(tm)) {
+    put(index, v, vs.size());
+    vs.push_back(v);
+  }
+  internal::setup_base(W, vs.size(), [&](std::size_t i) { return Point_3(get(vpm, vs[i])); });
+  typedef typename internal::Refined_foliation<Point_3>::Mesh Mesh;
+  for(std::size_t i = 0; i < vs.size(); ++i) {
+    W.R.add_vertex(W.base_points[i]);
+    const Star_point p = get(phi, vs[i]);
+    W.leg.push_back(p.is_center() ? -1 : int(p.edge));
+    W.t.push_back(p.is_center() ? 0. : p.t);
+  }
+  for(auto f : faces(tm)) {
+    std::array<typename Mesh::Vertex_index, 3> t;
+    int k = 0;
+    for(auto h : halfedges_around_face(halfedge(f, tm), tm))
+      t[std::size_t(k++)] = typename Mesh::Vertex_index(typename Mesh::size_type(get(index, target(h, tm))));
+    if(W.R.add_face(t[0], t[1], t[2]) == Mesh::null_face()) {
+      out.message = "the mesh could not be copied (not a manifold oriented mesh)";
+      return out;
+    }
+  }
+  internal::finish_base(W);
+  internal::build_foliation_structure(W, star, tol, verbose, out);
+  out.time_total = internal::qd_seconds(t0);
+  return out;
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief computes the foliation structure of a map on a partial double cover (the
+  corner-preserving method), e.g. the map of `compute_cover_harmonic_map()`.
+
+  This is `compute_foliation_structure()` on `T = cover.mesh()` (base indices are the cover's
+  `Surface_mesh` indices), with the sheet swap's fixed points (the glued segments) marked: a
+  zero on a glued segment has `on_fixed_point_set == true`. Where a corner-free loop's region
+  reaches a glued segment, that part of the segment lies at the centre and is a critical leaf
+  between the loop's regions on the two sheets, ending in zeros on the glued segment.
+  The refinement depends only on the geometry and the values, so that the structure is symmetric
+  under the sheet swap when the map is (zeros come in swapped pairs or lie on glued segments).
+  A zero of order `k` on `D` off the glued segments has a mirror image; one on a glued segment
+  counts one half on the input's sheet (DESIGN, section 1).
+
+  \tparam TriangleMesh, GeomTraits the cover's template parameters
+  \tparam StarPointMap a model of `ReadablePropertyMap` with `Partial_double_cover<TriangleMesh, GeomTraits>::Vertex`
+          as key type and `Star_point` as value type
+  \param cover the partial double cover
+  \param star its star
+  \param phi the map on the vertices of `cover.mesh()`
+  \param np the named parameters `level_tolerance` and `verbose` of `compute_foliation_structure()`
+  \return the foliation structure, with its status
+*/
+template <typename TriangleMesh, typename GeomTraits, typename StarPointMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+Foliation_structure<typename GeomTraits::Point_3>
+compute_cover_foliation_structure(const Partial_double_cover<TriangleMesh, GeomTraits>& cover,
+                                  const Metric_star_graph& star, StarPointMap phi,
+                                  const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename GeomTraits::Point_3 Point_3;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double tol = choose_parameter(get_parameter(np, fqm_np::level_tolerance), 1e-9);
+  const bool verbose = choose_parameter(get_parameter(np, internal_np::verbose), false);
+  Foliation_structure<Point_3> out;
+  if(cover.status() != Status::OK) {
+    out.message = "the partial double cover is not usable: " + cover.message();
+    return out;
+  }
+  if(star.status != Status::OK || star.number_of_edges() != cover.number_of_boundaries()) {
+    out.message = "the star graph does not have one edge per boundary of the cover";
+    return out;
+  }
+  const auto& D = cover.mesh();
+  internal::Refined_foliation<Point_3> W;
+  internal::setup_base(W, D.number_of_vertices(),
+                       [&](std::size_t i) { return D.point(typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex(
+                                              typename CGAL::Surface_mesh<Point_3>::size_type(i))); });
+  W.R = D;
+  for(auto d : vertices(D)) {
+    const Star_point p = get(phi, d);
+    W.leg.push_back(p.is_center() ? -1 : int(p.edge));
+    W.t.push_back(p.is_center() ? 0. : p.t);
+    W.base_fixed[std::size_t(d)] = cover.is_glued(d) ? 1 : 0;
+  }
+  internal::finish_base(W);
+  internal::build_foliation_structure(W, star, tol, verbose, out);
+  out.time_total = internal::qd_seconds(t0);
+  return out;
+}
+
+} // namespace Foliation_quad_meshing
+} // namespace CGAL
+
+#endif // CGAL_FOLIATION_QUAD_MESHING_QUADRATIC_DIFFERENTIAL_H
