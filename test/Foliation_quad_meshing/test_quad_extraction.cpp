@@ -1,0 +1,337 @@
+// Copyright (c) 2026 The Foliation_quad_meshing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of step 7: the quad mesh traced from the foliation, judged by mathematics (Euler
+// characteristic, Gauss-Bonnet defect, valences forced by the topology) and by the independent
+// checker `evaluate_quad_mesh_quality()`, never by the extraction's own report.
+
+#define BOOST_TEST_MODULE test_quad_extraction
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL/Foliation_quad_meshing/quad_extraction.h>
+#include <CGAL/Foliation_quad_meshing/quad_mesh_quality.h>
+
+#include "fqm_test_meshes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace FQM = CGAL::Foliation_quad_meshing;
+namespace FQMP = CGAL::Foliation_quad_meshing::parameters;
+using FQM::Star_point;
+using fqm_test::Polyhedron;
+using fqm_test::Surface_mesh;
+
+namespace {
+
+typedef FQM::Foliation_structure<fqm_test::Point_3> Structure;
+
+// Plain method: feasibility, star (weights by loop order, default 1), harmonic map, step 6.
+template <typename Mesh>
+Structure plain_structure(const Mesh& m, const std::vector<double>& weights = std::vector<double>())
+{
+  const auto rep = FQM::analyze_plain_foliation_feasibility(m);
+  BOOST_REQUIRE_MESSAGE(rep.ok(), rep.message);
+  std::vector<double> w = weights;
+  w.resize(rep.boundary_loops.size(), 1.0);
+  const auto star = FQM::make_plain_metric_star_graph(rep, FQMP::boundary_weights(w));
+  auto phi = get(CGAL::dynamic_vertex_property_t<Star_point>(), m);
+  const auto r = FQM::compute_plain_harmonic_map(m, rep, star, phi);
+  BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+  Structure fs = FQM::compute_foliation_structure(m, star, phi);
+  BOOST_REQUIRE_MESSAGE(fs.ok(), fs.message);
+  return fs;
+}
+
+template <typename Mesh>
+struct Cover_result
+{
+  FQM::Partial_double_cover<Mesh> cover;
+  Structure fs;
+};
+
+// Corner method: the cover with the given tagging, unit weights, step 5 and step 6.
+template <typename Mesh>
+bool cover_structure(const Mesh& m, int tagging, Cover_result<Mesh>& out, double hole_weight = 1.0)
+{
+  const auto rep = FQM::analyze_corner_preserving_feasibility(m);
+  BOOST_REQUIRE_MESSAGE(rep.ok(), rep.message);
+  if(FQM::make_partial_double_cover(m, rep, out.cover, FQMP::tagging(tagging)) != FQM::Status::OK) return false;
+  typedef FQM::Partial_double_cover<Mesh> Cover;
+  std::vector<double> w;
+  for(const auto& b : out.cover.boundaries()) w.push_back(b.kind == Cover::Boundary_kind::CORNER_FREE_LOOP ? hole_weight : 1.0);
+  const auto star = FQM::make_metric_star_graph(out.cover.boundary_partners(), FQMP::boundary_weights(w));
+  BOOST_REQUIRE(star.status == FQM::Status::OK);
+  std::vector<Star_point> phi(out.cover.mesh().number_of_vertices());
+  const auto r = FQM::compute_cover_harmonic_map(out.cover, star, CGAL::make_property_map(phi));
+  BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+  out.fs = FQM::compute_cover_foliation_structure(out.cover, star, CGAL::make_property_map(phi));
+  BOOST_REQUIRE_MESSAGE(out.fs.ok(), out.fs.message);
+  return true;
+}
+
+std::size_t singularities(const FQM::Quad_mesh_quality& q)
+{
+  std::size_t s = 0;
+  for(const auto& kv : q.interior_valences)
+    if(kv.first != 4) s += kv.second;
+  for(const auto& kv : q.boundary_quad_counts)
+    if(kv.first != 2) s += kv.second;
+  return s;
+}
+
+void print(const std::string& name, const FQM::Quad_extraction_report& r, const FQM::Quad_mesh_quality& q)
+{
+  std::string val;
+  for(const auto& kv : q.interior_valences) val += " " + std::to_string(kv.first) + ":" + std::to_string(kv.second);
+  std::string bq;
+  for(const auto& kv : q.boundary_quad_counts) bq += " " + std::to_string(kv.first) + ":" + std::to_string(kv.second);
+  BOOST_TEST_MESSAGE(name << ": " << q.number_of_faces << " quads, valences{" << val << " }, boundary quads{" << bq
+                          << " }, singularities " << singularities(q) << ", corners " << q.preserved_corners << "/"
+                          << q.number_of_corners << ", SJ min " << q.min_scaled_jacobian << " mean "
+                          << q.mean_scaled_jacobian << ", aspect max " << q.max_aspect_ratio << " mean "
+                          << q.mean_aspect_ratio << ", distance " << q.max_distance_to_surface << " / boundary "
+                          << q.max_boundary_distance << "; " << r.message << ", " << r.time_total << " s");
+}
+
+// The quality bar of DESIGN section 5, through the independent checker.
+void check_quality(const std::string& name, const FQM::Quad_mesh_quality& q, double max_aspect)
+{
+  BOOST_CHECK_MESSAGE(q.is_structurally_valid(),
+                      name << ": not structurally valid (pure " << q.pure_quads << ", manifold " << q.manifold
+                           << ", components " << q.number_of_components << ", chi " << q.euler_characteristic << "/"
+                           << q.input_euler_characteristic << ", loops " << q.number_of_boundary_loops << "/"
+                           << q.input_number_of_boundary_loops << ", odd " << q.odd_interior_vertices << ", defect "
+                           << q.interior_defect << "+" << q.boundary_defect << "/" << q.expected_defect << ", corners "
+                           << q.preserved_corners << "/" << q.number_of_corners << ", inverted " << q.inverted_corners << ")");
+  BOOST_CHECK_MESSAGE(q.max_aspect_ratio <= max_aspect, name << ": max aspect ratio " << q.max_aspect_ratio);
+  BOOST_CHECK_MESSAGE(q.max_distance_to_surface <= 1e-6, name << ": distance to the input " << q.max_distance_to_surface);
+  BOOST_CHECK_MESSAGE(q.max_boundary_distance <= 1e-6, name << ": distance to the boundary " << q.max_boundary_distance);
+  auto one = q.boundary_quad_counts.find(1);
+  BOOST_CHECK_MESSAGE(one == q.boundary_quad_counts.end() || one->second == 0,
+                      name << ": a non-corner boundary vertex with one quad");
+}
+
+} // namespace
+
+// Planar annulus, plain method: the trajectories are circles and rays, so the quad mesh is a
+// polar grid: no singularity (Q = 0), every boundary vertex with two quads, chi 0, 2 loops.
+BOOST_AUTO_TEST_CASE(annulus_plain_is_a_polar_grid)
+{
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(fqm_test::annulus(0.5, 1.5, 90, 0.06));
+  const Structure fs = plain_structure(m, {1.0, 1.0});
+  Surface_mesh quads;
+  const auto r = FQM::extract_quad_mesh(fs, quads, FQMP::target_edge_length(0.15));
+  BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+  const auto q = FQM::evaluate_quad_mesh_quality(quads, m, FQM::Method::PLAIN);
+  print("annulus", r, q);
+  check_quality("annulus", q, 4.);
+  BOOST_CHECK_EQUAL(singularities(q), 0u);
+  BOOST_CHECK_EQUAL(q.euler_characteristic, 0);
+  BOOST_CHECK_EQUAL(q.number_of_boundary_loops, 2u);
+  BOOST_CHECK_EQUAL(q.interior_valences.size(), 1u);
+  BOOST_CHECK_EQUAL(q.interior_valences.count(4), 1u);
+  BOOST_CHECK_GT(q.min_scaled_jacobian, 0.9);
+  // an annulus quad mesh with every interior valence 4 and every boundary vertex in two quads is
+  // combinatorially a polar grid: rings of equal size, so the quad count is a multiple of the ring size
+  BOOST_CHECK_EQUAL(q.number_of_faces % (q.boundary_quad_counts.at(2) / 2), 0u);
+}
+
+// Rectangle, corner method: D is an annulus whose leaves are parallel to the untagged sides, so
+// the quad mesh is a regular a x b grid: no singularity, interior valence 4, the 4 corners with
+// one quad. From the checker's counts (2(a + b - 2) boundary vertices with two quads, ab quads)
+// a and b follow, hence the cell ratio the aspect ratio must match.
+BOOST_AUTO_TEST_CASE(rectangle_corner_method_is_a_regular_grid)
+{
+  const double W = 3, H = 2;
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(fqm_test::rectangle_grid(W, H, 30, 20));
+  for(int tagging = 0; tagging < 2; ++tagging) {
+    Cover_result<Surface_mesh> c;
+    BOOST_REQUIRE(cover_structure(m, tagging, c));
+    Surface_mesh quads;
+    const auto r = FQM::extract_corner_preserving_quad_mesh(c.cover, c.fs, quads, FQMP::target_edge_length(0.25));
+    BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+    const auto q = FQM::evaluate_quad_mesh_quality(quads, m);
+    const std::string name = "rectangle, tagging " + std::to_string(tagging);
+    print(name, r, q);
+    check_quality(name, q, 4.);
+    BOOST_CHECK_EQUAL(singularities(q), 0u);
+    BOOST_CHECK_EQUAL(q.preserved_corners, 4u);
+    BOOST_CHECK_EQUAL(q.interior_valences.size(), 1u);
+    BOOST_CHECK_GT(q.min_scaled_jacobian, 0.95);
+    // a + b = boundary/2 + 2, ab = quads
+    const double s = double(q.boundary_quad_counts.count(2) ? q.boundary_quad_counts.at(2) : 0) / 2 + 2;
+    const double p = double(q.number_of_faces);
+    const double disc = s * s - 4 * p;
+    BOOST_REQUIRE_GE(disc, 0);
+    const double a = 0.5 * (s + std::sqrt(disc)), b = 0.5 * (s - std::sqrt(disc));
+    BOOST_CHECK_CLOSE(a, std::round(a), 1e-9);
+    const double ratio = std::max((W / a) / (H / b), (H / b) / (W / a)), ratio2 = std::max((W / b) / (H / a), (H / a) / (W / b));
+    const double expected = std::min(ratio, ratio2);
+    BOOST_TEST_MESSAGE("  grid " << a << " x " << b << ", cell ratio " << expected);
+    BOOST_CHECK_CLOSE(q.mean_aspect_ratio, expected, 5.);
+    BOOST_CHECK_LE(q.max_aspect_ratio, expected * 1.1);
+  }
+}
+
+namespace {
+
+std::vector<fqm_test::Soup> one_hole_plates()
+{
+  const fqm_test::Soup flat = fqm_test::rectangle_with_holes(3, 2, {{1.5, 1.0, 0.45}}, 0.08);
+  return {flat,
+          fqm_test::mapped(flat, [](const fqm_test::Point_3& p) { return fqm_test::on_saddle(p, 0.2, 1.5, 1.0); }),
+          fqm_test::mapped(flat, [](const fqm_test::Point_3& p) { return fqm_test::on_cylinder(p, 2.0); })};
+}
+const char* shape_names[] = {"flat", "saddle", "cylinder patch"};
+
+template <typename Mesh>
+void check_plain_and_corner(const fqm_test::Soup& soup, const std::string& name, double h, std::size_t& cases)
+{
+  const Mesh m = fqm_test::to_mesh<Mesh>(soup);
+  {
+    const Structure fs = plain_structure(m);
+    Mesh quads;
+    const auto r = FQM::extract_quad_mesh(fs, quads, FQMP::target_edge_length(h));
+    BOOST_REQUIRE_MESSAGE(r.ok(), name << ", plain: " << r.message);
+    const auto q = FQM::evaluate_quad_mesh_quality(quads, m, FQM::Method::PLAIN);
+    print(name + ", plain", r, q);
+    check_quality(name + ", plain", q, 4.);
+    ++cases;
+  }
+  for(int tagging = 0; tagging < 2; ++tagging) {
+    Cover_result<Mesh> c;
+    if(!cover_structure(m, tagging, c)) continue;
+    Mesh quads;
+    const auto r = FQM::extract_corner_preserving_quad_mesh(c.cover, c.fs, quads, FQMP::target_edge_length(h));
+    const std::string n = name + ", corner, tagging " + std::to_string(tagging);
+    BOOST_CHECK_MESSAGE(r.ok(), n << ": " << r.message);
+    if(!r.ok()) continue;
+    const auto q = FQM::evaluate_quad_mesh_quality(quads, m);
+    print(n, r, q);
+    check_quality(n, q, 4.);
+    ++cases;
+  }
+}
+
+} // namespace
+
+// A plate with one hole (flat, on a saddle, on a cylinder), both methods, both taggings.
+BOOST_AUTO_TEST_CASE(plate_with_one_hole)
+{
+  const auto plates = one_hole_plates();
+  std::size_t cases = 0;
+  for(std::size_t k = 0; k < plates.size(); ++k)
+    check_plain_and_corner<Surface_mesh>(plates[k], std::string("one hole, ") + shape_names[k], 0.2, cases);
+  BOOST_CHECK_EQUAL(cases, 9u);
+}
+
+// A plate with two holes: two (plain) or more zeros, a critical graph with several edges.
+BOOST_AUTO_TEST_CASE(plate_with_two_holes)
+{
+  const fqm_test::Soup flat = fqm_test::rectangle_with_holes(4, 2, {{1.0, 1.0, 0.4}, {3.0, 0.9, 0.3}}, 0.08);
+  std::size_t cases = 0;
+  check_plain_and_corner<Surface_mesh>(flat, "two holes, flat", 0.2, cases);
+  check_plain_and_corner<Surface_mesh>(
+    fqm_test::mapped(flat, [](const fqm_test::Point_3& p) { return fqm_test::on_saddle(p, 0.15, 2.0, 1.0); }),
+    "two holes, saddle", 0.2, cases);
+  BOOST_CHECK_EQUAL(cases, 6u);
+}
+
+// Polyhedron_3 as input and output: the same checks.
+BOOST_AUTO_TEST_CASE(polyhedron_input_and_output)
+{
+  std::size_t cases = 0;
+  check_plain_and_corner<Polyhedron>(one_hole_plates()[1], "one hole, saddle, Polyhedron_3", 0.2, cases);
+  BOOST_CHECK_EQUAL(cases, 3u);
+  // Surface_mesh structure, Polyhedron_3 output
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(one_hole_plates()[0]);
+  const Structure fs = plain_structure(m);
+  Polyhedron quads;
+  const auto r = FQM::extract_quad_mesh(fs, quads, FQMP::target_edge_length(0.2));
+  BOOST_REQUIRE(r.ok());
+  const auto q = FQM::evaluate_quad_mesh_quality(quads, m, FQM::Method::PLAIN);
+  check_quality("Surface_mesh to Polyhedron_3", q, 4.);
+}
+
+// Same input, same output; the target number of quads is approached; bad parameters refused.
+BOOST_AUTO_TEST_CASE(determinism_and_parameters)
+{
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(one_hole_plates()[0]);
+  Cover_result<Surface_mesh> c;
+  BOOST_REQUIRE(cover_structure(m, 0, c));
+  Surface_mesh a, b;
+  const auto ra = FQM::extract_corner_preserving_quad_mesh(c.cover, c.fs, a, FQMP::number_of_quads(300));
+  const auto rb = FQM::extract_corner_preserving_quad_mesh(c.cover, c.fs, b, FQMP::number_of_quads(300));
+  BOOST_REQUIRE(ra.ok() && rb.ok());
+  BOOST_REQUIRE_EQUAL(a.number_of_vertices(), b.number_of_vertices());
+  BOOST_REQUIRE_EQUAL(a.number_of_faces(), b.number_of_faces());
+  for(auto v : vertices(a)) BOOST_CHECK(a.point(v) == b.point(v));
+  for(auto f : faces(a)) {
+    auto ha = halfedge(f, a), hb = halfedge(f, b);
+    for(int k = 0; k < 4; ++k, ha = next(ha, a), hb = next(hb, b)) BOOST_CHECK(target(ha, a) == target(hb, b));
+  }
+  BOOST_TEST_MESSAGE("number_of_quads(300): " << a.number_of_faces() << " quads");
+  BOOST_CHECK_GT(a.number_of_faces(), 150u);
+  BOOST_CHECK_LT(a.number_of_faces(), 600u);
+  // default target edge length
+  Surface_mesh d;
+  BOOST_CHECK(FQM::extract_corner_preserving_quad_mesh(c.cover, c.fs, d).ok());
+  BOOST_CHECK_GT(d.number_of_faces(), 0u);
+  // parameters out of range
+  Surface_mesh e;
+  BOOST_CHECK(FQM::extract_quad_mesh(c.fs, e, FQMP::merge_threshold(1.5)).status == FQM::Status::INVALID_PARAMETER);
+  BOOST_CHECK(FQM::extract_quad_mesh(c.fs, e, FQMP::target_edge_length(-1.)).status == FQM::Status::INVALID_PARAMETER);
+  BOOST_CHECK_EQUAL(e.number_of_faces(), 0u);
+  // a structure that is not valid
+  Structure bad;
+  BOOST_CHECK(FQM::extract_quad_mesh(bad, e).status == FQM::Status::INVALID_FOLIATION);
+}
+
+// A saddle of the height (the Strebel configuration would be a dumbbell): the leaf space is not
+// the star, two cylinders are bridges between the saddle level and the centre, with equal
+// column totals on both sides and a twist. A simple saddle is a double zero: one valence-8 vertex.
+BOOST_AUTO_TEST_CASE(bridges_between_critical_levels)
+{
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(
+    fqm_test::rectangle_with_holes(4, 2, {{1.0, 1.0, 0.35}, {3.0, 1.1, 0.45}}, 0.06));
+  const Structure fs = plain_structure(m, {3.0, 0.2, 0.2});
+  BOOST_REQUIRE_EQUAL(fs.saddle_levels.size(), 1u);
+  std::size_t bridges = 0, double_zeros = 0;
+  for(const auto& C : fs.cylinders) bridges += !C.upper_edges.empty();
+  for(const auto& z : fs.zeros) double_zeros += (z.order == 2);
+  BOOST_REQUIRE_GT(bridges, 0u);
+  Surface_mesh quads;
+  const auto r = FQM::extract_quad_mesh(fs, quads, FQMP::target_edge_length(0.15));
+  BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+  const auto q = FQM::evaluate_quad_mesh_quality(quads, m, FQM::Method::PLAIN);
+  print("bridges", r, q);
+  check_quality("bridges", q, 4.);
+  BOOST_CHECK_EQUAL(q.interior_valences.count(8) ? q.interior_valences.at(8) : 0u, double_zeros);
+}
+
+// Corner method with a small weight on the hole: its region reaches the glued segments, which
+// then carry zeros; each is a boundary vertex of the input with three quads (curvature -pi/2).
+BOOST_AUTO_TEST_CASE(zeros_on_glued_segments)
+{
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(fqm_test::rectangle_with_holes(3, 2, {{1.5, 1.0, 0.45}}, 0.07));
+  std::size_t glued_total = 0;
+  for(int tagging = 0; tagging < 2; ++tagging) {
+    Cover_result<Surface_mesh> c;
+    BOOST_REQUIRE(cover_structure(m, tagging, c, 0.3));
+    std::size_t glued = 0;
+    for(const auto& z : c.fs.zeros) glued += z.on_fixed_point_set;
+    glued_total += glued;
+    Surface_mesh quads;
+    const auto r = FQM::extract_corner_preserving_quad_mesh(c.cover, c.fs, quads, FQMP::target_edge_length(0.15));
+    BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+    const auto q = FQM::evaluate_quad_mesh_quality(quads, m);
+    const std::string name = "glued zeros, tagging " + std::to_string(tagging);
+    print(name, r, q);
+    check_quality(name, q, 4.);
+    BOOST_CHECK_EQUAL(q.boundary_quad_counts.count(3) ? q.boundary_quad_counts.at(3) : 0u, glued);
+  }
+  BOOST_CHECK_GT(glued_total, 0u);
+}
