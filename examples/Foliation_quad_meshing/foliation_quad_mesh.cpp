@@ -1,110 +1,338 @@
 // Copyright (c) 2026 The Foliation_quad_meshing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The package's command-line tool. Today it runs steps 1-4 of the method (corners,
-// feasibility, partial double cover, metric star graph) and prints the analysis.
+// The package's command-line tool: meshes a triangle surface with quads by the
+// corner-preserving foliation method (or the plain one with --plain).
 //
-//   foliation_quad_mesh [INPUT] [--plain] [--tagging 0|1] [--allow-concave]
+//   foliation_quad_mesh [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain]
+//                       [--tagging 0|1] [--allow-concave] [--report FILE.json]
 //
-// Exit status: 0 feasible, 2 infeasible (with the reason), 1 unreadable input or bad usage.
+// INPUT: any format CGAL::IO::read_polygon_mesh() reads (default: data/plate_with_hole.off).
+// OUTPUT: .off, .obj or .ply (default: INPUT's name with "_quads.off", in the current directory).
+// Exit status: 0 meshed, 2 infeasible or failed (one line with the status and the reason),
+// 1 unreadable input, unwritable output or bad usage.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
-#include <CGAL/Foliation_quad_meshing/feasibility.h>
-#include <CGAL/Foliation_quad_meshing/metric_star_graph.h>
-#include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
+#include <CGAL/corner_preserving_foliation_quad_mesh.h>
 
+#include <cctype>
+#include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace FQM = CGAL::Foliation_quad_meshing;
+namespace FQMP = CGAL::Foliation_quad_meshing::parameters;
+typedef FQM::Foliation_quad_mesh_result<Mesh> Result;
 
 namespace {
 
+struct Options
+{
+  std::string input = std::string(FQM_EXAMPLE_DATA_DIR) + "/plate_with_hole.off";
+  std::string output;
+  std::string report;
+  double edge_length = 0;
+  double quads = 0;
+  bool plain = false, allow_concave = false;
+  int tagging = -1;
+};
+
 int usage(const char* program)
 {
-  std::cerr << "usage: " << program << " [INPUT] [--plain] [--tagging 0|1] [--allow-concave]\n";
+  std::cerr << "usage: " << program
+            << " [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain] [--tagging 0|1] [--allow-concave]"
+               " [--report FILE.json]\n";
   return EXIT_FAILURE;
 }
 
-void print_report(const FQM::Feasibility_report<Mesh>& r)
+bool parse_positive(const char* s, double& x)
 {
-  std::cout << "  vertices " << r.number_of_vertices << ", edges " << r.number_of_edges << ", faces "
-            << r.number_of_faces << ", chi " << r.euler_characteristic << ", genus " << r.genus << ", "
-            << r.boundary_loops.size() << " boundary loop(s)\n";
-  for(std::size_t l = 0; l < r.boundary_loops.size(); ++l) {
-    const auto& loop = r.boundary_loops[l];
-    int classes[4] = {0, 0, 0, 0}; // n = 1, -1, -2
-    for(int n : loop.targets) {
-      if(n == 1) ++classes[0];
-      if(n == -1) ++classes[1];
-      if(n == -2) ++classes[2];
+  char* end = nullptr;
+  x = std::strtod(s, &end);
+  return end != s && *end == '\0' && std::isfinite(x) && x > 0;
+}
+
+// "dir/name.off" -> "name_quads.off"
+std::string default_output(const std::string& input)
+{
+  std::string name = input.substr(input.find_last_of("/\\") == std::string::npos ? 0 : input.find_last_of("/\\") + 1);
+  const std::size_t dot = name.find_last_of('.');
+  if(dot != std::string::npos && dot > 0) name = name.substr(0, dot);
+  return name + "_quads.off";
+}
+
+std::string extension(const std::string& f)
+{
+  const std::size_t dot = f.find_last_of('.');
+  std::string e = dot == std::string::npos ? "" : f.substr(dot + 1);
+  for(char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+// ---- JSON, by hand ----------------------------------------------------------------------
+
+std::string js(const std::string& s)
+{
+  std::ostringstream o;
+  o << '"';
+  for(char c : s) {
+    switch(c) {
+      case '"': o << "\\\""; break;
+      case '\\': o << "\\\\"; break;
+      case '\n': o << "\\n"; break;
+      case '\t': o << "\\t"; break;
+      default:
+        if(static_cast<unsigned char>(c) < 0x20) o << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c) << std::dec;
+        else o << c;
     }
-    std::cout << "  loop " << l << ": " << loop.vertices.size() << " vertices, corners n=+1/-1/-2: " << classes[0]
-              << "/" << classes[1] << "/" << classes[2] << ", sum n = " << loop.sum_of_targets << "\n";
   }
-  std::cout << "  Q = 2 chi - (sum n)/2 = " << r.Q() << "\n  status " << FQM::status_name(r.status) << ": "
-            << r.message << "\n";
+  o << '"';
+  return o.str();
+}
+
+std::string jn(double x)
+{
+  if(!std::isfinite(x)) return "null";
+  std::ostringstream o;
+  o << std::setprecision(17) << x;
+  return o.str();
+}
+
+template <typename T>
+std::string jarray(const std::vector<T>& v)
+{
+  std::ostringstream o;
+  o << '[';
+  for(std::size_t i = 0; i < v.size(); ++i) o << (i ? ", " : "") << jn(double(v[i]));
+  o << ']';
+  return o.str();
+}
+
+std::string jhistogram(const std::map<int, std::size_t>& h)
+{
+  std::ostringstream o;
+  o << '{';
+  bool first = true;
+  for(const auto& kv : h) {
+    o << (first ? "" : ", ") << '"' << kv.first << "\": " << kv.second;
+    first = false;
+  }
+  o << '}';
+  return o.str();
+}
+
+std::string jquality(const FQM::Quad_mesh_quality& q)
+{
+  std::ostringstream o;
+  o << "{\"structurally_valid\": " << (q.is_structurally_valid() ? "true" : "false")
+    << ", \"vertices\": " << q.number_of_vertices << ", \"faces\": " << q.number_of_faces
+    << ", \"pure_quads\": " << (q.pure_quads ? "true" : "false") << ", \"manifold\": " << (q.manifold ? "true" : "false")
+    << ", \"components\": " << q.number_of_components << ", \"euler_characteristic\": " << q.euler_characteristic
+    << ", \"input_euler_characteristic\": " << q.input_euler_characteristic
+    << ", \"boundary_loops\": " << q.number_of_boundary_loops
+    << ", \"input_boundary_loops\": " << q.input_number_of_boundary_loops
+    << ", \"interior_valences\": " << jhistogram(q.interior_valences)
+    << ", \"boundary_quad_counts\": " << jhistogram(q.boundary_quad_counts)
+    << ", \"odd_interior_vertices\": " << q.odd_interior_vertices << ", \"interior_defect\": " << q.interior_defect
+    << ", \"boundary_defect\": " << q.boundary_defect << ", \"expected_defect\": " << q.expected_defect
+    << ", \"corners\": " << q.number_of_corners << ", \"preserved_corners\": " << q.preserved_corners
+    << ", \"missing_corners\": " << q.missing_corners << ", \"min_scaled_jacobian\": " << jn(q.min_scaled_jacobian)
+    << ", \"mean_scaled_jacobian\": " << jn(q.mean_scaled_jacobian) << ", \"inverted_corners\": " << q.inverted_corners
+    << ", \"max_aspect_ratio\": " << jn(q.max_aspect_ratio) << ", \"mean_aspect_ratio\": " << jn(q.mean_aspect_ratio)
+    << ", \"max_distance_to_surface\": " << jn(q.max_distance_to_surface)
+    << ", \"max_boundary_distance\": " << jn(q.max_boundary_distance) << '}';
+  return o.str();
+}
+
+bool write_json(const std::string& file, const Options& opt, const Result& r)
+{
+  std::ofstream o(file);
+  if(!o) return false;
+  const auto& f = r.feasibility;
+  o << "{\n  \"input\": " << js(opt.input) << ",\n  \"output\": " << js(r.ok() ? opt.output : std::string()) << ",\n"
+    << "  \"method\": " << js(r.method == FQM::Method::PLAIN ? "plain" : "corner_preserving") << ",\n"
+    << "  \"ran_plain_method_without_corners\": " << (r.ran_plain_method_without_corners ? "true" : "false") << ",\n"
+    << "  \"status\": " << js(FQM::status_name(r.status)) << ",\n  \"message\": " << js(r.message) << ",\n";
+  o << "  \"feasibility\": {\"status\": " << js(FQM::status_name(f.status)) << ", \"message\": " << js(f.message)
+    << ", \"failed_conditions\": [";
+  for(std::size_t i = 0; i < f.failed_conditions.size(); ++i) o << (i ? ", " : "") << js(FQM::status_name(f.failed_conditions[i]));
+  o << "], \"vertices\": " << f.number_of_vertices << ", \"edges\": " << f.number_of_edges << ", \"faces\": "
+    << f.number_of_faces << ", \"euler_characteristic\": " << f.euler_characteristic << ", \"genus\": " << f.genus
+    << ", \"Q\": " << jn(f.Q()) << ", \"convex_corners\": " << f.number_of_convex_corners
+    << ", \"concave_corners\": " << f.number_of_concave_corners << ", \"boundary_loops\": [";
+  for(std::size_t l = 0; l < f.boundary_loops.size(); ++l) {
+    const auto& loop = f.boundary_loops[l];
+    o << (l ? ", " : "") << "{\"vertices\": " << loop.vertices.size() << ", \"corners\": " << loop.corners.size()
+      << ", \"sum_of_targets\": " << loop.sum_of_targets << "}";
+  }
+  o << "]},\n";
+  o << "  \"tagging\": {\"used\": " << r.tagging << ", \"forced\": " << (r.tagging_forced ? "true" : "false")
+    << ", \"reason\": " << js(r.tagging_reason) << ", \"candidates\": [";
+  for(std::size_t i = 0; i < r.tagging_candidates.size(); ++i) {
+    const auto& c = r.tagging_candidates[i];
+    o << (i ? "," : "") << "\n    {\"tagging\": " << c.tagging << ", \"status\": " << js(FQM::status_name(c.status))
+      << ", \"message\": " << js(c.message) << ", \"quads\": " << c.number_of_quads
+      << ", \"target_quads\": " << jn(c.target_number_of_quads) << ", \"quality\": " << jquality(c.quality) << "}";
+  }
+  o << "]},\n";
+  o << "  \"cover_boundaries\": " << r.number_of_cover_boundaries << ",\n  \"star_weights\": " << jarray(r.star_weights)
+    << ",\n";
+  const auto& h = r.harmonic_map;
+  o << "  \"harmonic_map\": {\"status\": " << js(FQM::status_name(h.status)) << ", \"message\": " << js(h.message)
+    << ", \"energy\": " << jn(h.energy) << ", \"residual\": " << jn(h.residual) << ", \"iterations\": " << h.iterations
+    << ", \"sweeps\": " << h.sweeps << ", \"factorizations\": " << h.factorizations << ", \"solves\": " << h.solves
+    << ", \"seconds\": " << jn(h.time_total) << "},\n";
+  o << "  \"foliation\": {\"message\": " << js(r.foliation_message) << ", \"cylinder_heights\": " << jarray(r.cylinder_heights)
+    << ", \"cylinder_circumferences\": " << jarray(r.cylinder_circumferences)
+    << ", \"zeros\": " << r.number_of_zeros() << ", \"zero_orders\": " << jarray(r.zero_orders)
+    << ", \"zeros_on_glued_segments\": " << r.number_of_zeros_on_glued_segments
+    << ", \"critical_edges\": " << r.number_of_critical_edges << "},\n";
+  const auto& x = r.quad_extraction;
+  o << "  \"quad_extraction\": {\"status\": " << js(FQM::status_name(x.status)) << ", \"message\": " << js(x.message)
+    << ", \"target_edge_length\": " << jn(x.target_edge_length) << ", \"delta\": " << jn(x.delta)
+    << ", \"flat_area\": " << jn(x.flat_area) << ", \"surface_area\": " << jn(x.surface_area)
+    << ", \"rows_per_cylinder\": " << jarray(x.rows_per_cylinder)
+    << ", \"columns_per_critical_edge\": " << jarray(x.columns_per_critical_edge) << ", \"twists\": " << jarray(x.twists)
+    << ", \"quads\": " << x.number_of_quads << ", \"built_quads\": " << x.number_of_built_quads
+    << ", \"merged_edges\": " << x.number_of_merged_edges << ", \"merged_zeros\": " << x.number_of_merged_zeros
+    << ", \"adjusted_edges\": " << x.number_of_adjusted_edges << ", \"unlocated_points\": " << x.number_of_unlocated_points
+    << ", \"max_closure_error\": " << jn(x.max_closure_error) << "},\n";
+  o << "  \"quality\": " << jquality(r.quality) << ",\n";
+  o << "  \"quads\": " << r.number_of_quads << ", \"singularities\": " << r.number_of_singularities
+    << ", \"min_scaled_jacobian\": " << jn(r.min_scaled_jacobian) << ", \"mean_scaled_jacobian\": " << jn(r.mean_scaled_jacobian)
+    << ", \"max_aspect_ratio\": " << jn(r.max_aspect_ratio) << ",\n";
+  o << "  \"corners\": [";
+  for(std::size_t i = 0; i < r.corners.size(); ++i) {
+    const auto& c = r.corners[i];
+    o << (i ? ", " : "") << "{\"loop\": " << c.loop << ", \"vertex\": " << c.vertex_index << ", \"point\": ["
+      << jn(c.point[0]) << ", " << jn(c.point[1]) << ", " << jn(c.point[2]) << "], \"target\": " << c.target
+      << ", \"expected_quads\": " << c.expected_quads << ", \"quads\": " << c.quads
+      << ", \"preserved\": " << (c.preserved ? "true" : "false") << "}";
+  }
+  o << "],\n  \"all_corners_preserved\": " << (r.all_corners_preserved ? "true" : "false") << ",\n";
+  const auto& t = r.timings;
+  o << "  \"seconds\": {\"feasibility\": " << jn(t.feasibility) << ", \"cover\": " << jn(t.cover)
+    << ", \"star_graph\": " << jn(t.star_graph) << ", \"harmonic_map\": " << jn(t.harmonic_map)
+    << ", \"foliation\": " << jn(t.foliation) << ", \"quad_extraction\": " << jn(t.quad_extraction)
+    << ", \"quality\": " << jn(t.quality) << ", \"total\": " << jn(t.total) << "}\n}\n";
+  return bool(o);
+}
+
+// ---- the run -----------------------------------------------------------------------------
+
+// Calls the entry point with the size parameter the user chose (each choice is a different
+// parameter pack type).
+template <typename NP>
+Result run_with_size(const Mesh& mesh, Mesh& quads, const Options& opt, const NP& np)
+{
+  auto call = [&](const auto& p) {
+    return opt.plain ? CGAL::foliation_quad_mesh(mesh, quads, p) : CGAL::corner_preserving_foliation_quad_mesh(mesh, quads, p);
+  };
+  if(opt.edge_length > 0) return call(FQMP::target_edge_length(np, opt.edge_length));
+  if(opt.quads > 0) return call(FQMP::number_of_quads(np, opt.quads));
+  return call(np);
+}
+
+void print_summary(const Options& opt, const Result& r)
+{
+  std::cout << "input:          " << opt.input << " (" << r.feasibility.number_of_vertices << " vertices, "
+            << r.feasibility.number_of_faces << " faces, " << r.feasibility.boundary_loops.size() << " boundary loop(s))\n";
+  std::cout << "method:         "
+            << (r.method == FQM::Method::PLAIN ? "plain foliation (every boundary loop a leaf)" : "corner-preserving foliation")
+            << (r.ran_plain_method_without_corners ? " (no corners found)" : "") << "\n";
+  std::cout << "feasibility:    " << FQM::status_name(r.feasibility.status);
+  if(!r.feasibility.ok()) {
+    std::cout << "\n";
+    return; // the reason follows on one line
+  }
+  std::cout << ": " << r.feasibility.message << "\n";
+  if(!r.ok()) return;
+  if(r.method == FQM::Method::CORNER_PRESERVING) {
+    std::cout << "tagging:        " << r.tagging << " (" << r.tagging_reason << ")\n";
+    for(const auto& c : r.tagging_candidates)
+      std::cout << "                tagging " << c.tagging << ": " << FQM::status_name(c.status) << ", "
+                << c.number_of_quads << " quads, valid " << (c.quality.is_structurally_valid() ? "yes" : "no")
+                << ", min SJ " << c.quality.min_scaled_jacobian << ", max aspect " << c.quality.max_aspect_ratio << "\n";
+    std::size_t kept = 0;
+    for(const auto& c : r.corners)
+      if(c.preserved) ++kept;
+    std::cout << "corners:        " << kept << " of " << r.corners.size() << " with their 2 - n quads\n";
+  }
+  std::cout << "quads:          " << r.number_of_quads << " (structurally valid: "
+            << (r.quality.is_structurally_valid() ? "yes" : "no") << ")\n";
+  std::cout << "singularities:  " << r.number_of_singularities << " (" << r.number_of_zeros() << " zero(s) of the differential)\n";
+  std::cout << "scaled Jacobian: min " << r.min_scaled_jacobian << ", mean " << r.mean_scaled_jacobian << "\n";
+  std::cout << "max aspect:     " << r.max_aspect_ratio << "\n";
+  std::cout << "time:           " << r.timings.total << " s\n";
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-  std::string input = std::string(FQM_EXAMPLE_DATA_DIR) + "/plate_with_hole.off";
-  bool plain = false, allow_concave = false;
-  int tagging = 0;
+  Options opt;
+  std::vector<std::string> positional;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if(a == "--plain") plain = true;
-    else if(a == "--allow-concave") allow_concave = true;
-    else if(a == "--tagging" && i + 1 < argc) tagging = std::atoi(argv[++i]);
+    if(a == "--plain") opt.plain = true;
+    else if(a == "--allow-concave") opt.allow_concave = true;
+    else if(a == "--tagging" && i + 1 < argc) {
+      const std::string t = argv[++i];
+      if(t != "0" && t != "1") return usage(argv[0]);
+      opt.tagging = t == "1" ? 1 : 0;
+    } else if(a == "--edge-length" && i + 1 < argc) {
+      if(!parse_positive(argv[++i], opt.edge_length)) return usage(argv[0]);
+    } else if(a == "--quads" && i + 1 < argc) {
+      if(!parse_positive(argv[++i], opt.quads)) return usage(argv[0]);
+    } else if(a == "--report" && i + 1 < argc) opt.report = argv[++i];
     else if(!a.empty() && a[0] == '-') return usage(argv[0]);
-    else input = a;
+    else positional.push_back(a);
+  }
+  if(positional.size() > 2 || (opt.edge_length > 0 && opt.quads > 0)) return usage(argv[0]);
+  if(positional.size() >= 1) opt.input = positional[0];
+  opt.output = positional.size() == 2 ? positional[1] : default_output(opt.input);
+  const std::string ext = extension(opt.output);
+  if(ext != "off" && ext != "obj" && ext != "ply") {
+    std::cerr << "error: the output must be .off, .obj or .ply: " << opt.output << "\n";
+    return EXIT_FAILURE;
   }
 
   Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(input, mesh) || mesh.is_empty()) {
-    std::cerr << "error: cannot read a polygon mesh from " << input << "\n";
+  if(!CGAL::IO::read_polygon_mesh(opt.input, mesh) || mesh.is_empty()) {
+    std::cerr << "error: cannot read a polygon mesh from " << opt.input << "\n";
     return EXIT_FAILURE;
   }
-  std::cout << input << "\n";
 
-  const auto np = FQM::parameters::tagging(FQM::parameters::allow_concave_corners(allow_concave), tagging);
-  if(plain) {
-    std::cout << "plain foliation method (every boundary loop a leaf):\n";
-    const auto report = FQM::analyze_plain_foliation_feasibility(mesh, np);
-    print_report(report);
-    if(!report.ok()) return 2;
-    const auto star = FQM::make_plain_metric_star_graph(report, np);
-    std::cout << "  metric star graph: " << star.number_of_edges() << " edges, equal weights\n";
-    return EXIT_SUCCESS;
+  Mesh quads;
+  const auto base = FQMP::allow_concave_corners(opt.allow_concave);
+  const Result r = opt.tagging >= 0 ? run_with_size(mesh, quads, opt, FQMP::tagging(base, opt.tagging))
+                                    : run_with_size(mesh, quads, opt, base);
+  print_summary(opt, r);
+
+  if(!opt.report.empty() && !write_json(opt.report, opt, r)) {
+    std::cerr << "error: cannot write the report " << opt.report << "\n";
+    return EXIT_FAILURE;
   }
-
-  std::cout << "corner-preserving foliation method:\n";
-  const auto report = FQM::analyze_corner_preserving_feasibility(mesh, np);
-  print_report(report);
-  if(!report.ok()) return 2;
-  FQM::Partial_double_cover<Mesh> cover;
-  if(FQM::make_partial_double_cover(mesh, report, cover, np) != FQM::Status::OK) {
-    std::cout << "  partial double cover: " << FQM::status_name(cover.status()) << ": " << cover.message() << "\n";
+  if(!r.ok()) {
+    std::cout << (r.feasibility.ok() ? "failed: " : "refused: ") << FQM::status_name(r.status) << ": " << r.message << "\n";
     return 2;
   }
-  std::cout << "  " << cover.message() << "\n";
-  const auto star = FQM::make_metric_star_graph(cover, np);
-  std::cout << "  metric star graph: " << star.number_of_edges() << " edges (";
-  for(std::size_t i = 0; i < cover.number_of_boundaries(); ++i) {
-    const auto& b = cover.boundaries()[i];
-    std::cout << (i ? ", " : "")
-              << (b.kind == FQM::Partial_double_cover<Mesh>::Boundary_kind::UNTAGGED_SEGMENT
-                    ? "untagged segment " + std::to_string(b.segment)
-                    : "loop " + std::to_string(b.input_loop) + " sheet " + std::to_string(b.sheet));
+  if(!CGAL::IO::write_polygon_mesh(opt.output, quads, CGAL::parameters::stream_precision(17))) {
+    std::cerr << "error: cannot write " << opt.output << "\n";
+    return EXIT_FAILURE;
   }
-  std::cout << "), equal weights\n";
+  std::cout << "output:         " << opt.output << "\n";
   return EXIT_SUCCESS;
 }

@@ -1,0 +1,848 @@
+// Copyright (c) 2026 The Foliation_quad_meshing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The two entry points of the package: the whole pipeline, one call per step of the paper,
+// for the corner-preserving method (section 3.2) and for the plain method (section 3.1).
+
+#ifndef CGAL_CORNER_PRESERVING_FOLIATION_QUAD_MESH_H
+#define CGAL_CORNER_PRESERVING_FOLIATION_QUAD_MESH_H
+
+#include <CGAL/Foliation_quad_meshing/boundary_corners.h>
+#include <CGAL/Foliation_quad_meshing/feasibility.h>
+#include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
+#include <CGAL/Foliation_quad_meshing/metric_star_graph.h>
+#include <CGAL/Foliation_quad_meshing/parameters.h>
+#include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
+#include <CGAL/Foliation_quad_meshing/quad_extraction.h>
+#include <CGAL/Foliation_quad_meshing/quad_mesh_quality.h>
+#include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
+#include <CGAL/Foliation_quad_meshing/status.h>
+
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Foliation_quad_meshing {
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief seconds spent in each step of the pipeline (for the corner-preserving method with
+  both taggings tried, steps 3 to 7 are those of the tagging kept; `total` includes both).
+*/
+struct Foliation_quad_mesh_timings
+{
+  /// steps 1 and 2: corners and feasibility
+  double feasibility = 0;
+  /// step 3: the partial double cover (`0` for the plain method)
+  double cover = 0;
+  /// step 4: the metric star graph
+  double star_graph = 0;
+  /// step 5: the graph-valued harmonic map
+  double harmonic_map = 0;
+  /// step 6: the quadratic differential (zeros, critical graph, cylinders)
+  double foliation = 0;
+  /// step 7: the quad extraction
+  double quad_extraction = 0;
+  /// the quality evaluation of the candidate(s)
+  double quality = 0;
+  /// the whole call
+  double total = 0;
+};
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief the outcome of the pipeline for one tagging of the corner-preserving method.
+*/
+struct Tagging_candidate
+{
+  /// the tagging, `0` or `1`
+  int tagging = 0;
+  /// `Status::OK` if steps 3 to 7 succeeded, else the status of the first failing step
+  Status status = Status::INVALID_PARAMETER;
+  /// the message of the last step run
+  std::string message;
+  /// the quality of its quad mesh (meaningful if `status == Status::OK`)
+  Quad_mesh_quality quality;
+  /// the number of quads
+  std::size_t number_of_quads = 0;
+  /// the number of quads aimed at: `number_of_quads` if given, else the input area over the
+  /// square of the target edge length used
+  double target_number_of_quads = 0;
+  /// the seconds spent in each step for this tagging (`feasibility` and `total` unused)
+  Foliation_quad_mesh_timings timings;
+  /// `true` iff `status == Status::OK`
+  bool ok() const { return status == Status::OK; }
+};
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief a corner of the input and what the quad mesh made of it.
+
+  A corner with target `n` is *preserved* if a quad mesh vertex lies at it (within `1e-6` of the
+  bounding box diagonal of the input) with exactly `2 - n` incident quads. With
+  `allow_concave_corners(true)`, concave corners (`n < 0`) are generally not preserved (they get
+  one quad, see the user manual); this record says so per corner.
+*/
+struct Corner_outcome
+{
+  /// the index of the loop in `Feasibility_report::boundary_loops`
+  std::size_t loop = 0;
+  /// the position of the corner in that loop's `vertices`
+  std::size_t position = 0;
+  /// the position of the corner's vertex in `vertices(tm)`
+  std::size_t vertex_index = 0;
+  /// the corner's coordinates
+  std::array<double, 3> point = {{0, 0, 0}};
+  /// its target class `n`
+  int target = 0;
+  /// the number of quads it wants, `2 - n`
+  int expected_quads = 0;
+  /// the number of quads at the quad mesh vertex at the corner, or `-1` if there is none
+  int quads = -1;
+  /// `quads == expected_quads`
+  bool preserved = false;
+};
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief the result of `CGAL::corner_preserving_foliation_quad_mesh()` and
+  `CGAL::foliation_quad_mesh()`: a status, and a report on every step.
+
+  When `status` is not `Status::OK`, the fields of the steps that did not run keep their
+  default values and the output mesh was not modified.
+
+  \tparam TriangleMesh the input mesh type
+*/
+template <typename TriangleMesh>
+struct Foliation_quad_mesh_result
+{
+  /// `Status::OK`, or the status of the first step that failed (the feasibility analysis'
+  /// first failed condition, or a later step's status)
+  Status status = Status::INVALID_PARAMETER;
+  /// a sentence: what was made, or why nothing was
+  std::string message;
+  /// the method that produced the mesh (`Method::PLAIN` when the corner-preserving entry point
+  /// found no corner and ran the plain method)
+  Method method = Method::CORNER_PRESERVING;
+  /// `true` iff the corner-preserving entry point was called on an input without corners and
+  /// ran the plain method instead
+  bool ran_plain_method_without_corners = false;
+
+  /// steps 1 and 2: the corners, `Q` and every condition (of the method actually run)
+  Feasibility_report<TriangleMesh> feasibility;
+
+  /// step 3: the tagging used (`-1` for the plain method)
+  int tagging = -1;
+  /// `true` iff the tagging was passed with the named parameter `tagging`
+  bool tagging_forced = false;
+  /// why this tagging: forced, the only one that succeeded, or which measure decided
+  std::string tagging_reason;
+  /// the candidates tried, in tagging order (two by default, one if forced, none for the plain method)
+  std::vector<Tagging_candidate> tagging_candidates;
+  /// the number of boundaries of the partial double cover (`0` for the plain method)
+  std::size_t number_of_cover_boundaries = 0;
+
+  /// step 4: the star graph weights, one per boundary of the surface foliated
+  std::vector<double> star_weights;
+
+  /// step 5: the report of the harmonic map (energy, iterations, factorisations, ...)
+  Harmonic_map_report harmonic_map;
+
+  /// step 6: the height of each cylinder
+  std::vector<double> cylinder_heights;
+  /// step 6: the circumference of each cylinder
+  std::vector<double> cylinder_circumferences;
+  /// step 6: the order of each zero (on the cover, both sheets, for the corner-preserving method)
+  std::vector<int> zero_orders;
+  /// step 6: the number of zeros on a glued segment (fixed points of the sheet swap)
+  std::size_t number_of_zeros_on_glued_segments = 0;
+  /// step 6: the number of critical edges
+  std::size_t number_of_critical_edges = 0;
+  /// step 6: the message of the foliation structure
+  std::string foliation_message;
+
+  /// step 7: the report of the quad extraction
+  Quad_extraction_report quad_extraction;
+
+  /// the quality of the output, by `evaluate_quad_mesh_quality()`
+  Quad_mesh_quality quality;
+  /// the number of quads of the output
+  std::size_t number_of_quads = 0;
+  /// the number of irregular vertices: interior vertices of valence other than 4 and
+  /// non-corner boundary vertices with other than two quads
+  std::size_t number_of_singularities = 0;
+  /// the smallest scaled Jacobian over the quad corners
+  double min_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();
+  /// the mean scaled Jacobian over the quad corners
+  double mean_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();
+  /// the largest ratio of longest to shortest edge of a quad
+  double max_aspect_ratio = std::numeric_limits<double>::quiet_NaN();
+  /// each corner of the input and whether it got its `2 - n` quads (empty for the plain method)
+  std::vector<Corner_outcome> corners;
+  /// `true` iff every entry of `corners` is preserved
+  bool all_corners_preserved = true;
+
+  /// seconds per step
+  Foliation_quad_mesh_timings timings;
+
+  /// the number of zeros of the quadratic differential
+  std::size_t number_of_zeros() const { return zero_orders.size(); }
+  /// `true` iff `status == Status::OK`
+  bool ok() const { return status == Status::OK; }
+};
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief the criterion by which the corner-preserving entry point chooses between the two
+  taggings: returns `true` iff candidate `a` is better than candidate `b`.
+
+  Lexicographic, the first measure that differs decides:
+  -# a candidate whose pipeline succeeded beats one that failed;
+  -# a structurally valid quad mesh (`Quad_mesh_quality::is_structurally_valid()`) beats one that is not;
+  -# the higher minimum scaled Jacobian, unless the two differ by at most `0.02`;
+  -# the lower maximum aspect ratio, unless the two differ by at most 1% (relative);
+  -# the quad count nearer the target: the mean of the two candidates'
+     `Tagging_candidate::target_number_of_quads` (they differ only when the default edge length,
+     derived from each cover's refined mesh, is used).
+
+  If no measure decides, neither is better (the entry point then keeps tagging `0`).
+  When `reason` is not null it receives a sentence naming the deciding measure.
+*/
+inline bool is_better_tagging(const Tagging_candidate& a, const Tagging_candidate& b, std::string* reason = nullptr)
+{
+  std::ostringstream why;
+  bool decided = false, better = false;
+  const auto decide = [&](bool a_better, const std::string& s) {
+    decided = true;
+    better = a_better;
+    why << s;
+  };
+  if(a.ok() != b.ok()) {
+    decide(a.ok(), "only tagging " + std::to_string(a.ok() ? a.tagging : b.tagging) + " succeeded");
+  } else if(!a.ok()) {
+    why << "both taggings failed";
+    decided = true;
+    better = false;
+  } else if(a.quality.is_structurally_valid() != b.quality.is_structurally_valid()) {
+    decide(a.quality.is_structurally_valid(),
+           "only tagging " + std::to_string(a.quality.is_structurally_valid() ? a.tagging : b.tagging) +
+             " gives a structurally valid quad mesh");
+  } else if(std::abs(a.quality.min_scaled_jacobian - b.quality.min_scaled_jacobian) > 0.02) {
+    const bool ab = a.quality.min_scaled_jacobian > b.quality.min_scaled_jacobian;
+    std::ostringstream s;
+    s << "higher minimum scaled Jacobian (" << (ab ? a : b).quality.min_scaled_jacobian << " vs "
+      << (ab ? b : a).quality.min_scaled_jacobian << ")";
+    decide(ab, s.str());
+  } else if(std::abs(a.quality.max_aspect_ratio - b.quality.max_aspect_ratio) >
+            0.01 * (std::max)(a.quality.max_aspect_ratio, b.quality.max_aspect_ratio)) {
+    const bool ab = a.quality.max_aspect_ratio < b.quality.max_aspect_ratio;
+    std::ostringstream s;
+    s << "minimum scaled Jacobians within 0.02, lower maximum aspect ratio (" << (ab ? a : b).quality.max_aspect_ratio
+      << " vs " << (ab ? b : a).quality.max_aspect_ratio << ")";
+    decide(ab, s.str());
+  } else {
+    const double target = 0.5 * (a.target_number_of_quads + b.target_number_of_quads);
+    const double da = std::abs(double(a.number_of_quads) - target);
+    const double db = std::abs(double(b.number_of_quads) - target);
+    if(da != db) {
+      std::ostringstream s;
+      s << "equal quality, quad count nearer the target (" << (da < db ? a : b).number_of_quads << " vs "
+        << (da < db ? b : a).number_of_quads << " for " << target << ")";
+      decide(da < db, s.str());
+    } else {
+      why << "the two taggings are equally good";
+    }
+  }
+  if(!decided) better = false;
+  if(reason) *reason = why.str();
+  return better;
+}
+
+namespace internal {
+
+inline double ep_seconds(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Irregular vertices of a quad mesh, from the checker's histograms.
+inline std::size_t ep_singularities(const Quad_mesh_quality& q)
+{
+  std::size_t s = 0;
+  for(const auto& kv : q.interior_valences)
+    if(kv.first != 4) s += kv.second;
+  for(const auto& kv : q.boundary_quad_counts)
+    if(kv.first != 2) s += kv.second;
+  return s;
+}
+
+// What one run of steps 4-7 produced (step 3 too for the corner method), kept until the
+// tagging is chosen.
+template <typename QuadMesh>
+struct Ep_run
+{
+  Tagging_candidate candidate;
+  QuadMesh quads;
+  std::size_t number_of_cover_boundaries = 0;
+  std::vector<double> star_weights;
+  Harmonic_map_report harmonic_map;
+  std::vector<double> heights, circumferences;
+  std::vector<int> zero_orders;
+  std::size_t zeros_on_glued = 0, critical_edges = 0;
+  std::string foliation_message;
+  Quad_extraction_report quad_extraction;
+};
+
+template <typename Point_3, typename QuadMesh>
+void ep_record_foliation(const Foliation_structure<Point_3>& fs, Ep_run<QuadMesh>& run)
+{
+  run.foliation_message = fs.message;
+  run.critical_edges = fs.critical_edges.size();
+  for(const auto& c : fs.cylinders) {
+    run.heights.push_back(c.height());
+    run.circumferences.push_back(c.circumference);
+  }
+  for(const auto& z : fs.zeros) {
+    run.zero_orders.push_back(z.order);
+    if(z.on_fixed_point_set) ++run.zeros_on_glued;
+  }
+}
+
+template <typename NamedParameters>
+double ep_target_number_of_quads(const NamedParameters& np, const Quad_extraction_report& qx, double area)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const double n = double(choose_parameter(get_parameter(np, fqm_np::number_of_quads), 0.));
+  if(n > 0) return n;
+  const double h = qx.target_edge_length;
+  return h > 0 ? area / (h * h) : 0.;
+}
+
+// Steps 7 and the evaluation, shared by both methods; `extract` calls the extraction with
+// the output's own point map.
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Extract>
+void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, double input_area, const NamedParameters& np,
+                             Extract extract, Ep_run<QuadMesh>& run)
+{
+  auto t = std::chrono::steady_clock::now();
+  run.quad_extraction = extract(run.quads);
+  run.candidate.timings.quad_extraction = ep_seconds(t);
+  run.candidate.status = run.quad_extraction.status;
+  run.candidate.message = run.quad_extraction.message;
+  if(!run.quad_extraction.ok()) return;
+  t = std::chrono::steady_clock::now();
+  run.candidate.quality = evaluate_quad_mesh_quality(run.quads, tm, method, parameters::default_values(), np);
+  run.candidate.timings.quality = ep_seconds(t);
+  run.candidate.number_of_quads = faces(run.quads).size();
+  run.candidate.target_number_of_quads = ep_target_number_of_quads(np, run.quad_extraction, input_area);
+}
+
+template <typename TriangleMesh, typename NamedParameters>
+double ep_area(const TriangleMesh& tm, const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
+  double a = 0;
+  for(auto f : faces(tm)) {
+    std::vector<std::array<double, 3> > p;
+    for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
+      const auto& q = get(vpm, v);
+      p.push_back({{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}});
+    }
+    for(std::size_t i = 1; i + 1 < p.size(); ++i) {
+      const double u[3] = {p[i][0] - p[0][0], p[i][1] - p[0][1], p[i][2] - p[0][2]};
+      const double w[3] = {p[i + 1][0] - p[0][0], p[i + 1][1] - p[0][1], p[i + 1][2] - p[0][2]};
+      const double c[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+      a += 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    }
+  }
+  return a;
+}
+
+// Steps 3 to 7 of the corner-preserving method for one tagging.
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
+void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, int tagging,
+                         double input_area, const NamedParameters& np, Ep_run<QuadMesh>& run)
+{
+  typedef typename Get_traits<TriangleMesh, NamedParameters>::type GT;
+  typedef Partial_double_cover<TriangleMesh, GT> Cover;
+  run.candidate.tagging = tagging;
+
+  // Step 3: the partial double cover for this tagging (the last `tagging` in a pack wins).
+  auto t = std::chrono::steady_clock::now();
+  Cover cover;
+  const Status cs = make_partial_double_cover(tm, report, cover, parameters::tagging(np, tagging));
+  run.candidate.timings.cover = ep_seconds(t);
+  run.candidate.status = cs;
+  run.candidate.message = cover.message();
+  if(cs != Status::OK) return;
+  run.number_of_cover_boundaries = cover.number_of_boundaries();
+
+  // The later steps work on the cover's own meshes: its point and index maps replace those of
+  // the input (every other named parameter is forwarded unchanged).
+  const auto cnp = np.vertex_point_map(get(CGAL::vertex_point, cover.sheet()))
+                     .vertex_index_map(get(boost::vertex_index, cover.sheet()));
+
+  // Step 4: the metric star graph, one edge per boundary of the cover.
+  t = std::chrono::steady_clock::now();
+  const Metric_star_graph star = make_metric_star_graph(cover, np);
+  run.candidate.timings.star_graph = ep_seconds(t);
+  if(star.status != Status::OK) {
+    run.candidate.status = star.status;
+    run.candidate.message = "metric star graph: " + star.message;
+    return;
+  }
+  for(std::size_t i = 0; i < star.number_of_edges(); ++i) run.star_weights.push_back(star.weight(i));
+
+  // Step 5: the graph-valued harmonic map from the cover to the star.
+  t = std::chrono::steady_clock::now();
+  std::vector<Star_point> phi(cover.mesh().number_of_vertices());
+  run.harmonic_map = compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi), cnp);
+  run.candidate.timings.harmonic_map = ep_seconds(t);
+  if(!run.harmonic_map.ok()) {
+    run.candidate.status = run.harmonic_map.status;
+    run.candidate.message = "harmonic map: " + run.harmonic_map.message;
+    return;
+  }
+
+  // Step 6: the holomorphic quadratic differential: zeros, critical graph, cylinders.
+  t = std::chrono::steady_clock::now();
+  const auto fs = compute_cover_foliation_structure(cover, star, CGAL::make_property_map(phi), cnp);
+  run.candidate.timings.foliation = ep_seconds(t);
+  ep_record_foliation(fs, run);
+  if(!fs.ok()) {
+    run.candidate.status = fs.status;
+    run.candidate.message = "foliation: " + fs.message;
+    return;
+  }
+
+  // Step 7: the trajectories traced into quads, the half on the input's sheet kept.
+  ep_extract_and_evaluate(tm, Method::CORNER_PRESERVING, input_area, np,
+                          [&](QuadMesh& out) {
+                            return extract_corner_preserving_quad_mesh(
+                              cover, fs, out, cnp.vertex_point_map(get(CGAL::vertex_point, out)));
+                          },
+                          run);
+}
+
+// Steps 4 to 7 of the plain method (there is no step 3).
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
+void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, double input_area,
+                        const NamedParameters& np, Ep_run<QuadMesh>& run)
+{
+  run.candidate.tagging = -1;
+
+  // Step 4: the metric star graph, one edge per boundary loop.
+  auto t = std::chrono::steady_clock::now();
+  const Metric_star_graph star = make_plain_metric_star_graph(report, np);
+  run.candidate.timings.star_graph = ep_seconds(t);
+  if(star.status != Status::OK) {
+    run.candidate.status = star.status;
+    run.candidate.message = "metric star graph: " + star.message;
+    return;
+  }
+  for(std::size_t i = 0; i < star.number_of_edges(); ++i) run.star_weights.push_back(star.weight(i));
+
+  // Step 5: the graph-valued harmonic map from the input to the star.
+  t = std::chrono::steady_clock::now();
+  auto phi = get(CGAL::dynamic_vertex_property_t<Star_point>(), tm);
+  run.harmonic_map = compute_plain_harmonic_map(tm, report, star, phi, np);
+  run.candidate.timings.harmonic_map = ep_seconds(t);
+  if(!run.harmonic_map.ok()) {
+    run.candidate.status = run.harmonic_map.status;
+    run.candidate.message = "harmonic map: " + run.harmonic_map.message;
+    return;
+  }
+
+  // Step 6: the holomorphic quadratic differential.
+  t = std::chrono::steady_clock::now();
+  const auto fs = compute_foliation_structure(tm, star, phi, np);
+  run.candidate.timings.foliation = ep_seconds(t);
+  ep_record_foliation(fs, run);
+  if(!fs.ok()) {
+    run.candidate.status = fs.status;
+    run.candidate.message = "foliation: " + fs.message;
+    return;
+  }
+
+  // Step 7: the trajectories traced into quads.
+  ep_extract_and_evaluate(tm, Method::PLAIN, input_area, np,
+                          [&](QuadMesh& out) {
+                            return extract_quad_mesh(fs, out, np.vertex_point_map(get(CGAL::vertex_point, out)));
+                          },
+                          run);
+}
+
+// Copies the kept run into the result and the output mesh.
+template <typename TriangleMesh, typename QuadMesh>
+void ep_finish(Ep_run<QuadMesh>& run, Foliation_quad_mesh_result<TriangleMesh>& r, QuadMesh& quad_mesh)
+{
+  r.number_of_cover_boundaries = run.number_of_cover_boundaries;
+  r.star_weights = run.star_weights;
+  r.harmonic_map = run.harmonic_map;
+  r.cylinder_heights = run.heights;
+  r.cylinder_circumferences = run.circumferences;
+  r.zero_orders = run.zero_orders;
+  r.number_of_zeros_on_glued_segments = run.zeros_on_glued;
+  r.number_of_critical_edges = run.critical_edges;
+  r.foliation_message = run.foliation_message;
+  r.quad_extraction = run.quad_extraction;
+  const Foliation_quad_mesh_timings& t = run.candidate.timings;
+  r.timings.cover = t.cover;
+  r.timings.star_graph = t.star_graph;
+  r.timings.harmonic_map = t.harmonic_map;
+  r.timings.foliation = t.foliation;
+  r.timings.quad_extraction = t.quad_extraction;
+  r.status = run.candidate.status;
+  if(!run.candidate.ok()) {
+    r.message = run.candidate.message;
+    return;
+  }
+  r.quality = run.candidate.quality;
+  r.number_of_quads = run.candidate.number_of_quads;
+  r.number_of_singularities = ep_singularities(r.quality);
+  r.min_scaled_jacobian = r.quality.min_scaled_jacobian;
+  r.mean_scaled_jacobian = r.quality.mean_scaled_jacobian;
+  r.max_aspect_ratio = r.quality.max_aspect_ratio;
+  // the output is written only now, on success
+  CGAL::clear(quad_mesh);
+  CGAL::copy_face_graph(run.quads, quad_mesh);
+}
+
+// For each input corner, the quad mesh vertex at it and its number of quads.
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
+void ep_corner_outcomes(const TriangleMesh& tm, const QuadMesh& quads, const NamedParameters& np,
+                        Foliation_quad_mesh_result<TriangleMesh>& r)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
+  const auto qpm = get_const_property_map(vertex_point, quads);
+  auto to3 = [](const auto& p) {
+    return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  };
+  double lo[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  double hi[3] = {-lo[0], -lo[1], -lo[2]};
+  for(auto v : vertices(tm)) {
+    const auto p = to3(get(vpm, v));
+    for(int c = 0; c < 3; ++c) { lo[c] = (std::min)(lo[c], p[c]); hi[c] = (std::max)(hi[c], p[c]); }
+  }
+  const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const double tol = 1e-6 * diag;
+  // positions in vertices(tm)
+  auto vindex = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
+  std::size_t k = 0;
+  for(auto v : vertices(tm)) put(vindex, v, k++);
+  r.all_corners_preserved = true;
+  for(std::size_t l = 0; l < r.feasibility.boundary_loops.size(); ++l) {
+    const auto& loop = r.feasibility.boundary_loops[l];
+    for(std::size_t i : loop.corners) {
+      Corner_outcome c;
+      c.loop = l;
+      c.position = i;
+      c.vertex_index = get(vindex, loop.vertices[i]);
+      c.point = to3(get(vpm, loop.vertices[i]));
+      c.target = loop.targets[i];
+      c.expected_quads = 2 - c.target;
+      double best = std::numeric_limits<double>::max();
+      typename boost::graph_traits<QuadMesh>::vertex_descriptor bv = boost::graph_traits<QuadMesh>::null_vertex();
+      for(auto w : vertices(quads)) {
+        const auto q = to3(get(qpm, w));
+        const double d = std::sqrt((q[0] - c.point[0]) * (q[0] - c.point[0]) + (q[1] - c.point[1]) * (q[1] - c.point[1]) +
+                                   (q[2] - c.point[2]) * (q[2] - c.point[2]));
+        if(d < best) { best = d; bv = w; }
+      }
+      if(bv != boost::graph_traits<QuadMesh>::null_vertex() && best <= tol) {
+        int n = 0;
+        for(auto f : faces_around_target(halfedge(bv, quads), quads))
+          if(f != boost::graph_traits<QuadMesh>::null_face()) ++n;
+        c.quads = n;
+      }
+      c.preserved = (c.quads == c.expected_quads);
+      if(!c.preserved) r.all_corners_preserved = false;
+      r.corners.push_back(c);
+    }
+  }
+}
+
+} // namespace internal
+} // namespace Foliation_quad_meshing
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief meshes `tm` with quads by the plain foliation method (the paper's section 3.1): every
+  boundary loop is a leaf, no corner is preserved, and the quad mesh has the `-Q = 2b - 4`
+  simple zeros (valence-6 vertices) that Gauss-Bonnet forces on a genus-0 surface with `b >= 2`
+  boundary loops.
+
+  The steps: (2) `Foliation_quad_meshing::analyze_plain_foliation_feasibility()`,
+  (4) `Foliation_quad_meshing::make_plain_metric_star_graph()`,
+  (5) `Foliation_quad_meshing::compute_plain_harmonic_map()`,
+  (6) `Foliation_quad_meshing::compute_foliation_structure()`,
+  (7) `Foliation_quad_meshing::extract_quad_mesh()`, then
+  `Foliation_quad_meshing::evaluate_quad_mesh_quality()` with `Method::PLAIN`.
+
+  \tparam TriangleMesh a model of `FaceListGraph` (e.g. `CGAL::Surface_mesh`, `CGAL::Polyhedron_3`)
+  \tparam QuadMesh a model of `MutableFaceGraph`, default constructible, whose points are
+          constructible from three `double`s
+  \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  \param tm the input triangle mesh
+  \param quad_mesh receives the quad mesh (its previous content is replaced) if the status is
+     `Status::OK`; it is left untouched otherwise
+  \param np the named parameters of `CGAL::corner_preserving_foliation_quad_mesh()` (those of
+     steps 1 and 3 are ignored)
+  \return the result; it never throws on bad input
+*/
+template <typename TriangleMesh, typename QuadMesh,
+          typename NamedParameters = Foliation_quad_meshing::parameters::Default_named_parameters>
+Foliation_quad_meshing::Foliation_quad_mesh_result<TriangleMesh>
+foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
+                    const NamedParameters& np = Foliation_quad_meshing::parameters::default_values())
+{
+  namespace FQM = Foliation_quad_meshing;
+  const auto t0 = std::chrono::steady_clock::now();
+  FQM::Foliation_quad_mesh_result<TriangleMesh> r;
+  r.method = FQM::Method::PLAIN;
+
+  // Step 2 (there is no step 1: no corners): the topology, Q = 2 chi, and the conditions.
+  r.feasibility = FQM::analyze_plain_foliation_feasibility(tm, np);
+  r.timings.feasibility = FQM::internal::ep_seconds(t0);
+  if(!r.feasibility.ok()) {
+    r.status = r.feasibility.status;
+    r.message = r.feasibility.message;
+    r.timings.total = FQM::internal::ep_seconds(t0);
+    return r;
+  }
+
+  // Steps 4 to 7 (no step 3: the input itself is foliated).
+  FQM::internal::Ep_run<QuadMesh> run;
+  FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::ep_area(tm, np), np, run);
+  r.timings.quality = run.candidate.timings.quality;
+  FQM::internal::ep_finish(run, r, quad_mesh);
+  if(r.ok()) {
+    std::ostringstream msg;
+    msg << "plain foliation quad mesh: " << r.number_of_quads << " quads, " << r.number_of_singularities
+        << " singularities, " << r.zero_orders.size() << " zero(s)";
+    r.message = msg.str();
+  }
+  r.timings.total = FQM::internal::ep_seconds(t0);
+  return r;
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief meshes `tm` with quads by the corner-preserving foliation method (the paper's
+  section 3.2): every convex corner of the input becomes a quad mesh vertex with one quad.
+
+  The body runs the paper's seven steps, one call each:
+  -# the boundary curvature and the corner classes, and
+  -# the Gauss-Bonnet criterion with the conditions the paper leaves implicit: one call to
+     `Foliation_quad_meshing::analyze_corner_preserving_feasibility()`; on an infeasible input
+     the result carries its first failed condition as status and its message, and `quad_mesh`
+     is left untouched;
+  -# the partial double cover, `Foliation_quad_meshing::make_partial_double_cover()`;
+  -# the metric star graph, `Foliation_quad_meshing::make_metric_star_graph()`;
+  -# the harmonic map, `Foliation_quad_meshing::compute_cover_harmonic_map()`;
+  -# the quadratic differential, `Foliation_quad_meshing::compute_cover_foliation_structure()`;
+  -# the quads, `Foliation_quad_meshing::extract_corner_preserving_quad_mesh()`, followed by
+     `Foliation_quad_meshing::evaluate_quad_mesh_quality()`.
+
+  <b>Tagging.</b> Unless the named parameter `tagging` is passed, steps 3 to 7 run for both
+  alternating taggings and the better quad mesh is kept, by the lexicographic criterion of
+  `Foliation_quad_meshing::is_better_tagging()` (success, structural validity, minimum scaled
+  Jacobian unless within `0.02`, maximum aspect ratio unless within 1%, quad count nearest the
+  target; tagging `0` on a tie). The result names the tagging, the reason, and both candidates'
+  measures.
+
+  <b>No corners.</b> If no boundary vertex of `tm` is a corner, the corner-preserving method has
+  nothing to preserve and its cover does not exist; this function then runs
+  `CGAL::foliation_quad_mesh()` and sets `ran_plain_method_without_corners`.
+
+  <b>Concave corners.</b> By default an input with a concave corner (`n < 0`) is refused with
+  `Status::CONCAVE_CORNERS`. With `allow_concave_corners(true)` the paper's mesh is built anyway;
+  a concave corner then generally gets one quad instead of `2 - n`, and
+  `Foliation_quad_mesh_result::corners` says, per corner, whether it got its `2 - n` quads.
+
+  \tparam TriangleMesh a model of `FaceListGraph` (e.g. `CGAL::Surface_mesh`, `CGAL::Polyhedron_3`)
+  \tparam QuadMesh a model of `MutableFaceGraph`, default constructible, whose points are
+          constructible from three `double`s
+  \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  \param tm the input triangle mesh: connected, manifold, oriented, genus 0, with boundary
+  \param quad_mesh receives the quad mesh (its previous content is replaced, through its
+     internal vertex point map) if the status is `Status::OK`; it is left untouched otherwise
+  \param np an optional sequence of \ref bgl_namedparameters "Named Parameters"; the main ones
+     are listed below. Every named parameter of the stage functions is also accepted and
+     forwarded unchanged: those of `Foliation_quad_meshing::classify_boundary_corners()`,
+     `Foliation_quad_meshing::analyze_corner_preserving_feasibility()`,
+     `Foliation_quad_meshing::make_partial_double_cover()`,
+     `Foliation_quad_meshing::make_metric_star_graph()`,
+     `Foliation_quad_meshing::compute_cover_harmonic_map()` (with those of
+     `Foliation_quad_meshing::compute_graph_valued_harmonic_map()`),
+     `Foliation_quad_meshing::compute_foliation_structure()` and
+     `Foliation_quad_meshing::extract_quad_mesh()`; on the cover (steps 5 to 7) the cover's own
+     vertex point and index maps replace `vertex_point_map` and `vertex_index_map`.
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{a property map associating points to the vertices of `tm`}
+      \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+                     as key type and `%Point_3` as value type}
+      \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{an instance of a geometric traits class}
+      \cgalParamType{a model of `FoliationQuadMeshTraits_3`}
+      \cgalParamDefault{a \cgal kernel deduced from the point type}
+    \cgalParamNEnd
+    \cgalParamNBegin{corner_target_map}
+      \cgalParamDescription{the class `n` of every boundary vertex, replacing the curvature thresholds}
+      \cgalParamType{a model of `ReadablePropertyMap` with vertex descriptors as key and `int` as value}
+      \cgalParamDefault{unused: the paper's thresholds classify the corners}
+    \cgalParamNEnd
+    \cgalParamNBegin{allow_concave_corners}
+      \cgalParamDescription{if `true`, an input with concave corners is meshed anyway (see above)}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`false`}
+    \cgalParamNEnd
+    \cgalParamNBegin{tagging}
+      \cgalParamDescription{forces one of the two alternating taggings, `0` or `1`}
+      \cgalParamType{`int`}
+      \cgalParamDefault{both are tried and the better quad mesh is kept}
+    \cgalParamNEnd
+    \cgalParamNBegin{boundary_weights}
+      \cgalParamDescription{the star graph weights, one per boundary of the partial double cover
+        (one per boundary loop for the plain method)}
+      \cgalParamType{`std::vector<double>`}
+      \cgalParamDefault{all weights `1`}
+    \cgalParamNEnd
+    \cgalParamNBegin{target_edge_length}
+      \cgalParamDescription{the target edge length of the quads, on the input}
+      \cgalParamType{`double`}
+      \cgalParamDefault{from `number_of_quads` if given, else `3` times the mean edge length of the refined mesh}
+    \cgalParamNEnd
+    \cgalParamNBegin{number_of_quads}
+      \cgalParamDescription{the target number of quads, used if `target_edge_length` is not given}
+      \cgalParamType{`double` (or any arithmetic type)}
+      \cgalParamDefault{unused}
+    \cgalParamNEnd
+    \cgalParamNBegin{merge_threshold}
+      \cgalParamDescription{in units of the flat grid size: critical edges shorter than this get no column}
+      \cgalParamType{`double` in `[0, 1)`}
+      \cgalParamDefault{`0.35`}
+    \cgalParamNEnd
+    \cgalParamNBegin{verbose}
+      \cgalParamDescription{if `true`, the stages write summaries to `std::cerr`}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`false`}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+  \return the result; it never throws on bad input
+  \sa `CGAL::foliation_quad_mesh()`
+*/
+template <typename TriangleMesh, typename QuadMesh,
+          typename NamedParameters = Foliation_quad_meshing::parameters::Default_named_parameters>
+Foliation_quad_meshing::Foliation_quad_mesh_result<TriangleMesh>
+corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
+                                      const NamedParameters& np = Foliation_quad_meshing::parameters::default_values())
+{
+  namespace FQM = Foliation_quad_meshing;
+  using FQM::internal::ep_seconds;
+  const auto t0 = std::chrono::steady_clock::now();
+  FQM::Foliation_quad_mesh_result<TriangleMesh> r;
+  r.method = FQM::Method::CORNER_PRESERVING;
+
+  // Steps 1 and 2: the corner classes (curvature thresholds or the user's map), Q, and every
+  // condition of the method; the analysis checks the mesh before classifying its corners.
+  r.feasibility = FQM::analyze_corner_preserving_feasibility(tm, np);
+  r.timings.feasibility = ep_seconds(t0);
+
+  // No corner at all: nothing to preserve, so the plain method runs (documented above).
+  const bool structurally_sound =
+    r.feasibility.ok() || !(r.feasibility.failed(FQM::Status::NOT_TRIANGLE_MESH) || r.feasibility.failed(FQM::Status::INVALID_MESH) ||
+                            r.feasibility.failed(FQM::Status::NON_FINITE_COORDINATES) ||
+                            r.feasibility.failed(FQM::Status::DEGENERATE_FACES) ||
+                            r.feasibility.failed(FQM::Status::NOT_CONNECTED) ||
+                            r.feasibility.failed(FQM::Status::CLOSED_SURFACE) ||
+                            r.feasibility.failed(FQM::Status::POSITIVE_GENUS) ||
+                            r.feasibility.failed(FQM::Status::INVALID_PARAMETER));
+  if(structurally_sound && r.feasibility.number_of_convex_corners + r.feasibility.number_of_concave_corners == 0) {
+    FQM::Foliation_quad_mesh_result<TriangleMesh> p = foliation_quad_mesh(tm, quad_mesh, np);
+    p.ran_plain_method_without_corners = true;
+    p.message = "no corners: the plain method was run; " + p.message;
+    p.timings.total = ep_seconds(t0);
+    return p;
+  }
+  if(!r.feasibility.ok()) {
+    r.status = r.feasibility.status;
+    r.message = r.feasibility.message;
+    r.timings.total = ep_seconds(t0);
+    return r;
+  }
+
+  // Steps 3 to 7 for the forced tagging, or for both.
+  const double area = FQM::internal::ep_area(tm, np);
+  r.tagging_forced = !FQM::parameters::is_default_parameter<NamedParameters, FQM::fqm_np::tagging_t>::value;
+  std::vector<FQM::internal::Ep_run<QuadMesh> > runs;
+  if(r.tagging_forced) {
+    using FQM::parameters::choose_parameter;
+    using FQM::parameters::get_parameter;
+    const int t = int(choose_parameter(get_parameter(np, FQM::fqm_np::tagging), 0));
+    runs.resize(1);
+    FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, area, np, runs[0]);
+  } else {
+    runs.resize(2);
+    for(int t = 0; t < 2; ++t) FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, area, np, runs[std::size_t(t)]);
+  }
+  for(const auto& run : runs) {
+    r.tagging_candidates.push_back(run.candidate);
+    r.timings.quality += run.candidate.timings.quality;
+  }
+
+  // The choice of the tagging.
+  std::size_t kept = 0;
+  if(r.tagging_forced) {
+    r.tagging_reason = "forced by the named parameter tagging";
+  } else {
+    std::string why;
+    kept = FQM::is_better_tagging(runs[1].candidate, runs[0].candidate, &why) ? 1 : 0;
+    if(kept == 0 && runs[0].candidate.ok()) FQM::is_better_tagging(runs[0].candidate, runs[1].candidate, &why);
+    r.tagging_reason = "tagging " + std::to_string(runs[kept].candidate.tagging) + " kept: " + why;
+  }
+  r.tagging = runs[kept].candidate.tagging;
+  FQM::internal::ep_finish(runs[kept], r, quad_mesh);
+  if(r.ok()) {
+    FQM::internal::ep_corner_outcomes(tm, quad_mesh, np, r);
+    std::ostringstream msg;
+    msg << "corner-preserving foliation quad mesh (tagging " << r.tagging << "): " << r.number_of_quads << " quads, "
+        << r.number_of_singularities << " singularities, " << r.corners.size() << " corner(s)";
+    if(!r.all_corners_preserved) {
+      std::size_t lost = 0;
+      for(const auto& c : r.corners)
+        if(!c.preserved) ++lost;
+      msg << ", " << lost << " of them without their 2 - n quads";
+    }
+    r.message = msg.str();
+  }
+  r.timings.total = ep_seconds(t0);
+  return r;
+}
+
+} // namespace CGAL
+
+#endif // CGAL_CORNER_PRESERVING_FOLIATION_QUAD_MESH_H
