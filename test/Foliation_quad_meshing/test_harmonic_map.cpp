@@ -159,7 +159,7 @@ BOOST_AUTO_TEST_CASE(intrinsic_delaunay_laplacian)
     // a regular grid of right isosceles triangles: every interior edge is a cocircular tie
     Surface_mesh grid = fqm_test::to_mesh<Surface_mesh>(fqm_test::rectangle_grid(1, 1, 8, 8));
     I::Intrinsic_triangulation it = build(grid);
-    BOOST_CHECK_EQUAL(it.make_delaunay(1e-10, 100000, [](std::size_t) { return false; }), 0);
+    BOOST_CHECK_EQUAL(it.make_delaunay(1e-10, 100000), 0);
   }
   // a sheared, jittered grid: many obtuse triangles
   fqm_test::Soup s = fqm_test::rectangle_grid(2, 1, 16, 8);
@@ -174,7 +174,7 @@ BOOST_AUTO_TEST_CASE(intrinsic_delaunay_laplacian)
   I::Intrinsic_triangulation it = build(m);
   std::size_t negative_before = 0;
   for(const auto& e : it.cotangent_weights()) if(!e.on_border && e.w < 0) ++negative_before;
-  const long flips = it.make_delaunay(1e-10, 100000, [](std::size_t) { return false; });
+  const long flips = it.make_delaunay(1e-10, 100000);
   BOOST_CHECK_GT(negative_before, 0u);
   BOOST_CHECK_GT(flips, 0);
   const auto weights = it.cotangent_weights();

@@ -233,6 +233,9 @@ Harmonic_map_report solve_star_map_problem(const Star_map_problem& P, Star_map_s
     r.status = Status::NOT_CONVERGED;
     msg << "not converged: residual " << st.residual << " > tolerance " << tol << " after " << st.factorizations
         << " factorisations and " << st.sweeps << " sweeps";
+  } else if(!(std::isfinite)(r.energy)) {
+    r.status = Status::SOLVER_FAILED;
+    msg << "the energy is not finite: the mesh has numerically degenerate triangles";
   } else {
     r.status = Status::OK;
     msg << (reference ? "reference (Gauss-Seidel)" : "production") << " solver: energy " << r.energy << ", residual "
@@ -302,7 +305,7 @@ std::vector<Weighted_edge> intrinsic_delaunay_weights(const TriangleMesh& tm, co
   const auto vim = get_initialized_vertex_index_map(tm, np);
   Intrinsic_triangulation it;
   it.build(tm, vpm, vim, gt.compute_squared_distance_3_object());
-  const long f = it.make_delaunay(1e-10, 100 * it.src.size() + 1000, [](std::size_t) { return false; });
+  const long f = it.make_delaunay(1e-10, 100 * it.src.size() + 1000);
   flips = f < 0 ? 0 : std::size_t(f);
   return it.cotangent_weights();
 }
@@ -389,11 +392,6 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0)
       \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type and `%Point_3` as value type}
       \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
     \cgalParamNEnd
-    \cgalParamNBegin{vertex_index_map}
-      \cgalParamDescription{a property map associating to each vertex of `tm` a unique index between `0` and `num_vertices(tm) - 1`}
-      \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type and `std::size_t` as value type}
-      \cgalParamDefault{an automatically indexed internal map}
-    \cgalParamNEnd
     \cgalParamNBegin{geom_traits}
       \cgalParamDescription{an instance of a geometric traits class (for squared distances)}
       \cgalParamType{a model of `FoliationQuadMeshTraits_3`}
@@ -468,10 +466,15 @@ Harmonic_map_report compute_graph_valued_harmonic_map(const TriangleMesh& tm, co
   Harmonic_map_report r;
   r.message = internal::check_star(star, std::size_t(-1));
   if(!r.message.empty()) return r;
-  const auto vim = get_initialized_vertex_index_map(tm, np);
-  const std::size_t n = vertices(tm).size();
-  std::vector<vertex_descriptor> vd(n);
-  for(vertex_descriptor v : vertices(tm)) vd[std::size_t(get(vim, v))] = v;
+  // The vertices numbered 0..n-1 in the order of vertices(tm): a Surface_mesh holding garbage
+  // has indices past its live vertex count.
+  auto compact_index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
+  std::vector<vertex_descriptor> vd;
+  for(vertex_descriptor v : vertices(tm)) {
+    put(compact_index, v, vd.size());
+    vd.push_back(v);
+  }
+  const std::size_t n = vd.size();
 
   internal::Star_map_problem P;
   internal::fill_legs(star, P);
@@ -494,7 +497,8 @@ Harmonic_map_report compute_graph_valued_harmonic_map(const TriangleMesh& tm, co
     for(std::size_t i = 0; i < n; ++i) P.restricted[i] = get(restricted, vd[i]) ? 1 : 0;
   }
   std::size_t flips = 0;
-  std::vector<internal::Weighted_edge> edges = internal::intrinsic_delaunay_weights(tm, np, flips);
+  std::vector<internal::Weighted_edge> edges = internal::intrinsic_delaunay_weights(
+    tm, parameters::combine(np, CGAL::parameters::vertex_index_map(compact_index)), flips);
   internal::clamp_weights(edges, P.fixed, r);
   P.set_edges(n, edges);
   const double time_laplacian = internal::seconds_since(t0);

@@ -125,10 +125,9 @@ public:
   double cot_sum(std::size_t h) const { return cot_opposite(h) + cot_opposite(std::size_t(twin[h])); }
 
   // Flips every edge with cot(alpha) + cot(beta) < -tolerance (border edges are never
-  // flipped; `is_fixed(h)` may forbid more). Returns the number of flips, or -1 if
+  // flipped). Returns the number of flips, or -1 if
   // `max_flips` was reached (the triangulation is then valid but maybe not Delaunay).
-  template <typename IsFixed>
-  long make_delaunay(double tolerance, std::size_t max_flips, IsFixed is_fixed)
+  long make_delaunay(double tolerance, std::size_t max_flips)
   {
     const std::size_t nh = src.size();
     std::vector<std::size_t> stack;
@@ -136,22 +135,30 @@ public:
     auto push = [&](std::size_t h) {
       if(twin[h] < 0) return;
       const std::size_t e = std::min(h, std::size_t(twin[h]));
-      if(queued[e] || is_fixed(e)) return;
+      if(queued[e]) return;
       queued[e] = 1;
       stack.push_back(e);
     };
-    for(std::size_t h = nh; h-- > 0;) push(h);
+    // A flip moves edge data between slots, so a queued slot may hold another edge (even a
+    // border one) when it is popped, and an edge may lose its queued mark: passes repeat until
+    // one of them flips nothing.
     std::size_t flips = 0;
-    while(!stack.empty()) {
-      const std::size_t h = stack.back();
-      stack.pop_back();
-      queued[h] = 0;
-      if(!(cot_sum(h) < -tolerance)) continue;
-      if(flips == max_flips) return -1;
-      if(!flip(h)) continue;
-      ++flips;
-      const std::size_t o = std::size_t(twin[h]);
-      for(std::size_t g : {next(h), prev(h), next(o), prev(o)}) push(g);
+    for(bool flipped = true; flipped;) {
+      flipped = false;
+      for(std::size_t h = nh; h-- > 0;) push(h);
+      while(!stack.empty()) {
+        const std::size_t h = stack.back();
+        stack.pop_back();
+        queued[h] = 0;
+        if(twin[h] < 0) continue;
+        if(!(cot_sum(h) < -tolerance)) continue;
+        if(flips == max_flips) return -1;
+        if(!flip(h)) continue;
+        ++flips;
+        flipped = true;
+        const std::size_t o = std::size_t(twin[h]);
+        for(std::size_t g : {next(h), prev(h), next(o), prev(o)}) push(g);
+      }
     }
     return long(flips);
   }

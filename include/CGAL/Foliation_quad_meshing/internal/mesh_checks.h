@@ -10,6 +10,7 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Dynamic_property_map.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -67,7 +68,9 @@ bool all_vertices_are_manifold(const FaceGraph& g)
 template <typename FaceGraph, typename VertexIndexMap>
 std::size_t number_of_vertex_components(const FaceGraph& g, VertexIndexMap vim)
 {
-  const std::size_t n = vertices(g).size();
+  // Index maps of a Surface_mesh holding garbage run past the live vertex count.
+  std::size_t n = 0;
+  for(auto v : vertices(g)) n = (std::max)(n, std::size_t(get(vim, v)) + 1);
   std::vector<std::size_t> component(n, std::size_t(-1));
   std::vector<typename boost::graph_traits<FaceGraph>::vertex_descriptor> stack;
   std::size_t count = 0;
