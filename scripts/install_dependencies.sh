@@ -3,7 +3,7 @@
 # Runs apt-get only when a package is missing, so repeated runs are quick.
 set -euo pipefail
 packages=(g++ cmake make libcgal-dev libeigen3-dev libboost-dev libboost-graph-dev
-          libboost-test-dev libsuitesparse-dev doxygen ccache)
+          libboost-test-dev libsuitesparse-dev doxygen ccache clang-14 libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -11,3 +11,21 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DFQM_BUILD_TESTS=ON -DF
 cmake --build "$build" -j "$jobs"
 cd "$build"
 ctest --output-on-failure -j "$jobs"
+
+# Reliability (issue 6), after the main run: the fast tests again under AddressSanitizer and
+# UndefinedBehaviorSanitizer, in their own build directory (tests only: no examples, no doc).
+sanitize="${FQM_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
+# -O1 (not RelWithDebInfo's -O2): the instrumented CGAL translation units compile about twice as fast.
+cmake -S "$root" -B "$sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g -DNDEBUG" \
+      -DFQM_SANITIZE=ON -DFQM_BUILD_TESTS=ON -DFQM_BUILD_EXAMPLES=OFF -DFQM_BUILD_DOC=OFF -DFQM_BUILD_BENCHMARKS=OFF
+cmake --build "$sanitize" -j "$jobs"
+(cd "$sanitize" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+   ctest -L fast --output-on-failure -j "$jobs")
+
+# A short fuzz pass (clang-14 and libclang-rt-14-dev come from install_dependencies.sh), made
+# deterministic for CI by a fixed seed and run count; exploratory passes: bash scripts/fuzz.sh SECONDS.
+if command -v clang++-14 > /dev/null &&
+   dpkg-query -W -f='${Status}' libclang-rt-14-dev 2>/dev/null | grep -q "install ok installed"; then
+  FQM_FUZZ_BUILD_DIR="${FQM_FUZZ_BUILD_DIR:-$root/build-fuzz}" bash "$root/scripts/fuzz.sh" "${FQM_FUZZ_SECONDS:-300}" \
+    -seed=1 -runs="${FQM_FUZZ_RUNS:-60000}"
+fi
