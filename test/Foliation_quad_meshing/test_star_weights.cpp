@@ -1,0 +1,181 @@
+// Copyright (c) 2026 The Foliation_quad_meshing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of the automatic star weights: the objective's mathematics (scale invariance, the
+// closed form on an annulus), the search's guarantees (swap symmetry, never worse than equal
+// weights, safe range), and the effect on the quad mesh (more even edge lengths).
+
+#define BOOST_TEST_MODULE test_star_weights
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL/Foliation_quad_meshing/star_weights.h>
+
+#include "fqm_test_meshes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace FQM = CGAL::Foliation_quad_meshing;
+namespace FQMP = CGAL::Foliation_quad_meshing::parameters;
+using FQM::Star_point;
+using fqm_test::Surface_mesh;
+
+namespace {
+
+fqm_test::Soup one_hole() { return fqm_test::rectangle_with_holes(3, 2, {{1.5, 1.0, 0.45}}, 0.08); }
+fqm_test::Soup two_holes() { return fqm_test::rectangle_with_holes(4, 2, {{1.0, 1.0, 0.4}, {3.0, 0.9, 0.3}}, 0.08); }
+
+// The plain objective for given weights.
+double plain_objective(const Surface_mesh& m, const FQM::Feasibility_report<Surface_mesh>& rep, const std::vector<double>& w)
+{
+  const auto star = FQM::make_plain_metric_star_graph(rep, FQMP::boundary_weights(w));
+  BOOST_REQUIRE(star.status == FQM::Status::OK);
+  auto phi = get(CGAL::dynamic_vertex_property_t<Star_point>(), m);
+  const auto r = FQM::compute_plain_harmonic_map(m, rep, star, phi);
+  BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+  return FQM::evaluate_star_weight_objective(m, phi);
+}
+
+// The cover objective for given weights, on the cover D.
+double cover_objective(const FQM::Partial_double_cover<Surface_mesh>& cover, const std::vector<double>& w)
+{
+  const auto star = FQM::make_metric_star_graph(cover, FQMP::boundary_weights(w));
+  BOOST_REQUIRE(star.status == FQM::Status::OK);
+  std::vector<Star_point> phi(cover.mesh().number_of_vertices());
+  const auto r = FQM::compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi));
+  BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+  typedef FQM::Partial_double_cover<Surface_mesh>::Vertex Vertex;
+  return FQM::evaluate_star_weight_objective(
+    cover.mesh(), FQM::internal::Vector_vertex_map<Vertex, Star_point>{&phi});
+}
+
+} // namespace
+
+// Annulus r1 < r < r2, plain method: f = (w1 + w2) log(r2/r)/log(r2/r1) - w2, so
+// |grad f| = (w1 + w2)/(r log(r2/r1)) and the objective is the variance of log r over the
+// annulus' area, whatever the weights.
+BOOST_AUTO_TEST_CASE(annulus_closed_form)
+{
+  const double r1 = 0.5, r2 = 1.5;
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(fqm_test::annulus(r1, r2, 120, 0.04));
+  const auto rep = FQM::analyze_plain_foliation_feasibility(m);
+  BOOST_REQUIRE(rep.ok());
+  BOOST_REQUIRE_EQUAL(rep.boundary_loops.size(), 2u);
+  // closed form with the area density 2r/(r2^2 - r1^2)
+  const double D = r2 * r2 - r1 * r1;
+  auto P1 = [](double r) { return r * r * std::log(r) - r * r / 2; };
+  auto P2 = [](double r) { const double l = std::log(r); return r * r * l * l - r * r * l + r * r / 2; };
+  const double m1 = (P1(r2) - P1(r1)) / D, m2 = (P2(r2) - P2(r1)) / D;
+  const double exact = m2 - m1 * m1;
+  const double v11 = plain_objective(m, rep, {1, 1});
+  const double v13 = plain_objective(m, rep, {1, 3});
+  const double v31 = plain_objective(m, rep, {0.3, 0.1});
+  BOOST_TEST_MESSAGE("annulus objective: closed form " << exact << ", weights (1,1) " << v11 << ", (1,3) " << v13
+                                                       << ", (0.3,0.1) " << v31);
+  BOOST_CHECK_CLOSE(v11, exact, 2.0);            // discretisation: within 2%
+  BOOST_CHECK_CLOSE(v13, v11, 1e-6);             // independent of the weights (the signed map is affine in them)
+  BOOST_CHECK_CLOSE(v31, v11, 1e-6);
+  // the search cannot improve on it, and reports the same value
+  const auto c = FQM::choose_plain_star_weights(m, rep);
+  BOOST_REQUIRE_MESSAGE(c.ok(), c.message);
+  BOOST_CHECK_CLOSE(c.objective, exact, 2.0);
+  BOOST_CHECK_LE(c.objective, c.equal_weights_objective);
+}
+
+// Scaling every weight by c scales the map by c, so the objective is unchanged.
+BOOST_AUTO_TEST_CASE(objective_is_scale_invariant)
+{
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(two_holes());
+  const auto rep = FQM::analyze_plain_foliation_feasibility(m);
+  BOOST_REQUIRE(rep.ok());
+  const std::vector<double> w = {1.0, 0.4, 0.7};
+  const double v = plain_objective(m, rep, w);
+  for(double c : {0.01, 3.0, 250.0}) {
+    std::vector<double> wc = w;
+    for(double& x : wc) x *= c;
+    BOOST_CHECK_CLOSE(plain_objective(m, rep, wc), v, 1e-6);
+  }
+  // the corner-preserving method, on the cover
+  const Surface_mesh p = fqm_test::to_mesh<Surface_mesh>(one_hole());
+  const auto crep = FQM::analyze_corner_preserving_feasibility(p);
+  BOOST_REQUIRE(crep.ok());
+  FQM::Partial_double_cover<Surface_mesh> cover;
+  BOOST_REQUIRE(FQM::make_partial_double_cover(p, crep, cover, FQMP::tagging(0)) == FQM::Status::OK);
+  std::vector<double> cw;
+  for(const auto& b : cover.boundaries()) cw.push_back(b.kind == FQM::Partial_double_cover<Surface_mesh>::Boundary_kind::CORNER_FREE_LOOP ? 0.5 : 1.0);
+  const double cv = cover_objective(cover, cw);
+  for(double c : {0.1, 7.0}) {
+    std::vector<double> wc = cw;
+    for(double& x : wc) x *= c;
+    BOOST_CHECK_CLOSE(cover_objective(cover, wc), cv, 1e-6);
+  }
+  BOOST_TEST_MESSAGE("scale invariance: plain " << v << ", cover " << cv);
+}
+
+// The search on the cover: swapped boundaries share a weight, the weights stay in the safe
+// range, the objective reported is that of the weights returned and never above equal weights.
+BOOST_AUTO_TEST_CASE(search_respects_the_sheet_swap_and_improves)
+{
+  const Surface_mesh p = fqm_test::to_mesh<Surface_mesh>(one_hole());
+  const auto rep = FQM::analyze_corner_preserving_feasibility(p);
+  BOOST_REQUIRE(rep.ok());
+  for(int t = 0; t < 2; ++t) {
+    FQM::Partial_double_cover<Surface_mesh> cover;
+    BOOST_REQUIRE(FQM::make_partial_double_cover(p, rep, cover, FQMP::tagging(t)) == FQM::Status::OK);
+    const auto c = FQM::choose_star_weights(cover);
+    BOOST_REQUIRE_MESSAGE(c.ok(), c.message);
+    BOOST_TEST_MESSAGE("tagging " << t << ": " << c.message << ", " << c.time << " s");
+    const auto partner = cover.boundary_partners();
+    BOOST_REQUIRE_EQUAL(c.weights.size(), partner.size());
+    for(std::size_t i = 0; i < partner.size(); ++i) BOOST_CHECK_EQUAL(c.weights[i], c.weights[partner[i]]);
+    BOOST_CHECK_EQUAL(c.weights[0], 1.0);
+    const double wmax = *std::max_element(c.weights.begin(), c.weights.end());
+    const double wmin = *std::min_element(c.weights.begin(), c.weights.end());
+    BOOST_CHECK_LE(wmax / wmin, 10.0 * (1 + 1e-9));
+    BOOST_CHECK_LE(c.objective, c.equal_weights_objective);
+    BOOST_CHECK_EQUAL(c.number_of_floored_faces, 0u);
+    // the value reported is the value of the weights returned, recomputed on the cover
+    BOOST_CHECK_CLOSE(cover_objective(cover, c.weights), c.objective, 0.01);
+    BOOST_CHECK_CLOSE(cover_objective(cover, std::vector<double>(partner.size(), 1.0)), c.equal_weights_objective, 0.01);
+    // a 1-pass search with a tight range stays in it
+    const auto c2 = FQM::choose_star_weights(cover, FQMP::combine(FQMP::weight_ratio_range(2.0), FQMP::weight_search_passes(std::size_t(1))));
+    BOOST_REQUIRE(c2.ok());
+    const double r2 = *std::max_element(c2.weights.begin(), c2.weights.end()) / *std::min_element(c2.weights.begin(), c2.weights.end());
+    BOOST_CHECK_LE(r2, 2.0 * (1 + 1e-9));
+    BOOST_CHECK_LE(c2.objective, c2.equal_weights_objective);
+  }
+  // invalid parameters are refused
+  FQM::Partial_double_cover<Surface_mesh> cover;
+  BOOST_REQUIRE(FQM::make_partial_double_cover(p, rep, cover) == FQM::Status::OK);
+  BOOST_CHECK(FQM::choose_star_weights(cover, FQMP::weight_ratio_range(0.5)).status == FQM::Status::INVALID_PARAMETER);
+}
+
+// On the one-hole plate the automatic choice evens the quad edge lengths out compared with
+// equal weights, at the same quad count target, and keeps the quality bar.
+BOOST_AUTO_TEST_CASE(automatic_weights_even_out_quad_sizes)
+{
+  const Surface_mesh p = fqm_test::to_mesh<Surface_mesh>(one_hole());
+  const auto rep = FQM::analyze_corner_preserving_feasibility(p);
+  BOOST_REQUIRE(rep.ok());
+  Surface_mesh q_equal, q_auto;
+  const auto np = FQMP::number_of_quads(300.);
+  const auto e = FQM::choose_star_weights_and_tagging(p, rep, q_equal, FQMP::boundary_weights(np, std::vector<double>(4, 1.0)));
+  const auto a = FQM::choose_star_weights_and_tagging(p, rep, q_auto, np);
+  BOOST_REQUIRE_MESSAGE(e.ok(), e.message);
+  BOOST_REQUIRE_MESSAGE(a.ok(), a.message);
+  for(const auto& c : a.candidates) BOOST_TEST_MESSAGE("  candidate: " << c.message);
+  const double cv_e = FQM::edge_length_variation(q_equal), cv_a = FQM::edge_length_variation(q_auto);
+  BOOST_TEST_MESSAGE("one hole: equal weights tagging " << e.tagging << " CV " << cv_e << " (" << faces(q_equal).size()
+                     << " quads); automatic tagging " << a.tagging << " CV " << cv_a << " (" << faces(q_auto).size()
+                     << " quads), " << a.message << ", " << a.time << " s");
+  BOOST_CHECK_LT(cv_a, cv_e);
+  BOOST_CHECK(a.automatic);
+  const auto& k = a.candidates[a.chosen];
+  BOOST_CHECK(k.meets_quality_bar);
+  BOOST_CHECK_GE(k.quality.min_scaled_jacobian, 0.5);
+  BOOST_CHECK_LE(k.quality.max_aspect_ratio, 4.0);
+  BOOST_CHECK_EQUAL(a.candidates.size(), 2u);
+  BOOST_CHECK_EQUAL(faces(q_auto).size(), k.number_of_quads);
+}
