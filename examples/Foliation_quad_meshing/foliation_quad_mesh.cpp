@@ -5,10 +5,12 @@
 // corner-preserving foliation method (or the plain one with --plain).
 //
 //   foliation_quad_mesh [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain]
-//                       [--tagging 0|1] [--allow-concave] [--report FILE.json]
+//                       [--tagging 0|1] [--allow-concave] [--report FILE.json] [--svg FILE.svg]
 //
 // INPUT: any format CGAL::IO::read_polygon_mesh() reads (default: data/plate_with_hole.off).
 // OUTPUT: .off, .obj or .ply (default: INPUT's name with "_quads.off", in the current directory).
+// A picture of the quad mesh (projected onto its best-fit plane, irregular vertices marked) is
+// written to OUTPUT's name with ".svg" instead of its extension, or to the --svg file.
 // Exit status: 0 meshed, 2 infeasible or failed (one line with the status and the reason),
 // 1 unreadable input, unwritable output or bad usage.
 
@@ -18,6 +20,9 @@
 
 #include <CGAL/corner_preserving_foliation_quad_mesh.h>
 
+#include <Eigen/Dense>
+
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -43,6 +48,7 @@ struct Options
   std::string input = std::string(FQM_EXAMPLE_DATA_DIR) + "/plate_with_hole.off";
   std::string output;
   std::string report;
+  std::string svg;
   double edge_length = 0;
   double quads = 0;
   bool plain = false, allow_concave = false;
@@ -53,7 +59,7 @@ int usage(const char* program)
 {
   std::cerr << "usage: " << program
             << " [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain] [--tagging 0|1] [--allow-concave]"
-               " [--report FILE.json]\n";
+               " [--report FILE.json] [--svg FILE.svg]\n";
   return EXIT_FAILURE;
 }
 
@@ -278,6 +284,59 @@ void print_summary(const Options& opt, const Result& r)
   std::cout << "time:           " << r.timings.total << " s\n";
 }
 
+// The quad mesh seen from the normal of its best-fit plane: quads in grey, interior vertices
+// of valence other than 4 in red, boundary vertices with other than 2 quads in blue.
+bool write_svg(const std::string& file, const Mesh& quads)
+{
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for(auto v : vertices(quads)) {
+    const auto& p = quads.point(v);
+    centroid += Eigen::Vector3d(p.x(), p.y(), p.z());
+  }
+  centroid /= double(quads.number_of_vertices());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for(auto v : vertices(quads)) {
+    const auto& p = quads.point(v);
+    const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), p.z()) - centroid;
+    covariance += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  const Eigen::Vector3d u = eigen.eigenvectors().col(2), w = eigen.eigenvectors().col(1);
+  std::vector<std::array<double, 2> > xy(quads.number_of_vertices());
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for(auto v : vertices(quads)) {
+    const auto& p = quads.point(v);
+    const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), p.z()) - centroid;
+    xy[std::size_t(v)] = {d.dot(u), -d.dot(w)};
+    xmin = (std::min)(xmin, d.dot(u)); xmax = (std::max)(xmax, d.dot(u));
+    ymin = (std::min)(ymin, -d.dot(w)); ymax = (std::max)(ymax, -d.dot(w));
+  }
+  const double width = 800, scale = width / (std::max)(xmax - xmin, 1e-300), margin = 10;
+  const double height = (ymax - ymin) * scale;
+  auto X = [&](std::size_t i) { return margin + (xy[i][0] - xmin) * scale; };
+  auto Y = [&](std::size_t i) { return margin + (xy[i][1] - ymin) * scale; };
+  std::ofstream out(file);
+  if(!out) return false;
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width + 2 * margin << "\" height=\""
+      << height + 2 * margin << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  for(auto f : faces(quads)) {
+    out << "<polygon fill=\"#dde6f0\" stroke=\"#334\" stroke-width=\"0.8\" points=\"";
+    for(auto v : vertices_around_face(halfedge(f, quads), quads)) out << X(std::size_t(v)) << "," << Y(std::size_t(v)) << " ";
+    out << "\"/>\n";
+  }
+  for(auto v : vertices(quads)) {
+    std::size_t incident = 0;
+    for(auto f : faces_around_target(halfedge(v, quads), quads))
+      if(f != Mesh::null_face()) ++incident;
+    const bool border = bool(CGAL::is_border(v, quads));
+    if((!border && incident != 4) || (border && incident != 2))
+      out << "<circle cx=\"" << X(std::size_t(v)) << "\" cy=\"" << Y(std::size_t(v)) << "\" r=\"4\" fill=\""
+          << (border ? "#1f5fbf" : "#d42020") << "\"/>\n";
+  }
+  out << "</svg>\n";
+  return bool(out);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -297,6 +356,7 @@ int main(int argc, char** argv)
     } else if(a == "--quads" && i + 1 < argc) {
       if(!parse_positive(argv[++i], opt.quads)) return usage(argv[0]);
     } else if(a == "--report" && i + 1 < argc) opt.report = argv[++i];
+    else if(a == "--svg" && i + 1 < argc) opt.svg = argv[++i];
     else if(!a.empty() && a[0] == '-') return usage(argv[0]);
     else positional.push_back(a);
   }
@@ -334,5 +394,11 @@ int main(int argc, char** argv)
     return EXIT_FAILURE;
   }
   std::cout << "output:         " << opt.output << "\n";
+  if(opt.svg.empty()) opt.svg = opt.output.substr(0, opt.output.size() - ext.size()) + "svg";
+  if(!write_svg(opt.svg, quads)) {
+    std::cerr << "error: cannot write " << opt.svg << "\n";
+    return EXIT_FAILURE;
+  }
+  std::cout << "picture:        " << opt.svg << "\n";
   return EXIT_SUCCESS;
 }
