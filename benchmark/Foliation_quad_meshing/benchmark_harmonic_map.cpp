@@ -13,17 +13,12 @@
 #include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
 
-#include "fqm_test_meshes.h"
-
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include "benchmark_common.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -39,16 +34,7 @@ double now()
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-const std::vector<fqm_test::Circle_hole> holes = {{1.0, 1.0, 0.35}, {3.0, 1.1, 0.45}, {2.0, 0.5, 0.2}};
-
-// A rectangle 4 x 2 with three holes and about `triangles` triangles.
-Mesh domain(double triangles)
-{
-  double area = 8;
-  for(const auto& h : holes) area -= fqm_test::pi * h.r * h.r;
-  const double size = std::sqrt(area / (0.19 * triangles)); // Mesh_2 gives about 0.19 size^2 per triangle
-  return fqm_test::to_mesh<Mesh>(fqm_test::rectangle_with_holes(4, 2, holes, size));
-}
+Mesh domain(double triangles) { return fqm_benchmark::three_hole_plate<Mesh>(triangles); }
 
 // One factorisation (symbolic analysis included) + one solve of the Laplacian of the problem
 // (the intrinsic Delaunay Laplacian restricted to the free vertices), with the solver `Solver`.
@@ -172,21 +158,12 @@ int main(int argc, char** argv)
     if(n > max_triangles) break;
     for(const std::string kind : {"plain", "cover"}) {
       std::printf("%s, about %.0f triangles:\n", kind.c_str(), n);
-      std::fflush(stdout);
-      const pid_t pid = fork();
-      if(pid == 0) {
+      fqm_benchmark::run_in_child_process([&] {
         if(solver == "ldlt") run_case<Eigen::SimplicialLDLT<Matrix> >(kind, n);
 #ifdef CGAL_FQM_USE_CHOLMOD
         else run_case<Eigen::CholmodSupernodalLLT<Matrix> >(kind, n);
 #endif
-        std::fflush(stdout);
-        _exit(0);
-      }
-      int status = 0;
-      struct rusage ru;
-      std::memset(&ru, 0, sizeof(ru));
-      wait4(pid, &status, 0, &ru);
-      std::printf("  peak memory (max RSS of the case's process, mesh generation included): %.0f MB\n", ru.ru_maxrss / 1024.);
+      });
     }
   }
   return EXIT_SUCCESS;

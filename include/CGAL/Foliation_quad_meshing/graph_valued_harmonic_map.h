@@ -247,6 +247,29 @@ Harmonic_map_report solve_star_map_problem(const Star_map_problem& P, Star_map_s
 }
 
 // Checks the star and returns "" or an error message.
+// Solves P from the named parameter `initial_harmonic_map` if given (read at `key(i)` for the
+// problem's vertex i), and returns the solver's report carrying the Laplacian's statistics
+// gathered in `laplacian` (clamped weights, smallest weight) with `flips` and `time_laplacian`.
+template <typename Key, typename KeyOf, typename NamedParameters>
+Harmonic_map_report solve_with_laplacian_report(const Star_map_problem& P, Star_map_state& s, KeyOf key,
+                                                const Harmonic_map_report& laplacian, std::size_t flips,
+                                                double time_laplacian, const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const bool has_initial = !parameters::is_default_parameter<NamedParameters, fqm_np::initial_harmonic_map_t>::value;
+  const auto initial = choose_parameter(get_parameter(np, fqm_np::initial_harmonic_map),
+                                        CGAL::Constant_property_map<Key, Star_point>(Star_point()));
+  Harmonic_map_report r = solve_star_map_problem(
+    P, s, has_initial, [&](std::size_t i) { return Star_point(get(initial, key(i))); }, np);
+  r.number_of_flips = flips;
+  r.number_of_clamped_weights = laplacian.number_of_clamped_weights;
+  r.number_of_clamped_free_border_weights = laplacian.number_of_clamped_free_border_weights;
+  r.smallest_weight = laplacian.smallest_weight;
+  r.time_laplacian = time_laplacian;
+  return r;
+}
+
 inline std::string check_star(const Metric_star_graph& star, std::size_t expected_edges)
 {
   std::ostringstream msg;
@@ -504,19 +527,8 @@ Harmonic_map_report compute_graph_valued_harmonic_map(const TriangleMesh& tm, co
   const double time_laplacian = internal::seconds_since(t0);
 
   internal::Star_map_state s;
-  const bool has_initial = !parameters::is_default_parameter<NamedParameters, fqm_np::initial_harmonic_map_t>::value;
-  const auto initial = choose_parameter(get_parameter(np, fqm_np::initial_harmonic_map),
-                                        CGAL::Constant_property_map<vertex_descriptor, Star_point>(Star_point()));
-  const Harmonic_map_report rs = internal::solve_star_map_problem(
-    P, s, has_initial, [&](std::size_t i) { return Star_point(get(initial, vd[i])); }, np);
-  const std::size_t clamped = r.number_of_clamped_weights, clamped_free = r.number_of_clamped_free_border_weights;
-  const double smallest = r.smallest_weight;
-  r = rs;
-  r.number_of_flips = flips;
-  r.number_of_clamped_weights = clamped;
-  r.number_of_clamped_free_border_weights = clamped_free;
-  r.smallest_weight = smallest;
-  r.time_laplacian = time_laplacian;
+  r = internal::solve_with_laplacian_report<vertex_descriptor>(
+    P, s, [&](std::size_t i) { return vd[i]; }, r, flips, time_laplacian, np);
   if(r.status == Status::OK || r.status == Status::NOT_CONVERGED)
     for(std::size_t i = 0; i < n; ++i) {
       Star_point p;
@@ -651,17 +663,9 @@ Harmonic_map_report compute_one_sheet_harmonic_map(const Partial_double_cover<Tr
   internal::one_sheet_problem(cover, star, edges, P, r);
   const double time_laplacian = internal::seconds_since(t0);
 
-  const bool has_initial = !parameters::is_default_parameter<NamedParameters, fqm_np::initial_harmonic_map_t>::value;
-  const auto initial = choose_parameter(get_parameter(np, fqm_np::initial_harmonic_map),
-                                        CGAL::Constant_property_map<Vertex, Star_point>(Star_point()));
   internal::Star_map_state s;
-  Harmonic_map_report rs = internal::solve_star_map_problem(
-    P, s, has_initial, [&](std::size_t i) { return Star_point(get(initial, Vertex(typename Vertex::size_type(i)))); }, np);
-  rs.number_of_flips = flips;
-  rs.number_of_clamped_weights = r.number_of_clamped_weights;
-  rs.number_of_clamped_free_border_weights = r.number_of_clamped_free_border_weights;
-  rs.smallest_weight = r.smallest_weight;
-  rs.time_laplacian = time_laplacian;
+  Harmonic_map_report rs = internal::solve_with_laplacian_report<Vertex>(
+    P, s, [](std::size_t i) { return Vertex(typename Vertex::size_type(i)); }, r, flips, time_laplacian, np);
   if(rs.status == Status::OK || rs.status == Status::NOT_CONVERGED)
     for(Vertex v : vertices(cover.sheet())) {
       Star_point p;
@@ -783,17 +787,9 @@ Harmonic_map_report compute_cover_harmonic_map(const Partial_double_cover<Triang
   P.set_edges(n, dedges);
   const double time_laplacian = internal::seconds_since(t0);
 
-  const bool has_initial = !parameters::is_default_parameter<NamedParameters, fqm_np::initial_harmonic_map_t>::value;
-  const auto initial = choose_parameter(get_parameter(np, fqm_np::initial_harmonic_map),
-                                        CGAL::Constant_property_map<Vertex, Star_point>(Star_point()));
   internal::Star_map_state s;
-  Harmonic_map_report rs = internal::solve_star_map_problem(
-    P, s, has_initial, [&](std::size_t i) { return Star_point(get(initial, Vertex(typename Vertex::size_type(i)))); }, np);
-  rs.number_of_flips = flips;
-  rs.number_of_clamped_weights = r.number_of_clamped_weights;
-  rs.number_of_clamped_free_border_weights = r.number_of_clamped_free_border_weights;
-  rs.smallest_weight = r.smallest_weight;
-  rs.time_laplacian = time_laplacian;
+  Harmonic_map_report rs = internal::solve_with_laplacian_report<Vertex>(
+    P, s, [](std::size_t i) { return Vertex(typename Vertex::size_type(i)); }, r, flips, time_laplacian, np);
   if(rs.status == Status::OK || rs.status == Status::NOT_CONVERGED)
     for(Vertex d : vertices(D)) {
       Star_point p;
