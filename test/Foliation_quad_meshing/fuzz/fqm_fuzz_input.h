@@ -58,12 +58,43 @@ struct Fuzz_outcome
 /// - the reader sizes its arrays from the header and from each face's vertex count before
 ///   reading them, so a 20-byte file can ask for gigabytes: counts beyond what the file could
 ///   hold are skipped;
+/// - its header parser itself computes `int(2.1 * (vertices + facets + 10))` when the file
+///   gives no edge count, undefined behaviour for counts near 2^31 (found by this harness;
+///   regressions/cgal_off_header_count_overflow.off): the header's counts are screened from the
+///   text before CGAL's scanner sees them;
 /// - it converts every entry of a face line, read as a double, to an integer or a colour
 ///   channel with a plain cast, which is undefined behaviour for negative, huge or NaN values:
 ///   face lines must hold non-negative integers below 1e15 and no face colour;
 /// - the binary and coloured variants (more such casts) are skipped; and anything over 1 MB;
 /// - OBJ: a face index equal to the vertex count, or 0 (unchecked by CGAL 5.5's read_OBJ()).
+///
+/// Reading into a Polyhedron_3 directly: CGAL 5.5's Polyhedron_incremental_builder_3 loops
+/// forever on some soups that are not polygon meshes (18 triangles, one of them repeated with
+/// the opposite orientation; regressions/cgal_polyhedron_builder_loops.off), so that path first
+/// reads the polygon soup and skips it unless it is read and PMP::is_polygon_soup_a_polygon_mesh()
+/// holds (that input is not even a valid soup: a face line ends in a stray byte).
 /// The scan mirrors CGAL's reader (CGAL/IO/OFF.h, File_scanner_OFF) with the same scanner.
+///
+/// Header screen: the first tokens of the file (comments skipped as skip_comment_OFF does)
+/// hold the keyword and the counts; each integer prefix CGAL would read with `in >> int` must
+/// not exceed the file's size, and the binary variant is refused before its counts are read.
+inline bool off_header_is_plausible(const std::string& text)
+{
+  std::istringstream is(text);
+  std::string token;
+  for(int read = 0; read < 6 && (is >> token); ) {
+    if(token[0] == '#') { std::getline(is, token); continue; }
+    ++read;
+    if(token.find("BINARY") != std::string::npos) return false;
+    std::size_t i = (token[0] == '-' || token[0] == '+') ? 1 : 0;
+    double value = 0;
+    for(; i < token.size() && std::isdigit(static_cast<unsigned char>(token[i])); ++i)
+      value = 10 * value + (token[i] - '0');
+    if(value > double(text.size())) return false;
+  }
+  return true;
+}
+
 inline bool input_is_plausible(const std::string& text, bool obj)
 {
   if(text.size() > (1u << 20)) return false;
@@ -91,6 +122,7 @@ inline bool input_is_plausible(const std::string& text, bool obj)
     }
     return maxi <= nv;
   }
+  if(!off_header_is_plausible(text)) return false;
   std::istringstream is(text);
   CGAL::File_scanner_OFF scanner(is, false);
   if(is.fail()) return true; // the reader will refuse it
@@ -122,6 +154,19 @@ inline bool input_is_plausible(const std::string& text, bool obj)
     if(!is.good() && !is.eof()) return true;
   }
   return true;
+}
+
+inline bool soup_is_a_polygon_mesh(const std::string& text, bool obj)
+{
+  std::vector<Fuzz_kernel::Point_3> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  std::istringstream is(text);
+  const bool read = obj ? CGAL::IO::read_OBJ(is, points, polygons) : CGAL::IO::read_OFF(is, points, polygons);
+  if(!read) return false; // not even a soup (the Polyhedron reader may still take it, and hang)
+  for(const auto& f : polygons)
+    for(std::size_t i : f)
+      if(i >= points.size()) return false;
+  return CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons);
 }
 
 template <typename Mesh>
@@ -170,6 +215,7 @@ inline Fuzz_outcome run_fuzz_input(const std::uint8_t* data, std::size_t size,
     out.loaded = path == 0 ? read_direct(text, obj, m) : read_repaired_soup(text, obj, m);
     if(out.loaded) out.result = run_pipeline(m, opt);
   } else {
+    if(path == 1 && !soup_is_a_polygon_mesh(text, obj)) { out.skipped = true; return out; }
     Fuzz_polyhedron m;
     out.loaded = path == 1 ? read_direct(text, obj, m) : read_repaired_soup(text, obj, m);
     if(out.loaded) out.result = run_pipeline(m, opt);
