@@ -5,7 +5,8 @@
 // corner-preserving foliation method (or the plain one with --plain).
 //
 //   foliation_quad_mesh [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain]
-//                       [--tagging 0|1] [--allow-concave] [--report FILE.json] [--svg FILE.svg]
+//                       [--tagging 0|1] [--equal-weights] [--allow-concave] [--report FILE.json]
+//                       [--svg FILE.svg]
 //
 // INPUT: any format CGAL::IO::read_polygon_mesh() reads (default: data/plate_with_hole.off).
 // OUTPUT: .off, .obj or .ply (default: INPUT's name with "_quads.off", in the current directory).
@@ -51,15 +52,15 @@ struct Options
   std::string svg;
   double edge_length = 0;
   double quads = 0;
-  bool plain = false, allow_concave = false;
+  bool plain = false, allow_concave = false, equal_weights = false;
   int tagging = -1;
 };
 
 int usage(const char* program)
 {
   std::cerr << "usage: " << program
-            << " [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain] [--tagging 0|1] [--allow-concave]"
-               " [--report FILE.json] [--svg FILE.svg]\n";
+            << " [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain] [--tagging 0|1] [--equal-weights]"
+               " [--allow-concave] [--report FILE.json] [--svg FILE.svg]\n";
   return EXIT_FAILURE;
 }
 
@@ -189,12 +190,18 @@ bool write_json(const std::string& file, const Options& opt, const Result& r)
   for(std::size_t i = 0; i < r.tagging_candidates.size(); ++i) {
     const auto& c = r.tagging_candidates[i];
     o << (i ? "," : "") << "\n    {\"tagging\": " << c.tagging << ", \"status\": " << js(FQM::status_name(c.status))
-      << ", \"message\": " << js(c.message) << ", \"quads\": " << c.number_of_quads
+      << ", \"message\": " << js(c.message) << ", \"star_weights\": " << jarray(c.star_weights)
+      << ", \"automatic_weights\": " << (c.automatic_weights ? "true" : "false") << ", \"objective\": " << jn(c.objective)
+      << ", \"equal_weights_objective\": " << jn(c.equal_weights_objective)
+      << ", \"weight_search_maps\": " << c.number_of_weight_evaluations
+      << ", \"edge_length_variation\": " << jn(c.edge_length_variation) << ", \"quads\": " << c.number_of_quads
       << ", \"target_quads\": " << jn(c.target_number_of_quads) << ", \"quality\": " << jquality(c.quality) << "}";
   }
   o << "]},\n";
   o << "  \"cover_boundaries\": " << r.number_of_cover_boundaries << ",\n  \"star_weights\": " << jarray(r.star_weights)
-    << ",\n";
+    << ",\n  \"automatic_star_weights\": " << (r.automatic_star_weights ? "true" : "false")
+    << ",\n  \"star_weight_objective\": " << jn(r.star_weight_objective)
+    << ",\n  \"edge_length_variation\": " << jn(r.edge_length_variation) << ",\n";
   const auto& h = r.harmonic_map;
   o << "  \"harmonic_map\": {\"status\": " << js(FQM::status_name(h.status)) << ", \"message\": " << js(h.message)
     << ", \"energy\": " << jn(h.energy) << ", \"residual\": " << jn(h.residual) << ", \"iterations\": " << h.iterations
@@ -230,7 +237,7 @@ bool write_json(const std::string& file, const Options& opt, const Result& r)
   o << "],\n  \"all_corners_preserved\": " << (r.all_corners_preserved ? "true" : "false") << ",\n";
   const auto& t = r.timings;
   o << "  \"seconds\": {\"feasibility\": " << jn(t.feasibility) << ", \"cover\": " << jn(t.cover)
-    << ", \"star_graph\": " << jn(t.star_graph) << ", \"harmonic_map\": " << jn(t.harmonic_map)
+    << ", \"star_weights\": " << jn(t.star_weights) << ", \"star_graph\": " << jn(t.star_graph) << ", \"harmonic_map\": " << jn(t.harmonic_map)
     << ", \"foliation\": " << jn(t.foliation) << ", \"quad_extraction\": " << jn(t.quad_extraction)
     << ", \"quality\": " << jn(t.quality) << ", \"total\": " << jn(t.total) << "}\n}\n";
   return bool(o);
@@ -265,12 +272,16 @@ void print_summary(const Options& opt, const Result& r)
   }
   std::cout << ": " << r.feasibility.message << "\n";
   if(!r.ok()) return;
+  std::cout << "kept:           " << r.tagging_reason << "\n";
+  for(const auto& c : r.tagging_candidates) {
+    std::cout << "                " << FQM::internal::ep_candidate_name(c) << ": " << FQM::status_name(c.status) << ", "
+              << c.number_of_quads << " quads, valid " << (c.quality.is_structurally_valid() ? "yes" : "no")
+              << ", min SJ " << c.quality.min_scaled_jacobian << ", max aspect " << c.quality.max_aspect_ratio
+              << ", edge CV " << c.edge_length_variation << ", weights";
+    for(double w : c.star_weights) std::cout << " " << w;
+    std::cout << "\n";
+  }
   if(r.method == FQM::Method::CORNER_PRESERVING) {
-    std::cout << "tagging:        " << r.tagging << " (" << r.tagging_reason << ")\n";
-    for(const auto& c : r.tagging_candidates)
-      std::cout << "                tagging " << c.tagging << ": " << FQM::status_name(c.status) << ", "
-                << c.number_of_quads << " quads, valid " << (c.quality.is_structurally_valid() ? "yes" : "no")
-                << ", min SJ " << c.quality.min_scaled_jacobian << ", max aspect " << c.quality.max_aspect_ratio << "\n";
     std::size_t kept = 0;
     for(const auto& c : r.corners)
       if(c.preserved) ++kept;
@@ -347,6 +358,7 @@ int main(int argc, char** argv)
     const std::string a = argv[i];
     if(a == "--plain") opt.plain = true;
     else if(a == "--allow-concave") opt.allow_concave = true;
+    else if(a == "--equal-weights") opt.equal_weights = true;
     else if(a == "--tagging" && i + 1 < argc) {
       const std::string t = argv[++i];
       if(t != "0" && t != "1") return usage(argv[0]);
@@ -376,7 +388,7 @@ int main(int argc, char** argv)
   }
 
   Mesh quads;
-  const auto base = FQMP::allow_concave_corners(opt.allow_concave);
+  const auto base = FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights);
   const Result r = opt.tagging >= 0 ? run_with_size(mesh, quads, opt, FQMP::tagging(base, opt.tagging))
                                     : run_with_size(mesh, quads, opt, base);
   print_summary(opt, r);

@@ -16,6 +16,7 @@
 #include <CGAL/Foliation_quad_meshing/quad_extraction.h>
 #include <CGAL/Foliation_quad_meshing/quad_mesh_quality.h>
 #include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
+#include <CGAL/Foliation_quad_meshing/star_weights.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
 
 #include <CGAL/Dynamic_property_map.h>
@@ -30,6 +31,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <deque>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -40,8 +42,8 @@ namespace Foliation_quad_meshing {
 
 /*!
   \ingroup PkgFoliationQuadMeshingRef
-  \brief seconds spent in each step of the pipeline (for the corner-preserving method with
-  both taggings tried, steps 3 to 7 are those of the tagging kept; `total` includes both).
+  \brief seconds spent in each step of the pipeline (when several configurations are tried,
+  steps 3 to 7 are those of the configuration kept; `star_weights`, `quality` and `total` cover all).
 */
 struct Foliation_quad_mesh_timings
 {
@@ -49,6 +51,8 @@ struct Foliation_quad_mesh_timings
   double feasibility = 0;
   /// step 3: the partial double cover (`0` for the plain method)
   double cover = 0;
+  /// the automatic choice of the star weights (`Foliation_quad_meshing::choose_star_weights()`), all candidates
+  double star_weights = 0;
   /// step 4: the metric star graph
   double star_graph = 0;
   /// step 5: the graph-valued harmonic map
@@ -65,12 +69,26 @@ struct Foliation_quad_mesh_timings
 
 /*!
   \ingroup PkgFoliationQuadMeshingRef
-  \brief the outcome of the pipeline for one tagging of the corner-preserving method.
+  \brief the outcome of the pipeline for one configuration: a tagging of the corner-preserving
+  method (`-1` for the plain method) and the star weights.
 */
 struct Tagging_candidate
 {
-  /// the tagging, `0` or `1`
+  /// the tagging, `0` or `1` (`-1` for the plain method)
   int tagging = 0;
+  /// the star weights used, one per boundary of the surface foliated
+  std::vector<double> star_weights;
+  /// `true` iff the weights were chosen by `Foliation_quad_meshing::choose_star_weights()`
+  /// (or `choose_plain_star_weights()`), `false` for equal or user-given weights
+  bool automatic_weights = false;
+  /// the size-evenness objective of its harmonic map (see `Foliation_quad_meshing::Star_weight_choice`)
+  double objective = std::numeric_limits<double>::quiet_NaN();
+  /// for automatic weights: the objective at equal weights
+  double equal_weights_objective = std::numeric_limits<double>::quiet_NaN();
+  /// for automatic weights: the number of harmonic maps the weight search solved
+  std::size_t number_of_weight_evaluations = 0;
+  /// the coefficient of variation of its quad edge lengths (`Foliation_quad_meshing::edge_length_variation()`)
+  double edge_length_variation = std::numeric_limits<double>::quiet_NaN();
   /// `Status::OK` if steps 3 to 7 succeeded, else the status of the first failing step
   Status status = Status::INVALID_PARAMETER;
   /// the message of the last step run
@@ -86,6 +104,12 @@ struct Tagging_candidate
   Foliation_quad_mesh_timings timings;
   /// `true` iff `status == Status::OK`
   bool ok() const { return status == Status::OK; }
+  /// `true` iff OK, structurally valid, minimum scaled Jacobian at least `0.3` and maximum
+  /// aspect ratio at most `4`: the bar below which automatic weights are not trusted
+  bool meets_quality_bar() const
+  {
+    return ok() && quality.is_structurally_valid() && quality.min_scaled_jacobian >= 0.3 && quality.max_aspect_ratio <= 4;
+  }
 };
 
 /*!
@@ -149,15 +173,23 @@ struct Foliation_quad_mesh_result
   int tagging = -1;
   /// `true` iff the tagging was passed with the named parameter `tagging`
   bool tagging_forced = false;
-  /// why this tagging: forced, the only one that succeeded, or which measure decided
+  /// why this configuration (tagging and weights): forced, the only one that succeeded, or which measure decided
   std::string tagging_reason;
-  /// the candidates tried, in tagging order (two by default, one if forced, none for the plain method)
+  /// the configurations tried, in the order they were run: by default for the corner-preserving
+  /// method the two taggings with automatic weights (then with equal weights if neither met the
+  /// quality bar); for the plain method the automatic weights, then equal weights if they differ
   std::vector<Tagging_candidate> tagging_candidates;
   /// the number of boundaries of the partial double cover (`0` for the plain method)
   std::size_t number_of_cover_boundaries = 0;
 
   /// step 4: the star graph weights, one per boundary of the surface foliated
   std::vector<double> star_weights;
+  /// `true` iff `star_weights` were chosen automatically (the default)
+  bool automatic_star_weights = false;
+  /// the size-evenness objective of the map kept, and the edge-length variation of the output
+  double star_weight_objective = std::numeric_limits<double>::quiet_NaN();
+  /// the coefficient of variation of the output's edge lengths
+  double edge_length_variation = std::numeric_limits<double>::quiet_NaN();
 
   /// step 5: the report of the harmonic map (energy, iterations, factorisations, ...)
   Harmonic_map_report harmonic_map;
@@ -205,42 +237,73 @@ struct Foliation_quad_mesh_result
   bool ok() const { return status == Status::OK; }
 };
 
+namespace internal {
+
+// "tagging 1 with automatic weights", "equal weights", ...
+inline std::string ep_candidate_name(const Tagging_candidate& c)
+{
+  std::string weights = "its weights";
+  if(c.automatic_weights) weights = "automatic weights";
+  else if(std::all_of(c.star_weights.begin(), c.star_weights.end(), [](double w) { return w == 1.; }))
+    weights = "equal weights";
+  return (c.tagging >= 0 ? "tagging " + std::to_string(c.tagging) + " with " : std::string()) + weights;
+}
+
+} // namespace internal
+
 /*!
   \ingroup PkgFoliationQuadMeshingRef
-  \brief the criterion by which the corner-preserving entry point chooses between the two
-  taggings: returns `true` iff candidate `a` is better than candidate `b`.
+  \brief the criterion by which the entry points choose among the configurations they tried
+  (the two taggings, automatic or equal weights): returns `true` iff candidate `a` is better
+  than candidate `b`.
 
   Lexicographic, the first measure that differs decides:
   -# a candidate whose pipeline succeeded beats one that failed;
   -# a structurally valid quad mesh (`Quad_mesh_quality::is_structurally_valid()`) beats one that is not;
+  -# one that meets the quality bar (`Tagging_candidate::meets_quality_bar()`: minimum scaled
+     Jacobian at least `0.3`, maximum aspect ratio at most `4`) beats one that does not;
+  -# if both have a minimum scaled Jacobian of at least `0.5` and a maximum aspect ratio of at
+     most `4` (good quads either way), the more even quad sizes: the lower coefficient of
+     variation of the edge lengths, unless the two differ by at most `0.01` (measured on a plate
+     with two holes: tagging 0 gives 0.31 with minimum scaled Jacobian 0.64, tagging 1 gives
+     0.52 with 0.68; the next rule alone would keep the latter);
   -# the higher minimum scaled Jacobian, unless the two differ by at most `0.02`;
   -# the lower maximum aspect ratio, unless the two differ by at most 1% (relative);
   -# the quad count nearer the target: the mean of the two candidates'
      `Tagging_candidate::target_number_of_quads` (they differ only when the default edge length,
      derived from each cover's refined mesh, is used).
 
-  If no measure decides, neither is better (the entry point then keeps tagging `0`).
+  If no measure decides, neither is better (the entry point then keeps the one run first).
   When `reason` is not null it receives a sentence naming the deciding measure.
 */
 inline bool is_better_tagging(const Tagging_candidate& a, const Tagging_candidate& b, std::string* reason = nullptr)
 {
   std::ostringstream why;
-  bool decided = false, better = false;
+  bool better = false;
   const auto decide = [&](bool a_better, const std::string& s) {
-    decided = true;
     better = a_better;
     why << s;
   };
+  const auto name = [](const Tagging_candidate& c) { return internal::ep_candidate_name(c); };
+  const auto good = [](const Tagging_candidate& c) {
+    return c.quality.min_scaled_jacobian >= 0.5 && c.quality.max_aspect_ratio <= 4;
+  };
   if(a.ok() != b.ok()) {
-    decide(a.ok(), "only tagging " + std::to_string(a.ok() ? a.tagging : b.tagging) + " succeeded");
+    decide(a.ok(), "only " + name(a.ok() ? a : b) + " succeeded");
   } else if(!a.ok()) {
-    why << "both taggings failed";
-    decided = true;
-    better = false;
+    decide(false, "both failed");
   } else if(a.quality.is_structurally_valid() != b.quality.is_structurally_valid()) {
-    decide(a.quality.is_structurally_valid(),
-           "only tagging " + std::to_string(a.quality.is_structurally_valid() ? a.tagging : b.tagging) +
-             " gives a structurally valid quad mesh");
+    decide(a.quality.is_structurally_valid(), "only " + name(a.quality.is_structurally_valid() ? a : b) +
+                                                " gives a structurally valid quad mesh");
+  } else if(a.meets_quality_bar() != b.meets_quality_bar()) {
+    decide(a.meets_quality_bar(), "only " + name(a.meets_quality_bar() ? a : b) +
+                                    " meets the quality bar (minimum scaled Jacobian >= 0.3, maximum aspect ratio <= 4)");
+  } else if(good(a) && good(b) && std::abs(a.edge_length_variation - b.edge_length_variation) > 0.01) {
+    const bool ab = a.edge_length_variation < b.edge_length_variation;
+    std::ostringstream s;
+    s << "good quads either way, more even sizes (edge-length variation " << (ab ? a : b).edge_length_variation
+      << " vs " << (ab ? b : a).edge_length_variation << ")";
+    decide(ab, s.str());
   } else if(std::abs(a.quality.min_scaled_jacobian - b.quality.min_scaled_jacobian) > 0.02) {
     const bool ab = a.quality.min_scaled_jacobian > b.quality.min_scaled_jacobian;
     std::ostringstream s;
@@ -264,10 +327,9 @@ inline bool is_better_tagging(const Tagging_candidate& a, const Tagging_candidat
         << (da < db ? b : a).number_of_quads << " for " << target << ")";
       decide(da < db, s.str());
     } else {
-      why << "the two taggings are equally good";
+      decide(false, "equally good");
     }
   }
-  if(!decided) better = false;
   if(reason) *reason = why.str();
   return better;
 }
@@ -298,7 +360,6 @@ struct Ep_run
   Tagging_candidate candidate;
   QuadMesh quads;
   std::size_t number_of_cover_boundaries = 0;
-  std::vector<double> star_weights;
   Harmonic_map_report harmonic_map;
   std::vector<double> heights, circumferences;
   std::vector<int> zero_orders;
@@ -350,6 +411,7 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, double input
   run.candidate.timings.quality = ep_seconds(t);
   run.candidate.number_of_quads = faces(run.quads).size();
   run.candidate.target_number_of_quads = ep_target_number_of_quads(np, run.quad_extraction, input_area);
+  run.candidate.edge_length_variation = edge_length_variation(run.quads);
 }
 
 template <typename TriangleMesh, typename NamedParameters>
@@ -375,10 +437,46 @@ double ep_area(const TriangleMesh& tm, const NamedParameters& np)
   return a;
 }
 
-// Steps 3 to 7 of the corner-preserving method for one tagging.
+// Where the star weights of a run come from.
+enum class Ep_weights { AUTOMATIC, EQUAL, GIVEN };
+
+template <typename NamedParameters>
+Ep_weights ep_weight_mode(const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  if(!parameters::is_default_parameter<NamedParameters, fqm_np::boundary_weights_t>::value) return Ep_weights::GIVEN;
+  return choose_parameter(get_parameter(np, fqm_np::automatic_star_weights), true) ? Ep_weights::AUTOMATIC
+                                                                                  : Ep_weights::EQUAL;
+}
+
+// Records the weight search in the run; false (with the run failed) if it failed.
+template <typename QuadMesh>
+bool ep_record_weight_choice(const Star_weight_choice& w, double seconds, Ep_run<QuadMesh>& run)
+{
+  run.candidate.timings.star_weights = seconds;
+  run.candidate.automatic_weights = true;
+  run.candidate.equal_weights_objective = w.equal_weights_objective;
+  run.candidate.objective = w.objective;
+  run.candidate.number_of_weight_evaluations = w.number_of_evaluations;
+  if(w.ok()) return true;
+  run.candidate.status = w.status;
+  run.candidate.message = "star weights: " + w.message;
+  return false;
+}
+
+// A run failed at a stage: its status and the stage's message.
+template <typename QuadMesh>
+void ep_fail(Ep_run<QuadMesh>& run, Status status, const std::string& stage, const std::string& message)
+{
+  run.candidate.status = status;
+  run.candidate.message = stage + ": " + message;
+}
+
+// Steps 3 to 7 of the corner-preserving method for one tagging, with the weights of `mode`.
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
 void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, int tagging,
-                         double input_area, const NamedParameters& np, Ep_run<QuadMesh>& run)
+                         Ep_weights mode, double input_area, const NamedParameters& np, Ep_run<QuadMesh>& run)
 {
   typedef typename Get_traits<TriangleMesh, NamedParameters>::type GT;
   typedef Partial_double_cover<TriangleMesh, GT> Cover;
@@ -391,7 +489,7 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   run.candidate.timings.cover = ep_seconds(t);
   run.candidate.status = cs;
   run.candidate.message = cover.message();
-  if(cs != Status::OK) return;
+  if(cs != Status::OK) return ep_fail(run, cs, "partial double cover", cover.message());
   run.number_of_cover_boundaries = cover.number_of_boundaries();
 
   // The later steps work on the cover's own meshes: its point and index maps replace those of
@@ -399,38 +497,40 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   const auto cnp = np.vertex_point_map(get(CGAL::vertex_point, cover.sheet()))
                      .vertex_index_map(get(boost::vertex_index, cover.sheet()));
 
+  // The star weights: the automatic choice (the weights that make the quad sizes most even),
+  // equal weights, or the user's.
+  std::vector<double> weights(cover.number_of_boundaries(), 1.);
+  if(mode == Ep_weights::AUTOMATIC) {
+    t = std::chrono::steady_clock::now();
+    const Star_weight_choice w = choose_star_weights(cover, np);
+    if(!ep_record_weight_choice(w, ep_seconds(t), run)) return;
+    weights = w.weights;
+  }
+
   // Step 4: the metric star graph, one edge per boundary of the cover.
   t = std::chrono::steady_clock::now();
-  const Metric_star_graph star = make_metric_star_graph(cover, np);
+  const Metric_star_graph star = mode == Ep_weights::GIVEN
+                                   ? make_metric_star_graph(cover, np)
+                                   : make_metric_star_graph(cover, parameters::boundary_weights(weights));
   run.candidate.timings.star_graph = ep_seconds(t);
-  if(star.status != Status::OK) {
-    run.candidate.status = star.status;
-    run.candidate.message = "metric star graph: " + star.message;
-    return;
-  }
-  for(std::size_t i = 0; i < star.number_of_edges(); ++i) run.star_weights.push_back(star.weight(i));
+  if(star.status != Status::OK) return ep_fail(run, star.status, "metric star graph", star.message);
+  for(std::size_t i = 0; i < star.number_of_edges(); ++i) run.candidate.star_weights.push_back(star.weight(i));
 
   // Step 5: the graph-valued harmonic map from the cover to the star.
   t = std::chrono::steady_clock::now();
   std::vector<Star_point> phi(cover.mesh().number_of_vertices());
   run.harmonic_map = compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi), cnp);
   run.candidate.timings.harmonic_map = ep_seconds(t);
-  if(!run.harmonic_map.ok()) {
-    run.candidate.status = run.harmonic_map.status;
-    run.candidate.message = "harmonic map: " + run.harmonic_map.message;
-    return;
-  }
+  if(!run.harmonic_map.ok()) return ep_fail(run, run.harmonic_map.status, "harmonic map", run.harmonic_map.message);
+  if(mode != Ep_weights::AUTOMATIC)
+    run.candidate.objective = evaluate_star_weight_objective(cover.mesh(), CGAL::make_property_map(phi));
 
   // Step 6: the holomorphic quadratic differential: zeros, critical graph, cylinders.
   t = std::chrono::steady_clock::now();
   const auto fs = compute_cover_foliation_structure(cover, star, CGAL::make_property_map(phi), cnp);
   run.candidate.timings.foliation = ep_seconds(t);
   ep_record_foliation(fs, run);
-  if(!fs.ok()) {
-    run.candidate.status = fs.status;
-    run.candidate.message = "foliation: " + fs.message;
-    return;
-  }
+  if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
 
   // Step 7: the trajectories traced into quads, the half on the input's sheet kept.
   ep_extract_and_evaluate(tm, Method::CORNER_PRESERVING, input_area, np,
@@ -441,45 +541,43 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
                           run);
 }
 
-// Steps 4 to 7 of the plain method (there is no step 3).
+// Steps 4 to 7 of the plain method (there is no step 3), with the weights of `mode`
+// (`automatic`, for Ep_weights::AUTOMATIC, is the choice already made).
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
-void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, double input_area,
-                        const NamedParameters& np, Ep_run<QuadMesh>& run)
+void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, Ep_weights mode,
+                        const Star_weight_choice* automatic, double input_area, const NamedParameters& np,
+                        Ep_run<QuadMesh>& run)
 {
   run.candidate.tagging = -1;
+  std::vector<double> weights(report.boundary_loops.size(), 1.);
+  if(mode == Ep_weights::AUTOMATIC) {
+    if(!ep_record_weight_choice(*automatic, automatic->time, run)) return;
+    weights = automatic->weights;
+  }
 
   // Step 4: the metric star graph, one edge per boundary loop.
   auto t = std::chrono::steady_clock::now();
-  const Metric_star_graph star = make_plain_metric_star_graph(report, np);
+  const Metric_star_graph star = mode == Ep_weights::GIVEN
+                                   ? make_plain_metric_star_graph(report, np)
+                                   : make_plain_metric_star_graph(report, parameters::boundary_weights(weights));
   run.candidate.timings.star_graph = ep_seconds(t);
-  if(star.status != Status::OK) {
-    run.candidate.status = star.status;
-    run.candidate.message = "metric star graph: " + star.message;
-    return;
-  }
-  for(std::size_t i = 0; i < star.number_of_edges(); ++i) run.star_weights.push_back(star.weight(i));
+  if(star.status != Status::OK) return ep_fail(run, star.status, "metric star graph", star.message);
+  for(std::size_t i = 0; i < star.number_of_edges(); ++i) run.candidate.star_weights.push_back(star.weight(i));
 
   // Step 5: the graph-valued harmonic map from the input to the star.
   t = std::chrono::steady_clock::now();
   auto phi = get(CGAL::dynamic_vertex_property_t<Star_point>(), tm);
   run.harmonic_map = compute_plain_harmonic_map(tm, report, star, phi, np);
   run.candidate.timings.harmonic_map = ep_seconds(t);
-  if(!run.harmonic_map.ok()) {
-    run.candidate.status = run.harmonic_map.status;
-    run.candidate.message = "harmonic map: " + run.harmonic_map.message;
-    return;
-  }
+  if(!run.harmonic_map.ok()) return ep_fail(run, run.harmonic_map.status, "harmonic map", run.harmonic_map.message);
+  if(mode != Ep_weights::AUTOMATIC) run.candidate.objective = evaluate_star_weight_objective(tm, phi, np);
 
   // Step 6: the holomorphic quadratic differential.
   t = std::chrono::steady_clock::now();
   const auto fs = compute_foliation_structure(tm, star, phi, np);
   run.candidate.timings.foliation = ep_seconds(t);
   ep_record_foliation(fs, run);
-  if(!fs.ok()) {
-    run.candidate.status = fs.status;
-    run.candidate.message = "foliation: " + fs.message;
-    return;
-  }
+  if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
 
   // Step 7: the trajectories traced into quads.
   ep_extract_and_evaluate(tm, Method::PLAIN, input_area, np,
@@ -494,7 +592,10 @@ template <typename TriangleMesh, typename QuadMesh>
 void ep_finish(Ep_run<QuadMesh>& run, Foliation_quad_mesh_result<TriangleMesh>& r, QuadMesh& quad_mesh)
 {
   r.number_of_cover_boundaries = run.number_of_cover_boundaries;
-  r.star_weights = run.star_weights;
+  r.star_weights = run.candidate.star_weights;
+  r.automatic_star_weights = run.candidate.automatic_weights;
+  r.star_weight_objective = run.candidate.objective;
+  r.edge_length_variation = run.candidate.edge_length_variation;
   r.harmonic_map = run.harmonic_map;
   r.cylinder_heights = run.heights;
   r.cylinder_circumferences = run.circumferences;
@@ -506,6 +607,13 @@ void ep_finish(Ep_run<QuadMesh>& run, Foliation_quad_mesh_result<TriangleMesh>& 
   const Foliation_quad_mesh_timings& t = run.candidate.timings;
   r.timings.cover = t.cover;
   r.timings.star_graph = t.star_graph;
+  // the weight searches and quality evaluations of every configuration tried
+  r.timings.star_weights = 0;
+  r.timings.quality = 0;
+  for(const Tagging_candidate& c : r.tagging_candidates) {
+    r.timings.star_weights += c.timings.star_weights;
+    r.timings.quality += c.timings.quality;
+  }
   r.timings.harmonic_map = t.harmonic_map;
   r.timings.foliation = t.foliation;
   r.timings.quad_extraction = t.quad_extraction;
@@ -523,6 +631,25 @@ void ep_finish(Ep_run<QuadMesh>& run, Foliation_quad_mesh_result<TriangleMesh>& 
   // the output is written only now, on success
   CGAL::clear(quad_mesh);
   CGAL::copy_face_graph(run.quads, quad_mesh);
+}
+
+// The best run by is_better_tagging() (the first one on ties), and why, against each other run.
+template <typename QuadMesh>
+std::size_t ep_pick(const std::deque<Ep_run<QuadMesh> >& runs, std::string& reason)
+{
+  std::size_t best = 0;
+  for(std::size_t i = 1; i < runs.size(); ++i)
+    if(is_better_tagging(runs[i].candidate, runs[best].candidate)) best = i;
+  std::ostringstream why;
+  why << ep_candidate_name(runs[best].candidate) << " kept";
+  for(std::size_t i = 0; i < runs.size(); ++i) {
+    if(i == best) continue;
+    std::string w;
+    is_better_tagging(runs[best].candidate, runs[i].candidate, &w);
+    why << (i == 0 || (i == 1 && best == 0) ? ": " : "; ") << "over " << ep_candidate_name(runs[i].candidate) << ", " << w;
+  }
+  reason = why.str();
+  return best;
 }
 
 // For each input corner, the quad mesh vertex at it and its number of quads.
@@ -592,6 +719,13 @@ void ep_corner_outcomes(const TriangleMesh& tm, const QuadMesh& quads, const Nam
   simple zeros (valence-6 vertices) that Gauss-Bonnet forces on a genus-0 surface with `b >= 2`
   boundary loops.
 
+  <b>Star weights.</b> By default the weights are chosen by
+  `Foliation_quad_meshing::choose_plain_star_weights()`; when they are not all equal, steps 4 to
+  7 also run with equal weights and the better mesh is kept by
+  `Foliation_quad_meshing::is_better_tagging()` (the size objective does not always follow the
+  measured edge lengths, so the automatic weights never make the output worse by that criterion).
+  `boundary_weights` and `automatic_star_weights(false)` as for the corner-preserving method.
+
   The steps: (2) `Foliation_quad_meshing::analyze_plain_foliation_feasibility()`,
   (4) `Foliation_quad_meshing::make_plain_metric_star_graph()`,
   (5) `Foliation_quad_meshing::compute_plain_harmonic_map()`,
@@ -631,11 +765,22 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
     return r;
   }
 
-  // Steps 4 to 7 (no step 3: the input itself is foliated).
-  FQM::internal::Ep_run<QuadMesh> run;
-  FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::ep_area(tm, np), np, run);
-  r.timings.quality = run.candidate.timings.quality;
-  FQM::internal::ep_finish(run, r, quad_mesh);
+  // Steps 4 to 7 (no step 3: the input itself is foliated), with the automatic weights by
+  // default; if they are not all equal, with equal weights as well, the better mesh kept.
+  const double area = FQM::internal::ep_area(tm, np);
+  const FQM::internal::Ep_weights mode = FQM::internal::ep_weight_mode(np);
+  FQM::Star_weight_choice w;
+  if(mode == FQM::internal::Ep_weights::AUTOMATIC) w = FQM::choose_plain_star_weights(tm, r.feasibility, np);
+  std::deque<FQM::internal::Ep_run<QuadMesh> > runs(1);
+  FQM::internal::ep_run_plain_steps(tm, r.feasibility, mode, &w, area, np, runs[0]);
+  if(mode == FQM::internal::Ep_weights::AUTOMATIC &&
+     (!w.ok() || std::any_of(w.weights.begin(), w.weights.end(), [](double x) { return x != 1.; }))) {
+    runs.emplace_back();
+    FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, &w, area, np, runs.back());
+  }
+  for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
+  const std::size_t kept = FQM::internal::ep_pick(runs, r.tagging_reason);
+  FQM::internal::ep_finish(runs[kept], r, quad_mesh);
   if(r.ok()) {
     std::ostringstream msg;
     msg << "plain foliation quad mesh: " << r.number_of_quads << " quads, " << r.number_of_singularities
@@ -664,12 +809,20 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   -# the quads, `Foliation_quad_meshing::extract_corner_preserving_quad_mesh()`, followed by
      `Foliation_quad_meshing::evaluate_quad_mesh_quality()`.
 
-  <b>Tagging.</b> Unless the named parameter `tagging` is passed, steps 3 to 7 run for both
-  alternating taggings and the better quad mesh is kept, by the lexicographic criterion of
-  `Foliation_quad_meshing::is_better_tagging()` (success, structural validity, minimum scaled
-  Jacobian unless within `0.02`, maximum aspect ratio unless within 1%, quad count nearest the
-  target; tagging `0` on a tie). The result names the tagging, the reason, and both candidates'
-  measures.
+  <b>Star weights and tagging.</b> The weights of the star graph (the cylinder heights) are the
+  method's free parameters. By default they are chosen per tagging by
+  `Foliation_quad_meshing::choose_star_weights()`, so that the quads have sizes as even as
+  possible, and steps 3 to 7 run for both alternating taggings; the better quad mesh is kept by
+  the lexicographic criterion of `Foliation_quad_meshing::is_better_tagging()` (success,
+  structural validity, the quality bar, then the more even edge lengths when both have good quads,
+  then minimum scaled Jacobian, maximum aspect ratio, quad count nearest the target; the first
+  one run on a tie). If no configuration meets the quality bar (minimum scaled Jacobian `0.3`,
+  maximum aspect ratio `4`), both taggings are run again with equal weights and compete as well.
+  `tagging` forces one tagging, `boundary_weights` gives the weights, and
+  `automatic_star_weights(false)` uses equal weights. The result names the configuration kept,
+  the reason, and every candidate's weights, objective and measures. Cost: the weight search
+  solves about 20 to 30 harmonic maps per tagging on a kept Laplacian (measured: 1.3 to 2.5
+  times the run with equal weights, see the benchmark notes).
 
   <b>No corners.</b> If no boundary vertex of `tm` is a corner, the corner-preserving method has
   nothing to preserve and its cover does not exist; this function then runs
@@ -727,9 +880,15 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
     \cgalParamNEnd
     \cgalParamNBegin{boundary_weights}
       \cgalParamDescription{the star graph weights, one per boundary of the partial double cover
-        (one per boundary loop for the plain method)}
+        (one per boundary loop for the plain method); no weight search then runs}
       \cgalParamType{`std::vector<double>`}
-      \cgalParamDefault{all weights `1`}
+      \cgalParamDefault{chosen automatically (see above)}
+    \cgalParamNEnd
+    \cgalParamNBegin{automatic_star_weights}
+      \cgalParamDescription{if `false` (and `boundary_weights` is not given), all weights are `1`;
+        the search's own parameters are those of `Foliation_quad_meshing::choose_star_weights()`}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`true`}
     \cgalParamNEnd
     \cgalParamNBegin{target_edge_length}
       \cgalParamDescription{the target edge length of the quads, on the input}
@@ -795,35 +954,33 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     return r;
   }
 
-  // Steps 3 to 7 for the forced tagging, or for both.
+  // Steps 3 to 7 for the forced tagging, or for both, with the automatic weights by default;
+  // if no configuration meets the quality bar, with equal weights as well.
   const double area = FQM::internal::ep_area(tm, np);
+  const FQM::internal::Ep_weights mode = FQM::internal::ep_weight_mode(np);
   r.tagging_forced = !FQM::parameters::is_default_parameter<NamedParameters, FQM::fqm_np::tagging_t>::value;
-  std::vector<FQM::internal::Ep_run<QuadMesh> > runs;
+  std::vector<int> taggings = {0, 1};
   if(r.tagging_forced) {
     using FQM::parameters::choose_parameter;
     using FQM::parameters::get_parameter;
-    const int t = int(choose_parameter(get_parameter(np, FQM::fqm_np::tagging), 0));
-    runs.resize(1);
-    FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, area, np, runs[0]);
-  } else {
-    runs.resize(2);
-    for(int t = 0; t < 2; ++t) FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, area, np, runs[std::size_t(t)]);
+    taggings = {int(choose_parameter(get_parameter(np, FQM::fqm_np::tagging), 0))};
   }
-  for(const auto& run : runs) {
-    r.tagging_candidates.push_back(run.candidate);
-    r.timings.quality += run.candidate.timings.quality;
+  std::deque<FQM::internal::Ep_run<QuadMesh> > runs;
+  for(int t : taggings) {
+    runs.emplace_back();
+    FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, mode, area, np, runs.back());
   }
+  if(mode == FQM::internal::Ep_weights::AUTOMATIC &&
+     std::none_of(runs.begin(), runs.end(), [](const auto& run) { return run.candidate.meets_quality_bar(); }))
+    for(int t : taggings) {
+      runs.emplace_back();
+      FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, FQM::internal::Ep_weights::EQUAL, area, np, runs.back());
+    }
+  for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
 
-  // The choice of the tagging.
-  std::size_t kept = 0;
-  if(r.tagging_forced) {
-    r.tagging_reason = "forced by the named parameter tagging";
-  } else {
-    std::string why;
-    kept = FQM::is_better_tagging(runs[1].candidate, runs[0].candidate, &why) ? 1 : 0;
-    if(kept == 0 && runs[0].candidate.ok()) FQM::is_better_tagging(runs[0].candidate, runs[1].candidate, &why);
-    r.tagging_reason = "tagging " + std::to_string(runs[kept].candidate.tagging) + " kept: " + why;
-  }
+  // The choice of the configuration.
+  const std::size_t kept = FQM::internal::ep_pick(runs, r.tagging_reason);
+  if(r.tagging_forced) r.tagging_reason = "tagging forced by the named parameter tagging; " + r.tagging_reason;
   r.tagging = runs[kept].candidate.tagging;
   FQM::internal::ep_finish(runs[kept], r, quad_mesh);
   if(r.ok()) {

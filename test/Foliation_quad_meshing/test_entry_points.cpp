@@ -328,11 +328,20 @@ BOOST_AUTO_TEST_CASE(default_tagging_is_the_better_one)
     Surface_mesh out;
     const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, out);
     BOOST_REQUIRE(r.ok());
-    BOOST_REQUIRE_EQUAL(r.tagging_candidates.size(), 2u);
+    // both taggings with automatic weights, then both with equal weights if neither met the quality bar
+    BOOST_REQUIRE(r.tagging_candidates.size() == 2u || r.tagging_candidates.size() == 4u);
     BOOST_CHECK(!r.tagging_forced);
-    const auto& chosen = r.tagging_candidates[std::size_t(r.tagging)];
-    const auto& other = r.tagging_candidates[std::size_t(1 - r.tagging)];
-    BOOST_CHECK(!FQM::is_better_tagging(other, chosen));
+    std::size_t kept = r.tagging_candidates.size();
+    for(std::size_t i = 0; i < r.tagging_candidates.size(); ++i) {
+      const auto& c = r.tagging_candidates[i];
+      BOOST_CHECK_EQUAL(c.tagging, int(i % 2));
+      BOOST_CHECK_EQUAL(c.automatic_weights, i < 2);
+      if(kept == r.tagging_candidates.size() && c.tagging == r.tagging && c.star_weights == r.star_weights) kept = i;
+    }
+    BOOST_REQUIRE_LT(kept, r.tagging_candidates.size());
+    const auto& chosen = r.tagging_candidates[kept];
+    const auto& other = r.tagging_candidates[kept % 2 == 0 ? kept + 1 : kept - 1];
+    for(const auto& c : r.tagging_candidates) BOOST_CHECK(!FQM::is_better_tagging(c, chosen));
     BOOST_CHECK(!r.tagging_reason.empty());
     BOOST_CHECK_EQUAL(chosen.number_of_quads, r.number_of_quads);
     BOOST_TEST_MESSAGE("tagging " << r.tagging << ": " << r.tagging_reason << " (SJ " << chosen.quality.min_scaled_jacobian

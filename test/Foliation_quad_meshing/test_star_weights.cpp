@@ -8,6 +8,7 @@
 #define BOOST_TEST_MODULE test_star_weights
 #include <boost/test/unit_test.hpp>
 
+#include <CGAL/corner_preserving_foliation_quad_mesh.h>
 #include <CGAL/Foliation_quad_meshing/star_weights.h>
 
 #include "fqm_test_meshes.h"
@@ -152,30 +153,84 @@ BOOST_AUTO_TEST_CASE(search_respects_the_sheet_swap_and_improves)
   BOOST_CHECK(FQM::choose_star_weights(cover, FQMP::weight_ratio_range(0.5)).status == FQM::Status::INVALID_PARAMETER);
 }
 
-// On the one-hole plate the automatic choice evens the quad edge lengths out compared with
-// equal weights, at the same quad count target, and keeps the quality bar.
-BOOST_AUTO_TEST_CASE(automatic_weights_even_out_quad_sizes)
+// The entry points' default (automatic weights) against equal weights, at the same quad count
+// target, on plates with holes, flat and on a saddle: the targets for the corner method
+// (edge-length variation <= 0.35, never worse than equal weights, min scaled Jacobian >= 0.5,
+// max aspect <= 4) and, for the plain method, never worse than equal weights (it keeps the
+// equal-weight mesh when that one is better).
+BOOST_AUTO_TEST_CASE(entry_points_even_out_quad_sizes)
+{
+  const auto saddle = [](const fqm_test::Point_3& q) { return fqm_test::on_saddle(q, 0.15, 2.0, 1.0); };
+  const std::vector<std::pair<std::string, fqm_test::Soup> > inputs = {
+    {"one hole", one_hole()}, {"two holes", two_holes()}, {"two holes, saddle", fqm_test::mapped(two_holes(), saddle)}};
+  const auto np = FQMP::number_of_quads(300.);
+  for(const auto& in : inputs) {
+    const Surface_mesh p = fqm_test::to_mesh<Surface_mesh>(in.second);
+    Surface_mesh q_equal, q_auto, p_equal, p_auto;
+    const auto e = CGAL::corner_preserving_foliation_quad_mesh(p, q_equal, FQMP::automatic_star_weights(np, false));
+    const auto a = CGAL::corner_preserving_foliation_quad_mesh(p, q_auto, np);
+    BOOST_TEST_INFO(in.first);
+    BOOST_REQUIRE_MESSAGE(e.ok(), e.message);
+    BOOST_REQUIRE_MESSAGE(a.ok(), a.message);
+    const double cv_e = FQM::edge_length_variation(q_equal), cv_a = FQM::edge_length_variation(q_auto);
+    BOOST_TEST_MESSAGE(in.first << ", corner: equal CV " << cv_e << " (" << e.number_of_quads << " quads, " << e.timings.total
+                       << " s); automatic CV " << cv_a << " (" << a.number_of_quads << " quads, " << a.timings.total
+                       << " s); " << a.tagging_reason);
+    BOOST_CHECK(!e.automatic_star_weights);
+    BOOST_CHECK(a.automatic_star_weights);
+    BOOST_CHECK_CLOSE(a.edge_length_variation, cv_a, 1e-9);
+    BOOST_CHECK_LE(cv_a, 0.35);
+    BOOST_CHECK_LE(cv_a, cv_e + 1e-12);
+    BOOST_CHECK_GE(a.min_scaled_jacobian, 0.5);
+    BOOST_CHECK_LE(a.max_aspect_ratio, 4.0);
+    BOOST_CHECK(a.quality.is_structurally_valid());
+    BOOST_CHECK_EQUAL(faces(q_auto).size(), a.number_of_quads);
+    BOOST_CHECK_LE(a.star_weight_objective, a.tagging_candidates[0].equal_weights_objective + 1e-12);
+    // swapped boundaries of the cover share their weight
+    BOOST_CHECK_EQUAL(a.star_weights.size(), a.number_of_cover_boundaries);
+    for(const auto& c : a.tagging_candidates) {
+      BOOST_TEST_MESSAGE("  candidate " << FQM::internal::ep_candidate_name(c) << ": CV " << c.edge_length_variation
+                         << ", min SJ " << c.quality.min_scaled_jacobian << ", objective " << c.objective << " (equal "
+                         << c.equal_weights_objective << "), " << c.number_of_weight_evaluations << " maps, "
+                         << c.timings.star_weights << " s");
+      BOOST_CHECK(c.automatic_weights);
+      BOOST_CHECK_GE(c.number_of_weight_evaluations, 1u);
+    }
+
+    const auto pe = CGAL::foliation_quad_mesh(p, p_equal, FQMP::automatic_star_weights(np, false));
+    const auto pa = CGAL::foliation_quad_mesh(p, p_auto, np);
+    BOOST_REQUIRE_MESSAGE(pe.ok(), pe.message);
+    BOOST_REQUIRE_MESSAGE(pa.ok(), pa.message);
+    BOOST_TEST_MESSAGE(in.first << ", plain: equal CV " << pe.edge_length_variation << ", kept CV " << pa.edge_length_variation
+                       << "; " << pa.tagging_reason);
+    BOOST_CHECK_LE(pa.edge_length_variation, pe.edge_length_variation + 0.01);
+    BOOST_CHECK_GE(pa.tagging_candidates.size(), 1u);
+    BOOST_CHECK_LE(pa.tagging_candidates.size(), 2u);
+  }
+}
+
+// Explicit weights are used as given (no search), and equal weights on request.
+BOOST_AUTO_TEST_CASE(explicit_weights_are_kept)
 {
   const Surface_mesh p = fqm_test::to_mesh<Surface_mesh>(one_hole());
-  const auto rep = FQM::analyze_corner_preserving_feasibility(p);
+  Surface_mesh q;
+  const std::vector<double> w = {1.0, 1.5, 0.5, 0.5};
+  const auto r = CGAL::corner_preserving_foliation_quad_mesh(p, q, FQMP::boundary_weights(FQMP::tagging(0), w));
+  BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+  BOOST_CHECK(!r.automatic_star_weights);
+  BOOST_CHECK(r.star_weights == w);
+  BOOST_CHECK_EQUAL(r.tagging_candidates.size(), 1u);
+  BOOST_CHECK_EQUAL(r.tagging_candidates[0].number_of_weight_evaluations, 0u);
+  BOOST_CHECK_EQUAL(r.timings.star_weights, 0.);
+  const auto e = CGAL::corner_preserving_foliation_quad_mesh(p, q, FQMP::automatic_star_weights(false));
+  BOOST_REQUIRE(e.ok());
+  for(double x : e.star_weights) BOOST_CHECK_EQUAL(x, 1.);
+  // a two-boundary surface (an annulus, plain method): the weights only scale the map, no search
+  const Surface_mesh ann = fqm_test::to_mesh<Surface_mesh>(fqm_test::annulus(0.5, 1.0, 48, 0.08));
+  const auto rep = FQM::analyze_plain_foliation_feasibility(ann);
   BOOST_REQUIRE(rep.ok());
-  Surface_mesh q_equal, q_auto;
-  const auto np = FQMP::number_of_quads(300.);
-  const auto e = FQM::choose_star_weights_and_tagging(p, rep, q_equal, FQMP::boundary_weights(np, std::vector<double>(4, 1.0)));
-  const auto a = FQM::choose_star_weights_and_tagging(p, rep, q_auto, np);
-  BOOST_REQUIRE_MESSAGE(e.ok(), e.message);
-  BOOST_REQUIRE_MESSAGE(a.ok(), a.message);
-  for(const auto& c : a.candidates) BOOST_TEST_MESSAGE("  candidate: " << c.message);
-  const double cv_e = FQM::edge_length_variation(q_equal), cv_a = FQM::edge_length_variation(q_auto);
-  BOOST_TEST_MESSAGE("one hole: equal weights tagging " << e.tagging << " CV " << cv_e << " (" << faces(q_equal).size()
-                     << " quads); automatic tagging " << a.tagging << " CV " << cv_a << " (" << faces(q_auto).size()
-                     << " quads), " << a.message << ", " << a.time << " s");
-  BOOST_CHECK_LT(cv_a, cv_e);
-  BOOST_CHECK(a.automatic);
-  const auto& k = a.candidates[a.chosen];
-  BOOST_CHECK(k.meets_quality_bar);
-  BOOST_CHECK_GE(k.quality.min_scaled_jacobian, 0.5);
-  BOOST_CHECK_LE(k.quality.max_aspect_ratio, 4.0);
-  BOOST_CHECK_EQUAL(a.candidates.size(), 2u);
-  BOOST_CHECK_EQUAL(faces(q_auto).size(), k.number_of_quads);
+  const auto c = FQM::choose_plain_star_weights(ann, rep);
+  BOOST_CHECK(c.ok());
+  BOOST_CHECK_EQUAL(c.number_of_evaluations, 1u);
+  BOOST_CHECK(c.weights == std::vector<double>(2, 1.0));
 }

@@ -165,15 +165,21 @@ typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<doub
 
 namespace internal {
 
+template <typename NamedParameters>
+using Harmonic_map_solver_traits =
+  typename internal_np::Lookup_named_param_def<internal_np::sparse_linear_solver_t, NamedParameters,
+                                               Default_harmonic_map_solver>::type;
+
 // Reads the solver options, runs the reference or production solver on `P`, returns the state.
+// `kept`, if not null, is a signed Laplacian of P's graph kept by the caller across solves.
 template <typename NamedParameters, typename InitialValue>
-Harmonic_map_report solve_star_map_problem(const Star_map_problem& P, Star_map_state& s, bool has_initial,
-                                           InitialValue initial, const NamedParameters& np)
+Harmonic_map_report solve_star_map_problem(
+  const Star_map_problem& P, Star_map_state& s, bool has_initial, InitialValue initial, const NamedParameters& np,
+  Signed_laplacian<typename Harmonic_map_solver_traits<NamedParameters>::Solver>* kept = nullptr)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  typedef typename internal_np::Lookup_named_param_def<internal_np::sparse_linear_solver_t, NamedParameters,
-                                                       Default_harmonic_map_solver>::type Solver_traits;
+  typedef Harmonic_map_solver_traits<NamedParameters> Solver_traits;
   const double tol = choose_parameter(get_parameter(np, fqm_np::harmonic_map_tolerance), 1e-10);
   const double ctr = choose_parameter(get_parameter(np, fqm_np::center_threshold), 1e-12);
   const bool reference = choose_parameter(get_parameter(np, fqm_np::use_reference_solver), false);
@@ -202,7 +208,11 @@ Harmonic_map_report solve_star_map_problem(const Star_map_problem& P, Star_map_s
   Star_map_solver S(P, ctr);
   Solver_statistics st;
   if(reference) S.solve_reference(s, tol, max_sweeps, st);
-  else {
+  else if(kept != nullptr) {
+    Production_solver<typename Solver_traits::Solver> ps(S, *kept);
+    ps.trace = verbose;
+    ps.solve(s, !has_initial, tol, max_fact, max_sweeps, st);
+  } else {
     Solver_traits traits = choose_parameter<Solver_traits>(get_parameter(np, internal_np::sparse_linear_solver));
     Production_solver<typename Solver_traits::Solver> ps(S, traits.solver());
     ps.trace = verbose;
@@ -247,29 +257,6 @@ Harmonic_map_report solve_star_map_problem(const Star_map_problem& P, Star_map_s
 }
 
 // Checks the star and returns "" or an error message.
-// Solves P from the named parameter `initial_harmonic_map` if given (read at `key(i)` for the
-// problem's vertex i), and returns the solver's report carrying the Laplacian's statistics
-// gathered in `laplacian` (clamped weights, smallest weight) with `flips` and `time_laplacian`.
-template <typename Key, typename KeyOf, typename NamedParameters>
-Harmonic_map_report solve_with_laplacian_report(const Star_map_problem& P, Star_map_state& s, KeyOf key,
-                                                const Harmonic_map_report& laplacian, std::size_t flips,
-                                                double time_laplacian, const NamedParameters& np)
-{
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  const bool has_initial = !parameters::is_default_parameter<NamedParameters, fqm_np::initial_harmonic_map_t>::value;
-  const auto initial = choose_parameter(get_parameter(np, fqm_np::initial_harmonic_map),
-                                        CGAL::Constant_property_map<Key, Star_point>(Star_point()));
-  Harmonic_map_report r = solve_star_map_problem(
-    P, s, has_initial, [&](std::size_t i) { return Star_point(get(initial, key(i))); }, np);
-  r.number_of_flips = flips;
-  r.number_of_clamped_weights = laplacian.number_of_clamped_weights;
-  r.number_of_clamped_free_border_weights = laplacian.number_of_clamped_free_border_weights;
-  r.smallest_weight = laplacian.smallest_weight;
-  r.time_laplacian = time_laplacian;
-  return r;
-}
-
 inline std::string check_star(const Metric_star_graph& star, std::size_t expected_edges)
 {
   std::ostringstream msg;
@@ -351,6 +338,109 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// A star-map problem whose graph (Laplacian, Dirichlet vertices, restricted vertices) stays
+// fixed while the star's leg lengths change. Every harmonic map function builds one and
+// solves it once; the weight search (star_weights.h) solves one for many stars, so that the
+// intrinsic Delaunay Laplacian is built once and the sparse pattern analysed once: each solve
+// then costs numeric factorisations only. Not copyable (the Laplacian refers to `P`).
+template <typename SolverTraits>
+struct Reusable_star_map_problem
+{
+  Star_map_problem P;
+  Harmonic_map_report laplacian; // the Laplacian's statistics (clamped weights, smallest weight)
+  std::size_t flips = 0;
+  double time_laplacian = 0;
+  SolverTraits traits;
+  std::unique_ptr<Signed_laplacian<typename SolverTraits::Solver> > L;
+
+  Reusable_star_map_problem() = default;
+  Reusable_star_map_problem(const Reusable_star_map_problem&) = delete;
+  Reusable_star_map_problem& operator=(const Reusable_star_map_problem&) = delete;
+
+  // The graph part: `n` vertices, their Dirichlet legs and restrictions set in `P` beforehand,
+  // `edges` with their weights (negative ones clamped to 0 and counted).
+  template <typename NamedParameters>
+  void set_graph(std::size_t n, std::vector<Weighted_edge>& edges, const NamedParameters& np,
+                 std::chrono::steady_clock::time_point t0)
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    clamp_weights(edges, P.fixed, laplacian);
+    P.set_edges(n, edges);
+    traits = choose_parameter<SolverTraits>(get_parameter(np, internal_np::sparse_linear_solver));
+    L.reset(new Signed_laplacian<typename SolverTraits::Solver>(P, traits.solver()));
+    time_laplacian = seconds_since(t0);
+  }
+
+  // Solves for the leg lengths of `star` from `initial(i)` (problem vertex i) if `has_initial`,
+  // else from the harmonic-measure start; the report carries the Laplacian's statistics.
+  template <typename NamedParameters, typename InitialValue>
+  Harmonic_map_report solve(const Metric_star_graph& star, bool has_initial, InitialValue initial, Star_map_state& s,
+                            const NamedParameters& np)
+  {
+    fill_legs(star, P);
+    Harmonic_map_report r = solve_star_map_problem(P, s, has_initial, initial, np, L.get());
+    r.number_of_flips = flips;
+    r.number_of_clamped_weights = laplacian.number_of_clamped_weights;
+    r.number_of_clamped_free_border_weights = laplacian.number_of_clamped_free_border_weights;
+    r.smallest_weight = laplacian.smallest_weight;
+    r.time_laplacian = time_laplacian;
+    return r;
+  }
+
+  // The same, from the named parameter `initial_harmonic_map` of `np` if given (read at `key(i)`).
+  template <typename Key, typename KeyOf, typename NamedParameters>
+  Harmonic_map_report solve(const Metric_star_graph& star, KeyOf key, Star_map_state& s, const NamedParameters& np)
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    const bool has_initial = !parameters::is_default_parameter<NamedParameters, fqm_np::initial_harmonic_map_t>::value;
+    const auto initial = choose_parameter(get_parameter(np, fqm_np::initial_harmonic_map),
+                                          CGAL::Constant_property_map<Key, Star_point>(Star_point()));
+    return solve(star, has_initial, [&](std::size_t i) { return Star_point(get(initial, key(i))); }, s, np);
+  }
+};
+
+
+// The problem of compute_graph_valued_harmonic_map() on `tm`: vertex i is vd[i], in the order
+// of vertices(tm) (a Surface_mesh holding garbage has indices past its live vertex count).
+// Returns "" or what is wrong with `fixed`.
+template <typename TriangleMesh, typename FixedMap, typename NamedParameters, typename SolverTraits>
+std::string build_graph_valued_problem(const TriangleMesh& tm, std::size_t number_of_legs, FixedMap fixed,
+                                       const NamedParameters& np,
+                                       std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vd,
+                                       Reusable_star_map_problem<SolverTraits>& R)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto compact_index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
+  vd.clear();
+  for(vertex_descriptor v : vertices(tm)) {
+    put(compact_index, v, vd.size());
+    vd.push_back(v);
+  }
+  const std::size_t n = vd.size();
+  Star_map_problem& P = R.P;
+  P.fixed.assign(n, -1);
+  P.restricted.assign(n, 0);
+  bool any_fixed = false;
+  for(std::size_t i = 0; i < n; ++i) {
+    const long f = long(get(fixed, vd[i]));
+    if(f < -1 || f >= long(number_of_legs)) return "the fixed map gives a leg outside [-1, number of star edges)";
+    P.fixed[i] = int(f);
+    any_fixed = any_fixed || f >= 0;
+  }
+  if(!any_fixed) return "no vertex is fixed: the harmonic map is not defined";
+  const auto restricted = choose_parameter(get_parameter(np, fqm_np::invariant_legs_only_map),
+                                           CGAL::Constant_property_map<vertex_descriptor, bool>(false));
+  for(std::size_t i = 0; i < n; ++i) P.restricted[i] = get(restricted, vd[i]) ? 1 : 0;
+  std::vector<Weighted_edge> edges = intrinsic_delaunay_weights(
+    tm, parameters::combine(np, CGAL::parameters::vertex_index_map(compact_index)), R.flips);
+  R.set_graph(n, edges, np, t0);
+  return "";
+}
 } // namespace internal
 
 /*!
@@ -489,48 +579,14 @@ Harmonic_map_report compute_graph_valued_harmonic_map(const TriangleMesh& tm, co
   Harmonic_map_report r;
   r.message = internal::check_star(star, std::size_t(-1));
   if(!r.message.empty()) return r;
-  // The vertices numbered 0..n-1 in the order of vertices(tm): a Surface_mesh holding garbage
-  // has indices past its live vertex count.
-  auto compact_index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
   std::vector<vertex_descriptor> vd;
-  for(vertex_descriptor v : vertices(tm)) {
-    put(compact_index, v, vd.size());
-    vd.push_back(v);
-  }
-  const std::size_t n = vd.size();
-
-  internal::Star_map_problem P;
-  internal::fill_legs(star, P);
-  P.fixed.assign(n, -1);
-  P.restricted.assign(n, 0);
-  bool any_fixed = false;
-  for(std::size_t i = 0; i < n; ++i) {
-    const long f = long(get(fixed, vd[i]));
-    if(f < -1 || f >= long(star.number_of_edges())) {
-      r.message = "the fixed map gives a leg outside [-1, number of star edges)";
-      return r;
-    }
-    P.fixed[i] = int(f);
-    any_fixed = any_fixed || f >= 0;
-  }
-  if(!any_fixed) { r.message = "no vertex is fixed: the harmonic map is not defined"; return r; }
-  {
-    const auto restricted = choose_parameter(get_parameter(np, fqm_np::invariant_legs_only_map),
-                                             CGAL::Constant_property_map<vertex_descriptor, bool>(false));
-    for(std::size_t i = 0; i < n; ++i) P.restricted[i] = get(restricted, vd[i]) ? 1 : 0;
-  }
-  std::size_t flips = 0;
-  std::vector<internal::Weighted_edge> edges = internal::intrinsic_delaunay_weights(
-    tm, parameters::combine(np, CGAL::parameters::vertex_index_map(compact_index)), flips);
-  internal::clamp_weights(edges, P.fixed, r);
-  P.set_edges(n, edges);
-  const double time_laplacian = internal::seconds_since(t0);
-
+  internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > R;
+  r.message = internal::build_graph_valued_problem(tm, star.number_of_edges(), fixed, np, vd, R);
+  if(!r.message.empty()) return r;
   internal::Star_map_state s;
-  r = internal::solve_with_laplacian_report<vertex_descriptor>(
-    P, s, [&](std::size_t i) { return vd[i]; }, r, flips, time_laplacian, np);
+  r = R.template solve<vertex_descriptor>(star, [&](std::size_t i) { return vd[i]; }, s, np);
   if(r.status == Status::OK || r.status == Status::NOT_CONVERGED)
-    for(std::size_t i = 0; i < n; ++i) {
+    for(std::size_t i = 0; i < vd.size(); ++i) {
       Star_point p;
       if(s.label[i] >= 0) { p.edge = std::size_t(s.label[i]); p.t = s.t[i]; }
       put(out, vd[i], p);
@@ -538,6 +594,21 @@ Harmonic_map_report compute_graph_valued_harmonic_map(const TriangleMesh& tm, co
   r.time_total = internal::seconds_since(t0);
   return r;
 }
+
+namespace internal {
+
+// Boundary loop i of `report` fixed at leg i, every other vertex free.
+template <typename TriangleMesh>
+auto plain_fixed_map(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report)
+{
+  auto fixed = get(CGAL::dynamic_vertex_property_t<int>(), tm);
+  for(auto v : vertices(tm)) put(fixed, v, -1);
+  for(std::size_t i = 0; i < report.boundary_loops.size(); ++i)
+    for(auto v : report.boundary_loops[i].vertices) put(fixed, v, int(i));
+  return fixed;
+}
+
+} // namespace internal
 
 /*!
   \ingroup PkgFoliationQuadMeshingRef
@@ -563,11 +634,7 @@ Harmonic_map_report compute_plain_harmonic_map(const TriangleMesh& tm, const Fea
   Harmonic_map_report r;
   r.message = internal::check_star(star, report.boundary_loops.size());
   if(!r.message.empty()) return r;
-  auto fixed = get(CGAL::dynamic_vertex_property_t<int>(), tm);
-  for(auto v : vertices(tm)) put(fixed, v, -1);
-  for(std::size_t i = 0; i < report.boundary_loops.size(); ++i)
-    for(auto v : report.boundary_loops[i].vertices) put(fixed, v, int(i));
-  return compute_graph_valued_harmonic_map(tm, star, fixed, out, np);
+  return compute_graph_valued_harmonic_map(tm, star, internal::plain_fixed_map(tm, report), out, np);
 }
 
 namespace internal {
@@ -593,15 +660,15 @@ std::string check_cover(const Cover& cover, const Metric_star_graph& star)
   return "";
 }
 
-// The one-sheet problem on S: Dirichlet on sheet_boundary_of >= 0, free elsewhere, glued
-// vertices restricted to swap-invariant legs or the centre.
-template <typename Cover>
-void one_sheet_problem(const Cover& cover, const Metric_star_graph& star, std::vector<Weighted_edge>& edges,
-                       Star_map_problem& P, Harmonic_map_report& r)
+// The one-sheet problem on S (vertex i is S's vertex i): Dirichlet on sheet_boundary_of >= 0,
+// free elsewhere, glued vertices restricted to swap-invariant legs or the centre.
+template <typename Cover, typename NamedParameters, typename SolverTraits>
+void build_one_sheet_problem(const Cover& cover, const NamedParameters& np, Reusable_star_map_problem<SolverTraits>& R)
 {
+  const auto t0 = std::chrono::steady_clock::now();
   const auto& S = cover.sheet();
   const std::size_t n = S.number_of_vertices();
-  fill_legs(star, P);
+  Star_map_problem& P = R.P;
   P.fixed.assign(n, -1);
   P.restricted.assign(n, 0);
   for(auto v : vertices(S)) {
@@ -609,8 +676,8 @@ void one_sheet_problem(const Cover& cover, const Metric_star_graph& star, std::v
     P.fixed[i] = cover.sheet_boundary_of(v);
     P.restricted[i] = (P.fixed[i] < 0 && cover.is_glued_sheet_vertex(v)) ? 1 : 0;
   }
-  clamp_weights(edges, P.fixed, r);
-  P.set_edges(n, edges);
+  std::vector<Weighted_edge> edges = sheet_weights(cover, np, R.flips);
+  R.set_graph(n, edges, np, t0);
 }
 
 } // namespace internal
@@ -657,15 +724,11 @@ Harmonic_map_report compute_one_sheet_harmonic_map(const Partial_double_cover<Tr
   Harmonic_map_report r;
   r.message = internal::check_cover(cover, star);
   if(!r.message.empty()) return r;
-  std::size_t flips = 0;
-  std::vector<internal::Weighted_edge> edges = internal::sheet_weights(cover, np, flips);
-  internal::Star_map_problem P;
-  internal::one_sheet_problem(cover, star, edges, P, r);
-  const double time_laplacian = internal::seconds_since(t0);
-
+  internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > R;
+  internal::build_one_sheet_problem(cover, np, R);
   internal::Star_map_state s;
-  Harmonic_map_report rs = internal::solve_with_laplacian_report<Vertex>(
-    P, s, [](std::size_t i) { return Vertex(typename Vertex::size_type(i)); }, r, flips, time_laplacian, np);
+  Harmonic_map_report rs = R.template solve<Vertex>(
+    star, [](std::size_t i) { return Vertex(typename Vertex::size_type(i)); }, s, np);
   if(rs.status == Status::OK || rs.status == Status::NOT_CONVERGED)
     for(Vertex v : vertices(cover.sheet())) {
       Star_point p;
@@ -754,13 +817,13 @@ Harmonic_map_report compute_cover_harmonic_map(const Partial_double_cover<Triang
   }
 
   // On D: the mirror of the sheet's Laplacian.
-  std::size_t flips = 0;
-  std::vector<internal::Weighted_edge> sedges = internal::sheet_weights(cover, np, flips);
+  internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > R;
+  std::vector<internal::Weighted_edge> sedges = internal::sheet_weights(cover, np, R.flips);
   {
-    internal::Star_map_problem Ps; // only for the clamping statistics, with the sheet's Dirichlet data
+    // clamped on the sheet, with the sheet's Dirichlet data, so that the statistics are the one-sheet ones
     std::vector<int> sfixed(cover.sheet().number_of_vertices(), -1);
     for(auto v : vertices(cover.sheet())) sfixed[std::size_t(v)] = cover.sheet_boundary_of(v);
-    internal::clamp_weights(sedges, sfixed, r);
+    internal::clamp_weights(sedges, sfixed, R.laplacian);
   }
   const std::size_t n = D.number_of_vertices();
   std::vector<internal::Weighted_edge> dedges;
@@ -769,10 +832,10 @@ Harmonic_map_report compute_cover_harmonic_map(const Partial_double_cover<Triang
     for(int k = 0; k < 2; ++k) {
       const std::size_t a = std::size_t(cover.cover_vertex(Vertex(typename Vertex::size_type(e.i)), k));
       const std::size_t b = std::size_t(cover.cover_vertex(Vertex(typename Vertex::size_type(e.j)), k));
+      // a glued edge of S appears twice (once per sheet) on the same pair of D: set_edges adds them
       dedges.push_back(internal::Weighted_edge{a, b, e.w, false});
     }
-  internal::Star_map_problem P;
-  internal::fill_legs(star, P);
+  internal::Star_map_problem& P = R.P;
   P.fixed.assign(n, -1);
   P.restricted.assign(n, 0);
   for(Vertex d : vertices(D)) {
@@ -784,12 +847,10 @@ Harmonic_map_report compute_cover_harmonic_map(const Partial_double_cover<Triang
     // between the legs on rounding noise.
     P.restricted[std::size_t(d)] = (P.fixed[std::size_t(d)] < 0 && cover.is_glued(d)) ? 1 : 0;
   }
-  P.set_edges(n, dedges);
-  const double time_laplacian = internal::seconds_since(t0);
-
+  R.set_graph(n, dedges, np, t0);
   internal::Star_map_state s;
-  Harmonic_map_report rs = internal::solve_with_laplacian_report<Vertex>(
-    P, s, [](std::size_t i) { return Vertex(typename Vertex::size_type(i)); }, r, flips, time_laplacian, np);
+  Harmonic_map_report rs = R.template solve<Vertex>(
+    star, [](std::size_t i) { return Vertex(typename Vertex::size_type(i)); }, s, np);
   if(rs.status == Status::OK || rs.status == Status::NOT_CONVERGED)
     for(Vertex d : vertices(D)) {
       Star_point p;

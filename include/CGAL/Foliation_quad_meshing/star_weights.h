@@ -13,17 +13,14 @@
 #include <CGAL/Foliation_quad_meshing/metric_star_graph.h>
 #include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
-#include <CGAL/Foliation_quad_meshing/quad_extraction.h>
-#include <CGAL/Foliation_quad_meshing/quad_mesh_quality.h>
-#include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
 
 #include <CGAL/Dynamic_property_map.h>
-#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -41,7 +38,7 @@ enum weight_ratio_range_t { weight_ratio_range };
 enum weight_search_passes_t { weight_search_passes };
 enum weight_search_tolerance_t { weight_search_tolerance };
 enum weight_scan_points_t { weight_scan_points };
-enum prefer_even_sizes_t { prefer_even_sizes };
+enum automatic_star_weights_t { automatic_star_weights };
 } // namespace fqm_np
 
 namespace parameters {
@@ -50,7 +47,7 @@ CGAL_FQM_ADD_NAMED_PARAMETER(weight_ratio_range, weight_ratio_range)
 CGAL_FQM_ADD_NAMED_PARAMETER(weight_search_passes, weight_search_passes)
 CGAL_FQM_ADD_NAMED_PARAMETER(weight_search_tolerance, weight_search_tolerance)
 CGAL_FQM_ADD_NAMED_PARAMETER(weight_scan_points, weight_scan_points)
-CGAL_FQM_ADD_NAMED_PARAMETER(prefer_even_sizes, prefer_even_sizes)
+CGAL_FQM_ADD_NAMED_PARAMETER(automatic_star_weights, automatic_star_weights)
 #endif
 } // namespace parameters
 
@@ -189,6 +186,10 @@ double edge_length_variation(const PolygonMesh& pm, const NamedParameters& np = 
 
 namespace internal {
 
+// The harmonic maps of the search are solved to this tolerance instead of the default 1e-10:
+// the objective needs far less (see the documentation of Star_weight_choice).
+constexpr double sw_map_tolerance = 1e-7;
+
 struct Sw_options
 {
   double log_range = std::log(10.);
@@ -249,6 +250,14 @@ inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, con
     c.time = seconds_since(t0);
     return c;
   }
+  if(n <= 2) {
+    // a star with two legs: the map is one harmonic function, w_0 on one boundary and -w_1 on
+    // the other, so the weights only scale |grad f| and the objective does not depend on them
+    c.objective = c.equal_weights_objective;
+    c.message = "two boundaries: the objective does not depend on the weights; equal weights kept";
+    c.time = seconds_since(t0);
+    return c;
+  }
   std::vector<double> x(c.number_of_orbits, 0.);
   double best_seen = c.equal_weights_objective;
   c.number_of_floored_faces = floored;
@@ -285,26 +294,100 @@ inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, con
   return c;
 }
 
-// A read-write property map into a vector through a vertex index map.
-template <typename Key, typename VIM>
-struct Sw_indexed_map
+// The faces of the surface foliated, as triples of problem vertex indices with the corners'
+// coordinates, read once for all the evaluations.
+struct Sw_geometry
 {
-  typedef Key key_type;
-  typedef Star_point value_type;
-  typedef Star_point& reference;
-  typedef boost::lvalue_property_map_tag category;
-  std::vector<Star_point>* v;
-  VIM vim;
-  friend Star_point& get(const Sw_indexed_map& m, Key x) { return (*m.v)[std::size_t(get(m.vim, x))]; }
-  friend void put(const Sw_indexed_map& m, Key x, const Star_point& p) { (*m.v)[std::size_t(get(m.vim, x))] = p; }
+  std::vector<std::array<std::size_t, 3> > face;
+  std::vector<std::array<std::array<double, 3>, 3> > point;
+
+  double objective(const std::vector<Star_point>& phi, std::size_t& floored) const
+  {
+    std::vector<Sw_face_sample> samples(face.size());
+    for(std::size_t f = 0; f < face.size(); ++f) {
+      double p[3][3];
+      Star_point s[3];
+      for(int k = 0; k < 3; ++k) {
+        for(int c = 0; c < 3; ++c) p[k][c] = point[f][std::size_t(k)][std::size_t(c)];
+        s[k] = phi[face[f][std::size_t(k)]];
+      }
+      samples[f] = sw_face_sample(p, s);
+    }
+    return sw_log_variance(samples, 1e-3, floored);
+  }
 };
 
-// Scales the warm start to new weights (t on leg e times w_new[e] / w_old[e]).
-inline void sw_rescale(std::vector<Star_point>& phi, const std::vector<double>& w_old, const std::vector<double>& w_new)
+// `index(v)` is the problem index of vertex v; faces with other than three vertices are skipped.
+template <typename Mesh, typename PointMap, typename IndexOf>
+Sw_geometry sw_geometry(const Mesh& m, PointMap vpm, IndexOf index)
 {
-  for(Star_point& p : phi)
-    if(!p.is_center() && p.edge < w_old.size()) p.t *= w_new[p.edge] / w_old[p.edge];
+  Sw_geometry g;
+  g.face.reserve(faces(m).size());
+  g.point.reserve(faces(m).size());
+  for(auto f : faces(m)) {
+    std::array<std::size_t, 3> idx;
+    std::array<std::array<double, 3>, 3> pts;
+    int k = 0;
+    for(auto v : vertices_around_face(halfedge(f, m), m)) {
+      if(k == 3) { k = 4; break; }
+      const auto& q = get(vpm, v);
+      idx[std::size_t(k)] = index(v);
+      pts[std::size_t(k)] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
+      ++k;
+    }
+    if(k != 3) continue;
+    g.face.push_back(idx);
+    g.point.push_back(pts);
+  }
+  return g;
 }
+
+// The objective as a function of the weights: one harmonic map of the reusable problem per
+// call, warm-started from the previous call's map with each leg rescaled to the new weights
+// (t on leg e times w_new[e] / w_old[e]), solved to `tolerance`.
+template <typename SolverTraits, typename NamedParameters>
+class Sw_evaluator
+{
+public:
+  Sw_evaluator(Reusable_star_map_problem<SolverTraits>& problem, const Sw_geometry& geometry,
+               const std::vector<std::size_t>& partner, double tolerance, const NamedParameters& np)
+    : R(problem), G(geometry), partner_(partner), tolerance_(tolerance), np_(np), phi_(problem.P.n)
+  {}
+
+  Status operator()(const std::vector<double>& w, double& value, std::size_t& floored)
+  {
+    const Metric_star_graph star = make_metric_star_graph(partner_, parameters::boundary_weights(w));
+    if(star.status != Status::OK) return star.status;
+    const bool warm = !last_w_.empty();
+    const auto initial = [&](std::size_t i) {
+      Star_point p = phi_[i];
+      if(!p.is_center() && p.edge < w.size()) p.t *= w[p.edge] / last_w_[p.edge];
+      return p;
+    };
+    Star_map_state s;
+    const Harmonic_map_report r = R.solve(star, warm, initial, s, parameters::harmonic_map_tolerance(np_, tolerance_));
+    if(r.status != Status::OK && r.status != Status::NOT_CONVERGED) { last_w_.clear(); return r.status; }
+    for(std::size_t i = 0; i < R.P.n; ++i) {
+      phi_[i] = Star_point();
+      if(s.label[i] >= 0) { phi_[i].edge = std::size_t(s.label[i]); phi_[i].t = s.t[i]; }
+    }
+    last_w_ = w;
+    value = G.objective(phi_, floored);
+    factorizations += r.factorizations;
+    return r.status;
+  }
+
+  std::size_t factorizations = 0;
+
+private:
+  Reusable_star_map_problem<SolverTraits>& R;
+  const Sw_geometry& G;
+  std::vector<std::size_t> partner_;
+  double tolerance_;
+  const NamedParameters& np_;
+  std::vector<Star_point> phi_;
+  std::vector<double> last_w_;
+};
 
 } // namespace internal
 
@@ -350,47 +433,22 @@ Star_weight_choice choose_star_weights(const Partial_double_cover<TriangleMesh, 
   typedef typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex Vertex;
   const auto& S = cover.sheet();
   const std::vector<std::size_t> partner = cover.boundary_partners();
-  std::vector<Star_point> phi(S.number_of_vertices()), warm;
-  std::vector<double> last_w;
-  auto evaluate = [&](const std::vector<double>& w, double& value, std::size_t& floored) -> Status {
-    const Metric_star_graph star = make_metric_star_graph(partner, parameters::boundary_weights(w));
-    if(star.status != Status::OK) return star.status;
-    Harmonic_map_report r;
-    if(last_w.empty())
-      r = compute_one_sheet_harmonic_map(cover, star, internal::Vector_vertex_map<Vertex, Star_point>{&phi},
-                                         parameters::harmonic_map_tolerance(np, 1e-7));
-    else {
-      warm = phi;
-      internal::sw_rescale(warm, last_w, w);
-      r = compute_one_sheet_harmonic_map(
-        cover, star, internal::Vector_vertex_map<Vertex, Star_point>{&phi},
-        parameters::initial_harmonic_map(parameters::harmonic_map_tolerance(np, 1e-7),
-                                         internal::Vector_vertex_map<Vertex, Star_point>{&warm}));
-    }
-    if(r.status != Status::OK && r.status != Status::NOT_CONVERGED) { last_w.clear(); return r.status; }
-    last_w = w;
-    std::vector<internal::Sw_face_sample> samples;
-    samples.reserve(S.number_of_faces());
-    for(auto f : faces(S)) {
-      double p[3][3];
-      Star_point s[3];
-      int k = 0;
-      for(Vertex v : vertices_around_face(S.halfedge(f), S)) {
-        if(k == 3) break;
-        const auto& q = S.point(v);
-        p[k][0] = CGAL::to_double(q.x()); p[k][1] = CGAL::to_double(q.y()); p[k][2] = CGAL::to_double(q.z());
-        s[k] = phi[std::size_t(v)];
-        ++k;
-      }
-      if(k == 3) samples.push_back(internal::sw_face_sample(p, s));
-    }
-    value = internal::sw_log_variance(samples, 1e-3, floored);
-    return r.status;
-  };
+  if(cover.status() != Status::OK) {
+    Star_weight_choice c;
+    c.status = Status::INVALID_PARAMETER;
+    c.message = "the partial double cover is not usable: " + cover.message();
+    return c;
+  }
+  internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > R;
+  internal::build_one_sheet_problem(cover, np, R);
+  const internal::Sw_geometry G =
+    internal::sw_geometry(S, get(CGAL::vertex_point, S), [](Vertex v) { return std::size_t(v); });
+  internal::Sw_evaluator<internal::Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(
+    R, G, partner, internal::sw_map_tolerance, np);
   std::vector<bool> hole(partner.size(), false);
   for(std::size_t i = 0; i < partner.size(); ++i)
     hole[i] = cover.boundaries()[i].kind == Partial_double_cover<TriangleMesh, GeomTraits>::Boundary_kind::CORNER_FREE_LOOP;
-  return internal::sw_search(partner, hole, internal::sw_options(np), evaluate);
+  return internal::sw_search(partner, hole, internal::sw_options(np), std::ref(evaluate));
 }
 
 /*!
@@ -410,290 +468,28 @@ template <typename TriangleMesh, typename NamedParameters = parameters::Default_
 Star_weight_choice choose_plain_star_weights(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report,
                                              const NamedParameters& np = parameters::default_values())
 {
-  const auto vim = get_initialized_vertex_index_map(tm, np);
-  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-  typedef internal::Sw_indexed_map<vertex_descriptor, std::remove_const_t<decltype(vim)> > Indexed_map;
-  std::vector<std::size_t> partner(report.boundary_loops.size());
-  for(std::size_t i = 0; i < partner.size(); ++i) partner[i] = i;
-  std::vector<Star_point> phi(vertices(tm).size()), warm;
-  std::vector<double> last_w;
-  auto evaluate = [&](const std::vector<double>& w, double& value, std::size_t& floored) -> Status {
-    const Metric_star_graph star = make_metric_star_graph(partner, parameters::boundary_weights(w));
-    if(star.status != Status::OK) return star.status;
-    Harmonic_map_report r;
-    if(last_w.empty())
-      r = compute_plain_harmonic_map(tm, report, star, Indexed_map{&phi, vim}, parameters::harmonic_map_tolerance(np, 1e-7));
-    else {
-      warm = phi;
-      internal::sw_rescale(warm, last_w, w);
-      r = compute_plain_harmonic_map(tm, report, star, Indexed_map{&phi, vim},
-                                     parameters::initial_harmonic_map(parameters::harmonic_map_tolerance(np, 1e-7),
-                                                                      Indexed_map{&warm, vim}));
-    }
-    if(r.status != Status::OK && r.status != Status::NOT_CONVERGED) { last_w.clear(); return r.status; }
-    last_w = w;
-    using parameters::choose_parameter;
-    using parameters::get_parameter;
-    const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
-    std::vector<internal::Sw_face_sample> samples;
-    for(auto f : faces(tm)) {
-      double p[3][3];
-      Star_point s[3];
-      int k = 0;
-      for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
-        if(k == 3) break;
-        const auto& q = get(vpm, v);
-        p[k][0] = CGAL::to_double(q.x()); p[k][1] = CGAL::to_double(q.y()); p[k][2] = CGAL::to_double(q.z());
-        s[k] = phi[std::size_t(get(vim, v))];
-        ++k;
-      }
-      if(k == 3) samples.push_back(internal::sw_face_sample(p, s));
-    }
-    value = internal::sw_log_variance(samples, 1e-3, floored);
-    return r.status;
-  };
-  return internal::sw_search(partner, std::vector<bool>(partner.size(), true), internal::sw_options(np), evaluate);
-}
-
-/*!
-  \ingroup PkgFoliationQuadMeshingRef
-  \brief one configuration (tagging and weights) tried by `choose_star_weights_and_tagging()`.
-*/
-struct Star_weight_candidate
-{
-  /// the tagging, `0` or `1`
-  int tagging = 0;
-  /// `true` for the automatic weights, `false` for equal (or user-given) weights
-  bool automatic = true;
-  /// the weights (cover boundary order)
-  std::vector<double> weights;
-  /// the size-evenness objective of these weights (see `Star_weight_choice`)
-  double objective = std::numeric_limits<double>::infinity();
-  /// the objective at equal weights for this tagging
-  double equal_weights_objective = std::numeric_limits<double>::infinity();
-  /// `Status::OK` iff every step up to the quad mesh succeeded
-  Status status = Status::OK;
-  /// what happened
-  std::string message;
-  /// the quality of its quad mesh (meaningful if `status == Status::OK`)
-  Quad_mesh_quality quality;
-  /// its number of quads
-  std::size_t number_of_quads = 0;
-  /// the coefficient of variation of its quad edge lengths (`edge_length_variation()`)
-  double edge_length_variation = 0;
-  /// `true` iff OK, structurally valid, minimum scaled Jacobian at least `0.3` and maximum aspect ratio at most `4`
-  bool meets_quality_bar = false;
-  /// seconds spent on this candidate (weight search included)
-  double time = 0;
-};
-
-/*!
-  \ingroup PkgFoliationQuadMeshingRef
-  \brief the result of `choose_star_weights_and_tagging()`.
-*/
-struct Star_weight_and_tagging_choice
-{
-  /// `Status::OK` iff a candidate produced a quad mesh; otherwise the status of the last failure
-  Status status = Status::OK;
-  /// why this candidate
-  std::string message;
-  /// the tagging kept
-  int tagging = -1;
-  /// the weights kept (cover boundary order)
-  std::vector<double> weights;
-  /// `true` iff the kept weights are the automatic ones
-  bool automatic = false;
-  /// the index of the kept candidate in `candidates`
-  std::size_t chosen = 0;
-  /// every configuration tried, with its objective value and quality
-  std::vector<Star_weight_candidate> candidates;
-  /// the objective evaluations (harmonic maps) of the weight searches
-  std::size_t number_of_evaluations = 0;
-  /// total seconds
-  double time = 0;
-  /// `true` iff `status == Status::OK`
-  bool ok() const { return status == Status::OK; }
-};
-
-namespace internal {
-
-inline bool sw_good(const Star_weight_candidate& a)
-{
-  return a.status == Status::OK && a.quality.is_structurally_valid() && a.quality.min_scaled_jacobian >= 0.5 &&
-         a.quality.max_aspect_ratio <= 4;
-}
-
-// The entry points' order: OK, structurally valid, min scaled Jacobian (by more than 0.02),
-// max aspect ratio (by more than 1%), then the lower objective. With `even_first`, two
-// candidates that both have min scaled Jacobian >= 0.5 and max aspect <= 4 compare by objective.
-inline bool sw_better(const Star_weight_candidate& a, const Star_weight_candidate& b, bool even_first)
-{
-  if((a.status == Status::OK) != (b.status == Status::OK)) return a.status == Status::OK;
-  if(a.status != Status::OK) return false;
-  if(a.quality.is_structurally_valid() != b.quality.is_structurally_valid()) return a.quality.is_structurally_valid();
-  if(even_first && sw_good(a) && sw_good(b) && a.objective != b.objective) return a.objective < b.objective;
-  if(std::abs(a.quality.min_scaled_jacobian - b.quality.min_scaled_jacobian) > 0.02)
-    return a.quality.min_scaled_jacobian > b.quality.min_scaled_jacobian;
-  if(std::abs(a.quality.max_aspect_ratio - b.quality.max_aspect_ratio) >
-     0.01 * (std::max)(a.quality.max_aspect_ratio, b.quality.max_aspect_ratio))
-    return a.quality.max_aspect_ratio < b.quality.max_aspect_ratio;
-  return a.objective < b.objective;
-}
-
-} // namespace internal
-
-/*!
-  \ingroup PkgFoliationQuadMeshingRef
-  \brief chooses the tagging and the star weights of the corner-preserving method together,
-  and builds the quad mesh of the configuration kept (steps 3 to 7).
-
-  For each tagging (only the one given by `tagging`, if passed): the partial double cover, the
-  automatic weights of `choose_star_weights()` (or the weights of `boundary_weights`, if passed),
-  the harmonic map, the foliation structure, the quad mesh (with the `number_of_quads` or
-  `target_edge_length` of `np`) and its quality (`evaluate_quad_mesh_quality()`). Candidates
-  below the quality bar (minimum scaled Jacobian below `0.3` or maximum aspect ratio above `4`)
-  are rejected. Among the others the order is: a quad mesh built, structurally valid; then, by
-  default (`prefer_even_sizes(true)`), if both have minimum scaled Jacobian at least `0.5` and
-  maximum aspect ratio at most `4`, the lower objective (more even quad sizes); otherwise, and
-  always with `prefer_even_sizes(false)`, the entry points' criterion: higher minimum scaled
-  Jacobian by more than `0.02`, lower maximum aspect ratio by more than 1%, then the lower
-  objective. (Measured on a plate with two holes: tagging 0 gives edge-length variation 0.31 with
-  min scaled Jacobian 0.64, tagging 1 gives 0.52 with 0.68; the entry points' criterion alone
-  keeps the latter.) If no automatic candidate meets the bar, the
-  equal-weight configurations of the taggings are tried as well and compete under the same rule;
-  if none meets the bar, the best of all is kept.
-
-  \cgalNamedParamsBegin
-    \cgalParamNBegin{prefer_even_sizes}
-      \cgalParamDescription{if `true`, candidates of acceptable quality compare by the objective first}
-      \cgalParamType{`bool`}
-      \cgalParamDefault{`true`}
-    \cgalParamNEnd
-  \cgalNamedParamsEnd
-
-  Cost: the weight searches (see `Star_weight_choice`) plus one harmonic map, foliation
-  structure and quad extraction per tagging (twice that when the fallback runs).
-
-  \tparam TriangleMesh a model of `FaceListGraph`
-  \tparam QuadMesh a model of `MutableFaceGraph` with an internal point property map
-  \param tm the input mesh
-  \param report `analyze_corner_preserving_feasibility(tm, np)`
-  \param quads receives the quad mesh of the configuration kept (cleared if none succeeded)
-  \param np the named parameters of `make_partial_double_cover()`, `choose_star_weights()`,
-    `compute_cover_harmonic_map()`, `compute_cover_foliation_structure()` and
-    `extract_corner_preserving_quad_mesh()`, forwarded; `tagging` and `boundary_weights` restrict the choice
-*/
-template <typename TriangleMesh, typename QuadMesh, typename NamedParameters = parameters::Default_named_parameters>
-Star_weight_and_tagging_choice
-choose_star_weights_and_tagging(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, QuadMesh& quads,
-                                const NamedParameters& np = parameters::default_values())
-{
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  typedef typename internal::Get_traits<TriangleMesh, NamedParameters>::type GT;
-  typedef Partial_double_cover<TriangleMesh, GT> Cover;
-  const auto t0 = std::chrono::steady_clock::now();
-  Star_weight_and_tagging_choice out;
-  const bool forced_tagging = !parameters::is_default_parameter<NamedParameters, fqm_np::tagging_t>::value;
-  const bool forced_weights = !parameters::is_default_parameter<NamedParameters, fqm_np::boundary_weights_t>::value;
-  const bool even_first = choose_parameter(get_parameter(np, fqm_np::prefer_even_sizes), true);
-  std::vector<int> taggings;
-  if(forced_tagging) taggings.push_back(choose_parameter(get_parameter(np, fqm_np::tagging), 0));
-  else taggings = {0, 1};
-
-  std::vector<QuadMesh> meshes;
-  auto run = [&](int t, bool automatic, const std::vector<double>* given) {
-    const auto tc = std::chrono::steady_clock::now();
-    Star_weight_candidate c;
-    c.tagging = t;
-    c.automatic = automatic;
-    meshes.emplace_back();
-    QuadMesh& qm = meshes.back();
-    Cover cover;
-    c.status = make_partial_double_cover(tm, report, cover, parameters::tagging(np, t));
-    if(c.status != Status::OK) {
-      c.message = "partial double cover: " + cover.message();
-      out.candidates.push_back(c);
-      return;
-    }
-    if(given != nullptr) c.weights = *given;
-    else if(automatic) {
-      const Star_weight_choice w = choose_star_weights(cover, np);
-      out.number_of_evaluations += w.number_of_evaluations;
-      c.weights = w.weights;
-      c.objective = w.objective;
-      c.equal_weights_objective = w.equal_weights_objective;
-      if(!w.ok()) { c.status = w.status; c.message = "weight search: " + w.message; out.candidates.push_back(c); return; }
-    } else
-      c.weights.assign(cover.number_of_boundaries(), 1.);
-    const Metric_star_graph star = make_metric_star_graph(cover, parameters::boundary_weights(c.weights));
-    if(star.status != Status::OK) { c.status = star.status; c.message = star.message; out.candidates.push_back(c); return; }
-    std::vector<Star_point> phi(cover.mesh().number_of_vertices());
-    const auto phimap = internal::Vector_vertex_map<typename Cover::Vertex, Star_point>{&phi};
-    const Harmonic_map_report hr = compute_cover_harmonic_map(cover, star, phimap, np);
-    if(!(hr.status == Status::OK || hr.status == Status::NOT_CONVERGED)) {
-      c.status = hr.status; c.message = "harmonic map: " + hr.message; out.candidates.push_back(c); return;
-    }
-    if(!automatic || given != nullptr) {
-      // the objective of these weights, on the cover (equal to the one-sheet value)
-      c.objective = evaluate_star_weight_objective(cover.mesh(), phimap);
-    }
-    const auto fs = compute_cover_foliation_structure(cover, star, phimap, np);
-    if(!fs.ok()) { c.status = Status::INVALID_FOLIATION; c.message = "foliation: " + fs.message; out.candidates.push_back(c); return; }
-    const Quad_extraction_report qr = extract_corner_preserving_quad_mesh(cover, fs, qm, np);
-    if(!qr.ok()) { c.status = qr.status; c.message = "quad extraction: " + qr.message; out.candidates.push_back(c); return; }
-    c.quality = evaluate_quad_mesh_quality(qm, tm, Method::CORNER_PRESERVING, parameters::default_values(), np);
-    c.number_of_quads = qr.number_of_quads;
-    c.edge_length_variation = edge_length_variation(qm);
-    c.meets_quality_bar = c.quality.is_structurally_valid() && c.quality.min_scaled_jacobian >= 0.3 &&
-                          c.quality.max_aspect_ratio <= 4;
-    c.time = internal::seconds_since(tc);
-    std::ostringstream m;
-    m << "tagging " << t << (automatic ? ", automatic" : ", equal") << " weights: " << c.number_of_quads
-      << " quads, min SJ " << c.quality.min_scaled_jacobian << ", max aspect " << c.quality.max_aspect_ratio
-      << ", edge CV " << c.edge_length_variation << ", objective " << c.objective;
-    c.message = m.str();
-    out.candidates.push_back(c);
-  };
-
-  const std::vector<double> given = choose_parameter(get_parameter(np, fqm_np::boundary_weights), std::vector<double>());
-  for(int t : taggings) run(t, !forced_weights, forced_weights ? &given : nullptr);
-  auto pick = [&](bool bar_only) {
-    std::size_t best = out.candidates.size();
-    for(std::size_t i = 0; i < out.candidates.size(); ++i) {
-      if(bar_only && !out.candidates[i].meets_quality_bar) continue;
-      if(best == out.candidates.size() || internal::sw_better(out.candidates[i], out.candidates[best], even_first)) best = i;
-    }
-    return best;
-  };
-  std::size_t best = pick(true);
-  std::string why = "meets the quality bar";
-  if(best == out.candidates.size() && !forced_weights) {
-    for(int t : taggings) run(t, false, nullptr);
-    best = pick(true);
-    why = "no automatic configuration met the quality bar; equal weights do";
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  std::vector<std::size_t> partner(report.boundary_loops.size());
+  for(std::size_t i = 0; i < partner.size(); ++i) partner[i] = i;
+  internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > R;
+  std::vector<vertex_descriptor> vd;
+  const std::string error =
+    internal::build_graph_valued_problem(tm, partner.size(), internal::plain_fixed_map(tm, report), np, vd, R);
+  if(!error.empty()) {
+    Star_weight_choice c;
+    c.status = Status::INVALID_PARAMETER;
+    c.message = error;
+    return c;
   }
-  if(best == out.candidates.size()) {
-    best = pick(false);
-    why = "no configuration met the quality bar (min scaled Jacobian >= 0.3, max aspect <= 4); best of all kept";
-  }
-  CGAL::clear(quads);
-  if(best < out.candidates.size() && out.candidates[best].status == Status::OK) {
-    const Star_weight_candidate& c = out.candidates[best];
-    out.chosen = best;
-    out.tagging = c.tagging;
-    out.weights = c.weights;
-    out.automatic = c.automatic;
-    CGAL::copy_face_graph(meshes[best], quads);
-    std::ostringstream m;
-    m << "kept " << c.message << " (" << why << ")";
-    out.message = m.str();
-  } else {
-    out.status = out.candidates.empty() ? Status::INVALID_PARAMETER : out.candidates.back().status;
-    out.message = out.candidates.empty() ? "no tagging tried" : "every configuration failed; last: " + out.candidates.back().message;
-  }
-  out.time = internal::seconds_since(t0);
-  return out;
+  auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
+  for(std::size_t i = 0; i < vd.size(); ++i) put(index, vd[i], i);
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
+  const internal::Sw_geometry G = internal::sw_geometry(tm, vpm, [&](vertex_descriptor v) { return get(index, v); });
+  internal::Sw_evaluator<internal::Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(
+    R, G, partner, internal::sw_map_tolerance, np);
+  return internal::sw_search(partner, std::vector<bool>(partner.size(), true), internal::sw_options(np), std::ref(evaluate));
 }
 
 } // namespace Foliation_quad_meshing

@@ -27,6 +27,7 @@
 #include <deque>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -315,6 +316,44 @@ public:
     return solver.info() == Eigen::Success;
   }
 
+  // Assembles and factorises the system of `label`, unless the factorisation held is already
+  // that of an equivalent labelling (same centre set, same leg on every edge: the values
+  // depend on nothing else). The reuse matters across solves of a kept Laplacian: a map
+  // warm-started from the previous solve's result starts with the labels it ended with.
+  // Returns 0 if the factorisation failed, 1 if it was computed, 2 if it was reused.
+  int factorize_for(const std::vector<int>& label, bool signed_)
+  {
+    if(factored && factored_signed == signed_ && (!signed_ || same_pattern(label))) return 2;
+    factored = false;
+    assemble(label, signed_);
+    if(!factorize()) return 0;
+    factored = true;
+    factored_signed = signed_;
+    factored_label = label;
+    return 1;
+  }
+
+private:
+  bool factored = false, factored_signed = false;
+  std::vector<int> factored_label;
+
+  bool same_pattern(const std::vector<int>& label) const
+  {
+    for(std::size_t c = 0; c < vertex.size(); ++c) {
+      const std::size_t i = vertex[c];
+      if((label[i] < 0) != (factored_label[i] < 0)) return false;
+      if(label[i] < 0) continue;
+      for(std::size_t k = P.offset[i]; k < P.offset[i + 1]; ++k) {
+        const std::size_t j = P.nbr[k];
+        if(P.fixed[j] >= 0 || label[j] < 0) continue;
+        if((label[i] == label[j]) != (factored_label[i] == factored_label[j])) return false;
+      }
+    }
+    return true;
+  }
+
+public:
+
   bool solve(const Vector& b, Vector& x)
   {
     x = solver.solve(b);
@@ -346,7 +385,12 @@ class Production_solver
 public:
   const Star_map_solver& S;
   const Star_map_problem& P;
-  Signed_laplacian<EigenSolver> L;
+private:
+  std::unique_ptr<Signed_laplacian<EigenSolver> > own_laplacian;
+public:
+  // the signed Laplacian: its own, or one kept by the caller across solves of problems that
+  // differ only in their leg lengths (its pattern analysis is then done once)
+  Signed_laplacian<EigenSolver>& L;
   std::size_t sweeps_between = 2;
   bool trace = false;
   // how many outer iterations changed each vertex's label: a vertex that keeps changing
@@ -355,7 +399,10 @@ public:
   std::vector<unsigned char> label_changes;
   bool oscillating(std::size_t i) const { return label_changes[i] >= 2; }
 
-  Production_solver(const Star_map_solver& s, EigenSolver& solver) : S(s), P(s.P), L(s.P, solver) {}
+  Production_solver(const Star_map_solver& s, EigenSolver& solver)
+    : S(s), P(s.P), own_laplacian(new Signed_laplacian<EigenSolver>(s.P, solver)), L(*own_laplacian) {}
+  Production_solver(const Star_map_solver& s, Signed_laplacian<EigenSolver>& laplacian)
+    : S(s), P(s.P), L(laplacian) {}
 
   static double seconds_since(std::chrono::steady_clock::time_point t0)
   {
@@ -376,9 +423,9 @@ public:
     std::vector<double> best_allowed(m, -1);
     std::vector<int> best_allowed_leg(m, -1);
     if(m > 0) {
-      L.assemble(s.label, false);
-      ++st.factorizations;
-      if(!L.factorize()) { st.solver_failed = true; return false; }
+      const int f = L.factorize_for(s.label, false);
+      if(f == 0) { ++st.factorizations; st.solver_failed = true; return false; }
+      if(f == 1) ++st.factorizations;
       typename Signed_laplacian<EigenSolver>::Vector b(m), x(m);
       for(std::size_t e = 0; e < used.size(); ++e) {
         if(!used[e]) continue;
@@ -469,14 +516,15 @@ public:
     st.residual = S.residual(s);
     typename Signed_laplacian<EigenSolver>::Vector b, x;
     Star_map_state saved;
-    while(st.residual > tol && st.factorizations < max_factorizations) {
+    // (bounded by the iterations too: an iteration that reuses a factorisation does not count one)
+    while(st.residual > tol && st.factorizations < max_factorizations && st.iterations < max_factorizations + 8) {
       ++st.iterations;
       saved = s;
       const std::vector<int> solved_labels = s.label;
       auto t0 = std::chrono::steady_clock::now();
-      L.assemble(s.label, true);
-      ++st.factorizations;
-      if(!L.factorize()) { st.solver_failed = true; s = saved; break; }
+      const int f = L.factorize_for(s.label, true);
+      if(f != 2) ++st.factorizations;
+      if(f == 0) { st.solver_failed = true; s = saved; break; }
       L.signed_rhs(s, b);
       ++st.solves;
       if(!L.solve(b, x)) { st.solver_failed = true; s = saved; break; }
