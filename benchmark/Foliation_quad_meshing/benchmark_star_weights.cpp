@@ -3,7 +3,8 @@
 //
 // Benchmark of the automatic star weights (issue 7): the entry points with equal weights
 // (automatic_star_weights(false)) against their default (automatic weights, chosen with the
-// tagging), side by side, on plates with holes (flat and curved). Time = the whole call.
+// tagging), side by side, on plates with holes (flat and curved). Time = the whole call, the
+// fastest of three.
 // Usage: benchmark_star_weights [number_of_quads]   (default 400)
 
 #include <CGAL/corner_preserving_foliation_quad_mesh.h>
@@ -46,8 +47,15 @@ Row run(Call call, bool automatic, double N)
   Row row;
   Surface_mesh quads;
   const auto np = FQMP::automatic_star_weights(FQMP::number_of_quads(N), automatic);
-  const auto r = call(quads, np);
+  auto r = call(quads, np);
   if(!r.ok()) { std::fprintf(stderr, "failed: %s\n", r.message.c_str()); return row; }
+  // the fastest of three runs (the output is deterministic; the machine is not quiet)
+  double best = r.timings.total, best_search = r.timings.star_weights;
+  for(int k = 0; k < 2; ++k) {
+    Surface_mesh again;
+    const auto t = call(again, np);
+    if(t.timings.total < best) { best = t.timings.total; best_search = t.timings.star_weights; }
+  }
   row.ok = true;
   row.tagging = r.tagging;
   row.quads = r.number_of_quads;
@@ -56,8 +64,8 @@ Row run(Call call, bool automatic, double N)
   row.sj_mean = r.mean_scaled_jacobian;
   row.aspect = r.max_aspect_ratio;
   row.objective = r.star_weight_objective;
-  row.time = r.timings.total;
-  row.search = r.timings.star_weights;
+  row.time = best;
+  row.search = best_search;
   for(const auto& c : r.tagging_candidates) row.evaluations += c.number_of_weight_evaluations;
   char buf[32];
   for(double w : r.star_weights) { std::snprintf(buf, sizeof buf, "%s%.2f", row.weights.empty() ? "" : " ", w); row.weights += buf; }

@@ -89,6 +89,9 @@ struct Tagging_candidate
   std::size_t number_of_weight_evaluations = 0;
   /// the coefficient of variation of its quad edge lengths (`Foliation_quad_meshing::edge_length_variation()`)
   double edge_length_variation = std::numeric_limits<double>::quiet_NaN();
+  /// how many times the default quad size was refined (edge length divided by `sqrt(2)`) because
+  /// the mesh had an inverted quad corner (`0` when `target_edge_length` or `number_of_quads` is given)
+  std::size_t number_of_size_refinements = 0;
   /// `Status::OK` if steps 3 to 7 succeeded, else the status of the first failing step
   Status status = Status::INVALID_PARAMETER;
   /// the message of the last step run
@@ -394,21 +397,36 @@ double ep_target_number_of_quads(const NamedParameters& np, const Quad_extractio
   return h > 0 ? area / (h * h) : 0.;
 }
 
-// Steps 7 and the evaluation, shared by both methods; `extract` calls the extraction with
-// the output's own point map.
+// Step 7 and the evaluation, shared by both methods; `extract(out, h)` calls the extraction
+// with the output's own point map, and with target edge length `h` if `h > 0`. When the size is
+// the default one (neither target_edge_length nor number_of_quads given) and the mesh has an
+// inverted quad corner (the surface is curved too strongly for quads that coarse), the
+// extraction is repeated with the edge length divided by sqrt(2), at most three times. The
+// `tolerated` inverted corners are those a concave input corner in one quad makes anyway.
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Extract>
-void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, double input_area, const NamedParameters& np,
-                             Extract extract, Ep_run<QuadMesh>& run)
+void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, double input_area, std::size_t tolerated,
+                             const NamedParameters& np, Extract extract, Ep_run<QuadMesh>& run)
 {
-  auto t = std::chrono::steady_clock::now();
-  run.quad_extraction = extract(run.quads);
-  run.candidate.timings.quad_extraction = ep_seconds(t);
-  run.candidate.status = run.quad_extraction.status;
-  run.candidate.message = run.quad_extraction.message;
-  if(!run.quad_extraction.ok()) return;
-  t = std::chrono::steady_clock::now();
-  run.candidate.quality = evaluate_quad_mesh_quality(run.quads, tm, method, parameters::default_values(), np);
-  run.candidate.timings.quality = ep_seconds(t);
+  const bool default_size = parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value &&
+                            parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value;
+  double h = 0;
+  for(int attempt = 0;; ++attempt) {
+    auto t = std::chrono::steady_clock::now();
+    CGAL::clear(run.quads);
+    run.quad_extraction = extract(run.quads, h);
+    run.candidate.timings.quad_extraction += ep_seconds(t);
+    run.candidate.status = run.quad_extraction.status;
+    run.candidate.message = run.quad_extraction.message;
+    if(!run.quad_extraction.ok()) return;
+    t = std::chrono::steady_clock::now();
+    run.candidate.quality = evaluate_quad_mesh_quality(run.quads, tm, method, parameters::default_values(), np);
+    run.candidate.timings.quality += ep_seconds(t);
+    if(!default_size || run.candidate.quality.inverted_corners <= tolerated || attempt == 3 ||
+       !(run.quad_extraction.target_edge_length > 0))
+      break;
+    h = run.quad_extraction.target_edge_length / std::sqrt(2.);
+    ++run.candidate.number_of_size_refinements;
+  }
   run.candidate.number_of_quads = faces(run.quads).size();
   run.candidate.target_number_of_quads = ep_target_number_of_quads(np, run.quad_extraction, input_area);
   run.candidate.edge_length_variation = edge_length_variation(run.quads);
@@ -533,10 +551,12 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
 
   // Step 7: the trajectories traced into quads, the half on the input's sheet kept.
-  ep_extract_and_evaluate(tm, Method::CORNER_PRESERVING, input_area, np,
-                          [&](QuadMesh& out) {
-                            return extract_corner_preserving_quad_mesh(
-                              cover, fs, out, cnp.vertex_point_map(get(CGAL::vertex_point, out)));
+  ep_extract_and_evaluate(tm, Method::CORNER_PRESERVING, input_area, report.number_of_concave_corners, np,
+                          [&](QuadMesh& out, double h) {
+                            const auto onp = cnp.vertex_point_map(get(CGAL::vertex_point, out));
+                            return h > 0 ? extract_corner_preserving_quad_mesh(cover, fs, out,
+                                                                               parameters::target_edge_length(onp, h))
+                                         : extract_corner_preserving_quad_mesh(cover, fs, out, onp);
                           },
                           run);
 }
@@ -580,9 +600,11 @@ void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<Triangl
   if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
 
   // Step 7: the trajectories traced into quads.
-  ep_extract_and_evaluate(tm, Method::PLAIN, input_area, np,
-                          [&](QuadMesh& out) {
-                            return extract_quad_mesh(fs, out, np.vertex_point_map(get(CGAL::vertex_point, out)));
+  ep_extract_and_evaluate(tm, Method::PLAIN, input_area, 0, np,
+                          [&](QuadMesh& out, double h) {
+                            const auto onp = np.vertex_point_map(get(CGAL::vertex_point, out));
+                            return h > 0 ? extract_quad_mesh(fs, out, parameters::target_edge_length(onp, h))
+                                         : extract_quad_mesh(fs, out, onp);
                           },
                           run);
 }
@@ -821,8 +843,8 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   `tagging` forces one tagging, `boundary_weights` gives the weights, and
   `automatic_star_weights(false)` uses equal weights. The result names the configuration kept,
   the reason, and every candidate's weights, objective and measures. Cost: the weight search
-  solves about 20 to 30 harmonic maps per tagging on a kept Laplacian (measured: 1.3 to 2.5
-  times the run with equal weights, see the benchmark notes).
+  solves about 16 to 27 harmonic maps per tagging on a Laplacian built once (measured on plates
+  with holes: 2.6 to 3.6 times the run with equal weights, see the benchmark notes).
 
   <b>No corners.</b> If no boundary vertex of `tm` is a corner, the corner-preserving method has
   nothing to preserve and its cover does not exist; this function then runs
@@ -893,7 +915,9 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
     \cgalParamNBegin{target_edge_length}
       \cgalParamDescription{the target edge length of the quads, on the input}
       \cgalParamType{`double`}
-      \cgalParamDefault{from `number_of_quads` if given, else `3` times the mean edge length of the refined mesh}
+      \cgalParamDefault{from `number_of_quads` if given, else `3` times the mean edge length of the
+        refined mesh, divided by `sqrt(2)` (at most three times) while the quad mesh has an inverted
+        quad corner other than at a concave input corner (`Tagging_candidate::number_of_size_refinements`)}
     \cgalParamNEnd
     \cgalParamNBegin{number_of_quads}
       \cgalParamDescription{the target number of quads, used if `target_edge_length` is not given}
@@ -972,7 +996,10 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   }
   if(mode == FQM::internal::Ep_weights::AUTOMATIC &&
      std::none_of(runs.begin(), runs.end(), [](const auto& run) { return run.candidate.meets_quality_bar(); }))
-    for(int t : taggings) {
+    for(std::size_t i = 0; i < taggings.size(); ++i) {
+      const auto& w = runs[i].candidate.star_weights;
+      if(runs[i].candidate.ok() && std::all_of(w.begin(), w.end(), [](double x) { return x == 1.; })) continue; // already equal
+      const int t = taggings[i];
       runs.emplace_back();
       FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, FQM::internal::Ep_weights::EQUAL, area, np, runs.back());
     }

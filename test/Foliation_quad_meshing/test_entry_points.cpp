@@ -236,15 +236,22 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(feasible_data_meshes, Mesh, fqm_test::Mesh_types)
                      << " | " << r.max_aspect_ratio << " | " << hausdorff(blade, quads) << " | " << r.timings.total);
 }
 
-// DISABLED: the default size of step 7 (quad_extraction.h, not owned here) is too coarse for
-// three_peaks.off: 168 quads, 2 inverted quad corners (min scaled Jacobian -0.26 with tagging 1,
-// -0.31 with tagging 0); 300, 600 and 1200 quads are structurally valid.
-BOOST_TEST_DECORATOR(*boost::unit_test::disabled())
+// The default size of step 7 is too coarse for three_peaks.off (168 quads, 2 inverted quad
+// corners, min scaled Jacobian -0.26); the entry points then refine it by sqrt(2) in edge length
+// until no quad corner is inverted. An explicit size is never refined.
 BOOST_AUTO_TEST_CASE(three_peaks_default_size)
 {
   const Surface_mesh m = read_data<Surface_mesh>("three_peaks.off");
   Surface_mesh quads;
-  corner_and_check("three_peaks.off, corner, default size", m, quads);
+  const auto r = corner_and_check("three_peaks.off, corner, default size", m, quads);
+  std::size_t refinements = 0;
+  for(const auto& c : r.tagging_candidates) refinements += c.number_of_size_refinements;
+  BOOST_CHECK_GE(refinements, 1u);
+  BOOST_CHECK_GT(r.number_of_quads, 168u);
+  Surface_mesh fixed;
+  const auto f = CGAL::corner_preserving_foliation_quad_mesh(m, fixed, FQMP::number_of_quads(168.));
+  BOOST_REQUIRE(f.ok());
+  for(const auto& c : f.tagging_candidates) BOOST_CHECK_EQUAL(c.number_of_size_refinements, 0u);
 }
 
 // DISABLED: blade.off with the plain method (an annulus, two cylinders, 7 to 9 columns for 23 to 28
@@ -329,18 +336,19 @@ BOOST_AUTO_TEST_CASE(default_tagging_is_the_better_one)
     const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, out);
     BOOST_REQUIRE(r.ok());
     // both taggings with automatic weights, then both with equal weights if neither met the quality bar
-    BOOST_REQUIRE(r.tagging_candidates.size() == 2u || r.tagging_candidates.size() == 4u);
+    // (only for the taggings whose automatic weights are not all equal)
+    BOOST_REQUIRE(r.tagging_candidates.size() >= 2u && r.tagging_candidates.size() <= 4u);
     BOOST_CHECK(!r.tagging_forced);
     std::size_t kept = r.tagging_candidates.size();
     for(std::size_t i = 0; i < r.tagging_candidates.size(); ++i) {
       const auto& c = r.tagging_candidates[i];
-      BOOST_CHECK_EQUAL(c.tagging, int(i % 2));
+      if(i < 2) BOOST_CHECK_EQUAL(c.tagging, int(i));
       BOOST_CHECK_EQUAL(c.automatic_weights, i < 2);
       if(kept == r.tagging_candidates.size() && c.tagging == r.tagging && c.star_weights == r.star_weights) kept = i;
     }
     BOOST_REQUIRE_LT(kept, r.tagging_candidates.size());
     const auto& chosen = r.tagging_candidates[kept];
-    const auto& other = r.tagging_candidates[kept % 2 == 0 ? kept + 1 : kept - 1];
+    const auto& other = r.tagging_candidates[kept == 0 ? 1 : 0];
     for(const auto& c : r.tagging_candidates) BOOST_CHECK(!FQM::is_better_tagging(c, chosen));
     BOOST_CHECK(!r.tagging_reason.empty());
     BOOST_CHECK_EQUAL(chosen.number_of_quads, r.number_of_quads);

@@ -183,6 +183,31 @@ Feasibility_report<TriangleMesh> analyze_feasibility(const TriangleMesh& tm, Met
           << "): its angles, hence the corner classification and the Laplacian, are undefined";
       return finish();
     }
+    // Numerically flat: height below 1e-10 times the longest edge. Its cotangent weights reach
+    // about 1e10 and the double-precision Laplacian loses the other weights' digits (found by
+    // the fuzz harness: a triangle of relative height 2e-13 gave a harmonic map whose energy
+    // grew during the solve).
+    const auto& pa = get(vpm, source(h, tm));
+    const auto& pb = get(vpm, target(h, tm));
+    const auto& pc = get(vpm, target(next(h, tm), tm));
+    const double u[3] = {CGAL::to_double(pb.x()) - CGAL::to_double(pa.x()), CGAL::to_double(pb.y()) - CGAL::to_double(pa.y()),
+                         CGAL::to_double(pb.z()) - CGAL::to_double(pa.z())};
+    const double w[3] = {CGAL::to_double(pc.x()) - CGAL::to_double(pa.x()), CGAL::to_double(pc.y()) - CGAL::to_double(pa.y()),
+                         CGAL::to_double(pc.z()) - CGAL::to_double(pa.z())};
+    const double c[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const double l2[3] = {u[0] * u[0] + u[1] * u[1] + u[2] * u[2], w[0] * w[0] + w[1] * w[1] + w[2] * w[2],
+                          (u[0] - w[0]) * (u[0] - w[0]) + (u[1] - w[1]) * (u[1] - w[1]) + (u[2] - w[2]) * (u[2] - w[2])};
+    const double longest2 = (std::max)(l2[0], (std::max)(l2[1], l2[2]));
+    const double twice_area = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    // (scale-free: height / longest edge = twice_area / longest^2; squares that under- or
+    // overflow make the test fail, a status rather than a garbage Laplacian)
+    if(!(twice_area > 1e-10 * longest2) || !(std::isfinite)(longest2)) {
+      fail(Status::DEGENERATE_FACES);
+      msg << "a triangle is numerically flat (vertices " << get(vim, source(h, tm)) << ", " << get(vim, target(h, tm))
+          << ", " << get(vim, target(next(h, tm), tm)) << "; height / longest edge " << twice_area / longest2
+          << " < 1e-10): its cotangent weights would swamp the Laplacian";
+      return finish();
+    }
   }
 
   // Topology.

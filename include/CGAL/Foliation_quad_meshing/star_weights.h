@@ -82,11 +82,18 @@ CGAL_FQM_ADD_NAMED_PARAMETER(automatic_star_weights, automatic_star_weights)
      optimum, the others search their whole safe interval.
 
   <b>Cost.</b> Each evaluation is one harmonic map (for the corner-preserving method the
-  one-sheet map, whose objective equals that on the cover by the sheet-swap symmetry), warm
-  started from the last one with each leg rescaled, solved to tolerance `1e-7` instead of the
-  default `1e-10` (the objective needs far less); no quad extraction. With the defaults (7 scan
-  points, 1 pass, tolerance 0.2) a cover with `k` free orbits of which `g` are holes costs about
-  `7 + 6 g + 9 (k - g)` evaluations: 19 for a plate with one hole, 25 with two holes.
+  one-sheet map, whose objective equals that on the cover by the sheet-swap symmetry) of one
+  problem built once: the intrinsic Delaunay Laplacian is computed and the sparse pattern
+  analysed once per search, and each map is warm-started from the last one with each leg
+  rescaled, so that it costs one to five numeric factorisations (none when its labelling is the
+  one already factorised); it is solved to tolerance `1e-7` instead of the default `1e-10` (the
+  objective needs far less); no quad extraction. With the defaults (5 scan points, 1 pass,
+  tolerance 0.35) a cover with `k` free orbits of which `g` are holes costs about
+  `5 + 6 g + 8 (k - g)` evaluations (measured: 16 to 18 per tagging on plates with one hole,
+  20 to 27 with two holes, about 10 ms each at 10,000 triangles). A star with two legs costs one
+  evaluation: the weights only scale the map, so the objective does not depend on them.
+  (The scan on 7 points and tolerance 0.2 gave the same edge-length variation to 0.004 on the
+  benchmark's plates, with 20% more evaluations.)
 */
 struct Star_weight_choice
 {
@@ -194,8 +201,8 @@ struct Sw_options
 {
   double log_range = std::log(10.);
   std::size_t passes = 1;
-  double tolerance = 0.2;
-  std::size_t scan_points = 7;
+  double tolerance = 0.35;
+  std::size_t scan_points = 5;
   std::string error;
 };
 
@@ -207,8 +214,8 @@ Sw_options sw_options(const NamedParameters& np)
   Sw_options o;
   const double R = choose_parameter(get_parameter(np, fqm_np::weight_ratio_range), 10.);
   o.passes = std::size_t(choose_parameter(get_parameter(np, fqm_np::weight_search_passes), std::size_t(1)));
-  o.tolerance = choose_parameter(get_parameter(np, fqm_np::weight_search_tolerance), 0.2);
-  o.scan_points = std::size_t(choose_parameter(get_parameter(np, fqm_np::weight_scan_points), std::size_t(7)));
+  o.tolerance = choose_parameter(get_parameter(np, fqm_np::weight_search_tolerance), 0.35);
+  o.scan_points = std::size_t(choose_parameter(get_parameter(np, fqm_np::weight_scan_points), std::size_t(5)));
   if(!(R >= 1) || !std::isfinite(R)) o.error = "weight_ratio_range must be finite and at least 1";
   else if(!(o.tolerance > 0)) o.error = "weight_search_tolerance must be positive";
   o.log_range = std::log(R);
@@ -416,12 +423,12 @@ private:
     \cgalParamNBegin{weight_scan_points}
       \cgalParamDescription{the number of values of the common hole factor scanned first (`0` or `1`: no scan)}
       \cgalParamType{`std::size_t`}
-      \cgalParamDefault{`7`}
+      \cgalParamDefault{`5`}
     \cgalParamNEnd
     \cgalParamNBegin{weight_search_tolerance}
       \cgalParamDescription{the golden-section tolerance, in log-weight}
       \cgalParamType{`double`}
-      \cgalParamDefault{`0.2`}
+      \cgalParamDefault{`0.35`}
     \cgalParamNEnd
   \cgalNamedParamsEnd
   \return the choice; its objective is never larger than the equal-weight objective

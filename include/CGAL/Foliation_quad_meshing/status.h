@@ -21,7 +21,7 @@ enum class Status
   NOT_TRIANGLE_MESH,         ///< a face is not a triangle
   INVALID_MESH,              ///< the halfedge structure is not a valid manifold polygon mesh
   NON_FINITE_COORDINATES,    ///< a vertex has an infinite or NaN coordinate
-  DEGENERATE_FACES,          ///< a face has (numerically) zero area, so its angles are undefined
+  DEGENERATE_FACES,          ///< a face has zero area, or height below `1e-10` times its longest edge: its angles are undefined or numerically meaningless
   NOT_CONNECTED,             ///< the mesh has more than one connected component
   CLOSED_SURFACE,            ///< the mesh has no boundary
   POSITIVE_GENUS,            ///< the surface is not of genus 0
