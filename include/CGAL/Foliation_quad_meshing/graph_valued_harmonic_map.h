@@ -25,6 +25,7 @@
 #include <Eigen/CholmodSupport>
 #endif
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -349,6 +350,7 @@ struct Reusable_star_map_problem
   Star_map_problem P;
   Harmonic_map_report laplacian; // the Laplacian's statistics (clamped weights, smallest weight)
   std::size_t flips = 0;
+  std::size_t degenerate_weights = 0;
   double time_laplacian = 0;
   SolverTraits traits;
   std::unique_ptr<Signed_laplacian<typename SolverTraits::Solver> > L;
@@ -366,6 +368,11 @@ struct Reusable_star_map_problem
     using parameters::choose_parameter;
     using parameters::get_parameter;
     clamp_weights(edges, P.fixed, laplacian);
+    // A triangle that is numerically degenerate in the intrinsic Delaunay mesh (Heron's area
+    // rounds to 0 on a needle of edge lengths 1e9, 1e9, 1) has an infinite cotangent: the
+    // solves would produce NaN, or energies that overflow (both found by the fuzz harness).
+    degenerate_weights = std::count_if(edges.begin(), edges.end(),
+                                       [](const Weighted_edge& e) { return !(std::abs(e.w) < 1e150); });
     P.set_edges(n, edges);
     traits = choose_parameter<SolverTraits>(get_parameter(np, internal_np::sparse_linear_solver));
     L.reset(new Signed_laplacian<typename SolverTraits::Solver>(P, traits.solver()));
@@ -379,7 +386,13 @@ struct Reusable_star_map_problem
                             const NamedParameters& np)
   {
     fill_legs(star, P);
-    Harmonic_map_report r = solve_star_map_problem(P, s, has_initial, initial, np, L.get());
+    Harmonic_map_report r;
+    if(degenerate_weights > 0) {
+      r.status = Status::SOLVER_FAILED;
+      r.message = std::to_string(degenerate_weights) + " Laplacian weight(s) infinite or above 1e150: a triangle of the "
+                  "intrinsic Delaunay mesh is numerically degenerate";
+    } else
+      r = solve_star_map_problem(P, s, has_initial, initial, np, L.get());
     r.number_of_flips = flips;
     r.number_of_clamped_weights = laplacian.number_of_clamped_weights;
     r.number_of_clamped_free_border_weights = laplacian.number_of_clamped_free_border_weights;
@@ -803,6 +816,10 @@ Harmonic_map_report compute_cover_harmonic_map(const Partial_double_cover<Triang
       }
       r.energy *= 2;
       for(double& e : r.energy_history) e *= 2;
+      if(r.status == Status::OK && !(std::isfinite)(r.energy)) {
+        r.status = Status::SOLVER_FAILED;
+        r.message = "the cover energy overflows: the mesh has numerically degenerate triangles";
+      }
       r.number_of_vertices = D.number_of_vertices();
       r.number_of_free_vertices = 0;
       r.number_of_center_vertices = 0;
