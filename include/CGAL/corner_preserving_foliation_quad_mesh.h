@@ -242,12 +242,18 @@ struct Foliation_quad_mesh_result
 
 namespace internal {
 
+// `true` iff every weight is 1 (the equal-weight configuration).
+inline bool ep_all_weights_one(const std::vector<double>& w)
+{
+  return std::all_of(w.begin(), w.end(), [](double x) { return x == 1.; });
+}
+
 // "tagging 1 with automatic weights", "equal weights", ...
 inline std::string ep_candidate_name(const Tagging_candidate& c)
 {
   std::string weights = "its weights";
   if(c.automatic_weights) weights = "automatic weights";
-  else if(std::all_of(c.star_weights.begin(), c.star_weights.end(), [](double w) { return w == 1.; }))
+  else if(ep_all_weights_one(c.star_weights))
     weights = "equal weights";
   return (c.tagging >= 0 ? "tagging " + std::to_string(c.tagging) + " with " : std::string()) + weights;
 }
@@ -796,7 +802,7 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   std::deque<FQM::internal::Ep_run<QuadMesh> > runs(1);
   FQM::internal::ep_run_plain_steps(tm, r.feasibility, mode, &w, area, np, runs[0]);
   if(mode == FQM::internal::Ep_weights::AUTOMATIC &&
-     (!w.ok() || std::any_of(w.weights.begin(), w.weights.end(), [](double x) { return x != 1.; }))) {
+     (!w.ok() || !FQM::internal::ep_all_weights_one(w.weights))) {
     runs.emplace_back();
     FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, &w, area, np, runs.back());
   }
@@ -997,8 +1003,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   if(mode == FQM::internal::Ep_weights::AUTOMATIC &&
      std::none_of(runs.begin(), runs.end(), [](const auto& run) { return run.candidate.meets_quality_bar(); }))
     for(std::size_t i = 0; i < taggings.size(); ++i) {
-      const auto& w = runs[i].candidate.star_weights;
-      if(runs[i].candidate.ok() && std::all_of(w.begin(), w.end(), [](double x) { return x == 1.; })) continue; // already equal
+      if(runs[i].candidate.ok() && FQM::internal::ep_all_weights_one(runs[i].candidate.star_weights)) continue; // already equal
       const int t = taggings[i];
       runs.emplace_back();
       FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, FQM::internal::Ep_weights::EQUAL, area, np, runs.back());

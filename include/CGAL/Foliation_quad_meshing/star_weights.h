@@ -144,23 +144,15 @@ double evaluate_star_weight_objective(const TriangleMesh& tm, StarPointMap phi,
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
-  std::vector<internal::Sw_face_sample> samples;
-  samples.reserve(faces(tm).size());
-  for(auto f : faces(tm)) {
-    double p[3][3];
-    Star_point s[3];
-    int k = 0;
-    for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
-      if(k == 3) break;
-      const auto& q = get(vpm, v);
-      p[k][0] = CGAL::to_double(q.x()); p[k][1] = CGAL::to_double(q.y()); p[k][2] = CGAL::to_double(q.z());
-      s[k] = get(phi, v);
-      ++k;
-    }
-    if(k == 3) samples.push_back(internal::sw_face_sample(p, s));
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
+  std::vector<Star_point> values;
+  for(vertex_descriptor v : vertices(tm)) {
+    put(index, v, values.size());
+    values.push_back(get(phi, v));
   }
-  std::size_t clamped = 0;
-  return internal::sw_log_variance(samples, 1e-3, clamped);
+  std::size_t floored = 0;
+  return internal::sw_geometry(tm, vpm, [&](vertex_descriptor v) { return get(index, v); }).objective(values, floored);
 }
 
 /*!
@@ -299,54 +291,6 @@ inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, con
   c.message = msg.str();
   c.time = seconds_since(t0);
   return c;
-}
-
-// The faces of the surface foliated, as triples of problem vertex indices with the corners'
-// coordinates, read once for all the evaluations.
-struct Sw_geometry
-{
-  std::vector<std::array<std::size_t, 3> > face;
-  std::vector<std::array<std::array<double, 3>, 3> > point;
-
-  double objective(const std::vector<Star_point>& phi, std::size_t& floored) const
-  {
-    std::vector<Sw_face_sample> samples(face.size());
-    for(std::size_t f = 0; f < face.size(); ++f) {
-      double p[3][3];
-      Star_point s[3];
-      for(int k = 0; k < 3; ++k) {
-        for(int c = 0; c < 3; ++c) p[k][c] = point[f][std::size_t(k)][std::size_t(c)];
-        s[k] = phi[face[f][std::size_t(k)]];
-      }
-      samples[f] = sw_face_sample(p, s);
-    }
-    return sw_log_variance(samples, 1e-3, floored);
-  }
-};
-
-// `index(v)` is the problem index of vertex v; faces with other than three vertices are skipped.
-template <typename Mesh, typename PointMap, typename IndexOf>
-Sw_geometry sw_geometry(const Mesh& m, PointMap vpm, IndexOf index)
-{
-  Sw_geometry g;
-  g.face.reserve(faces(m).size());
-  g.point.reserve(faces(m).size());
-  for(auto f : faces(m)) {
-    std::array<std::size_t, 3> idx;
-    std::array<std::array<double, 3>, 3> pts;
-    int k = 0;
-    for(auto v : vertices_around_face(halfedge(f, m), m)) {
-      if(k == 3) { k = 4; break; }
-      const auto& q = get(vpm, v);
-      idx[std::size_t(k)] = index(v);
-      pts[std::size_t(k)] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
-      ++k;
-    }
-    if(k != 3) continue;
-    g.face.push_back(idx);
-    g.point.push_back(pts);
-  }
-  return g;
 }
 
 // The objective as a function of the weights: one harmonic map of the reusable problem per

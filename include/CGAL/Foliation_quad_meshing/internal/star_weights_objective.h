@@ -9,7 +9,10 @@
 
 #include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
 
+#include <CGAL/boost/graph/iterator.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -71,6 +74,54 @@ inline double sw_log_variance(const std::vector<Sw_face_sample>& samples, double
   double v = 0;
   for(std::size_t i = 0; i < samples.size(); ++i) v += samples[i].area * (lg[i] - m) * (lg[i] - m);
   return v / A;
+}
+
+// The faces of the surface foliated, as triples of problem vertex indices with the corners'
+// coordinates, read once for all the evaluations.
+struct Sw_geometry
+{
+  std::vector<std::array<std::size_t, 3> > face;
+  std::vector<std::array<std::array<double, 3>, 3> > point;
+
+  double objective(const std::vector<Star_point>& phi, std::size_t& floored) const
+  {
+    std::vector<Sw_face_sample> samples(face.size());
+    for(std::size_t f = 0; f < face.size(); ++f) {
+      double p[3][3];
+      Star_point s[3];
+      for(int k = 0; k < 3; ++k) {
+        for(int c = 0; c < 3; ++c) p[k][c] = point[f][std::size_t(k)][std::size_t(c)];
+        s[k] = phi[face[f][std::size_t(k)]];
+      }
+      samples[f] = sw_face_sample(p, s);
+    }
+    return sw_log_variance(samples, 1e-3, floored);
+  }
+};
+
+// `index(v)` is the problem index of vertex v; faces with other than three vertices are skipped.
+template <typename Mesh, typename PointMap, typename IndexOf>
+Sw_geometry sw_geometry(const Mesh& m, PointMap vpm, IndexOf index)
+{
+  Sw_geometry g;
+  g.face.reserve(faces(m).size());
+  g.point.reserve(faces(m).size());
+  for(auto f : faces(m)) {
+    std::array<std::size_t, 3> idx;
+    std::array<std::array<double, 3>, 3> pts;
+    int k = 0;
+    for(auto v : vertices_around_face(halfedge(f, m), m)) {
+      if(k == 3) { k = 4; break; }
+      const auto& q = get(vpm, v);
+      idx[std::size_t(k)] = index(v);
+      pts[std::size_t(k)] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
+      ++k;
+    }
+    if(k != 3) continue;
+    g.face.push_back(idx);
+    g.point.push_back(pts);
+  }
+  return g;
 }
 
 // Coordinate descent by golden section on the free log-weights x[1..K-1] (x[0] = 0 fixed),
