@@ -223,17 +223,12 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(feasible_data_meshes, Mesh, fqm_test::Mesh_types)
     Mesh quads;
     plain_and_check(std::string(f) + ", plain", m, quads);
   }
-  // blade.off, plain: meshed, structurally valid, on the surface; its aspect ratio is checked in
-  // the disabled case below
+  // blade.off: an annulus whose cross-section is a thin airfoil. The nodes of its critical loop are
+  // placed so that no quad edge cuts across the sharp trailing edge (at phase 0 one column straddled
+  // it: max aspect ratio 6.86).
   const Mesh blade = read_data<Mesh>("blade.off");
   Mesh quads;
-  const auto r = CGAL::foliation_quad_mesh(blade, quads);
-  BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
-  BOOST_CHECK(r.quality.is_structurally_valid());
-  BOOST_CHECK_LE(r.quality.max_distance_to_surface, 1e-6);
-  BOOST_TEST_MESSAGE("ROW | blade.off, plain (aspect not checked) | plain | " << r.number_of_quads << " | "
-                     << r.number_of_singularities << " | " << r.min_scaled_jacobian << " | " << r.mean_scaled_jacobian
-                     << " | " << r.max_aspect_ratio << " | " << hausdorff(blade, quads) << " | " << r.timings.total);
+  plain_and_check("blade.off, plain", blade, quads);
 }
 
 // The default size of step 7 is too coarse for three_peaks.off (168 quads, 2 inverted quad
@@ -252,20 +247,6 @@ BOOST_AUTO_TEST_CASE(three_peaks_default_size)
   const auto f = CGAL::corner_preserving_foliation_quad_mesh(m, fixed, FQMP::number_of_quads(168.));
   BOOST_REQUIRE(f.ok());
   for(const auto& c : f.tagging_candidates) BOOST_CHECK_EQUAL(c.number_of_size_refinements, 0u);
-}
-
-// DISABLED: blade.off with the plain method (an annulus, two cylinders, 7 to 9 columns for 23 to 28
-// rows) never meets both bars: at the default size (170 quads) and at 300-350 quads the max aspect
-// ratio is 5.4-6.9 (> 4); at 400-2400 quads the aspect ratio is 2.5-4.1 but 1 or more quad corners
-// are inverted (min scaled Jacobian -0.11 to -0.84) except at 500 quads (aspect 4.56). The cause is in
-// steps 6-7 (quad_extraction.h / quadratic_differential.h, not owned here): the flat metric's scale
-// varies strongly along the blade and the columns are straight in it.
-BOOST_TEST_DECORATOR(*boost::unit_test::disabled())
-BOOST_AUTO_TEST_CASE(blade_plain_aspect_ratio)
-{
-  const Surface_mesh m = read_data<Surface_mesh>("blade.off");
-  Surface_mesh quads;
-  plain_and_check("blade.off, plain", m, quads);
 }
 
 // Refused inputs: their status, and the output untouched.

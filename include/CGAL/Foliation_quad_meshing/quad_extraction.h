@@ -236,7 +236,12 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
      the quad mesh (of higher valence). Merges are transitive (clusters of close zeros). A closed
      critical loop, or an edge whose two ends are one vertex after merging, gets at least `3`;
      of two one-column edges joining the same two vertices, the one with the larger rounding error
-     gets `2` (they would otherwise be one quad edge). On a cylinder with critical edges on both
+     gets `2` (they would otherwise be one quad edge). The nodes of a closed critical loop (the
+     level between the two cylinders of an annulus) have a free phase, and its count may move by
+     one from the rounding: among the three counts and 32 phases each, the one maximising the
+     smallest ratio chord / surface arc of consecutive nodes, minus `0.5` times the relative rounding
+     error, is taken, so that no straight quad edge cuts across a sharp fold of the surface (on
+     `blade.off`, a thin airfoil tube, this moved the max aspect ratio from `6.86` to `2.02`). On a cylinder with critical edges on both
      sides (a bridge between two critical levels) the totals of both sides are made equal by
      changing, one at a time, the count whose rounding error grows least; its upper column
      `j + k` continues lower column `j`, `k` (the twist) minimising the shear.

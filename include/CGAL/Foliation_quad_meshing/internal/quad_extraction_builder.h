@@ -156,6 +156,7 @@ private:
   };
   std::vector<Edge_profile> prof;
   std::vector<long> m;                     // columns per critical edge
+  std::vector<double> loop_phase;          // closed loop of the plain method: U of its first node
   std::vector<std::size_t> rows;           // rows per cylinder
   std::vector<std::size_t> cyl_swap;       // swap of cylinders
   mutable Qx_union_find zuf;               // clusters of zeros
@@ -480,6 +481,10 @@ private:
     // every non-merged edge: at least its minimum (after the merges are known)
     for(std::size_t e = 0; e < ne; ++e)
       if(edge_class(e) == e && m[e] != 0) set_class(e, (std::max)(m[e], minimum_columns(e)));
+    // closed loops of the plain method: the phase of the nodes is free, and the count may move by one
+    loop_phase.assign(ne, 0.);
+    for(std::size_t e = 0; e < ne; ++e)
+      if(!corner && fs.critical_edges[e].closed) choose_loop_columns(e, raw[e]);
     // an edge with both ends merged into one vertex by other merges keeps >= 3 columns, even if short
     for(std::size_t e = 0; e < ne; ++e)
       if(edge_class(e) == e && m[e] == 0 && zuf.find(std::size_t(prof[e].start_zero)) != zuf.find(std::size_t(prof[e].end_zero)))
@@ -511,6 +516,56 @@ private:
     nums->rows = rows;
     nums->columns.assign(m.begin(), m.end());
     return std::string();
+  }
+
+  // The nodes of a closed loop are straight-line (chordal) quad edges on the surface. On a thin
+  // part (a blade's trailing edge) a node pair straddling the sharp fold has a chord much shorter
+  // than its arc and makes needle quads along the whole loop's columns; a node on the fold avoids
+  // it. Score of (M nodes, phase): the smallest chord / arc ratio of consecutive nodes.
+  double loop_chord_score(std::size_t e, long M, double phase) const
+  {
+    const Edge_profile& P = prof[e];
+    std::vector<double> s(P.nh + 1, 0.); // surface arc length along the polyline
+    for(std::size_t i = 0; i < P.nh; ++i) s[i + 1] = s[i] + std::sqrt(sqdist(P.pts[i], P.pts[i + 1]));
+    std::vector<Point_3> q(static_cast<std::size_t>(M));
+    std::vector<double> a(static_cast<std::size_t>(M));
+    std::size_t i = 0;
+    for(long k = 0; k < M; ++k) { // U increasing: one sweep along the polyline
+      const double U = phase + double(k) / double(M);
+      while(i + 1 < P.nh && P.u[i + 1] < U) ++i;
+      const double du = P.u[i + 1] - P.u[i];
+      const double t = du > 0 ? (std::min)(1., (std::max)(0., (U - P.u[i]) / du)) : 0.5;
+      q[std::size_t(k)] = lerp(P.pts[i], P.pts[i + 1], t);
+      a[std::size_t(k)] = s[i] + t * (s[i + 1] - s[i]);
+    }
+    double worst = 1;
+    for(long k = 0; k < M; ++k) {
+      const std::size_t j = std::size_t((k + 1) % M);
+      const double arc = j == 0 ? s[P.nh] - a[std::size_t(k)] + a[0] : a[j] - a[std::size_t(k)];
+      if(arc > 0) worst = (std::min)(worst, std::sqrt(sqdist(q[std::size_t(k)], q[j])) / arc);
+    }
+    return worst;
+  }
+
+  // Count and phase of a closed loop: among the rounded count and its two neighbours (at least the
+  // minimum), and 32 phases each, the best chord score minus 0.5 x the relative rounding error.
+  void choose_loop_columns(std::size_t e, double raw_columns)
+  {
+    const long lo = (std::max)(minimum_columns(e), m[e] - 1);
+    double best = -std::numeric_limits<double>::infinity();
+    long best_m = m[e];
+    double best_phase = 0;
+    for(long M = lo; M <= m[e] + 1; ++M) {
+      const double penalty = 0.5 * std::abs(double(M) - raw_columns) / (std::max)(raw_columns, 1.);
+      for(int k = 0; k < 32; ++k) {
+        const double phase = double(k) / (32. * double(M));
+        const double score = loop_chord_score(e, M, phase) - penalty;
+        if(score > best + 1e-12) { best = score; best_m = M; best_phase = phase; }
+      }
+    }
+    if(best_m != m[e]) ++nums->adjusted_edges;
+    m[e] = best_m;
+    loop_phase[e] = best_phase;
   }
 
   long side_total(const std::vector<std::size_t>& side) const
@@ -668,7 +723,7 @@ private:
           }
         }
         else
-          for(long k = closed ? 0 : 1; k < M; ++k) add_at(double(k) / double(M), corner && P.kind == 2);
+          for(long k = closed ? 0 : 1; k < M; ++k) add_at(loop_phase[e] + double(k) / double(M), corner && P.kind == 2);
       }
       if(!closed) en.push_back(Entry{double(P.nh), cluster_node[std::size_t(P.end_zero)], P.G[0][P.nh], P.G[1][P.nh]});
       std::stable_sort(en.begin(), en.end(), [](const Entry& a, const Entry& b) { return a.pos < b.pos; });
