@@ -221,6 +221,7 @@ bool write_json(const std::string& file, const Options& opt, const Result& r)
     << ", \"columns_per_critical_edge\": " << jarray(x.columns_per_critical_edge) << ", \"twists\": " << jarray(x.twists)
     << ", \"quads\": " << x.number_of_quads << ", \"built_quads\": " << x.number_of_built_quads
     << ", \"merged_edges\": " << x.number_of_merged_edges << ", \"merged_zeros\": " << x.number_of_merged_zeros
+    << ", \"merged_layers\": " << x.number_of_merged_layers
     << ", \"adjusted_edges\": " << x.number_of_adjusted_edges << ", \"unlocated_points\": " << x.number_of_unlocated_points
     << ", \"max_closure_error\": " << jn(x.max_closure_error) << "},\n";
   o << "  \"quality\": " << jquality(r.quality) << ",\n";

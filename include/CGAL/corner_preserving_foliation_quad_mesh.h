@@ -26,12 +26,17 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
 
+#include <boost/functional/hash.hpp>
+#include <boost/property_map/property_map.hpp>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <deque>
+#include <unordered_map>
+#include <utility>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -366,8 +371,20 @@ inline std::size_t ep_singularities(const Quad_mesh_quality& q)
 template <typename QuadMesh>
 struct Ep_run
 {
+  typedef typename boost::graph_traits<QuadMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<QuadMesh>::face_descriptor face_descriptor;
   Tagging_candidate candidate;
   QuadMesh quads;
+  // the extraction's output maps on `quads`, copied to the user's maps by ep_finish()
+  std::unordered_map<face_descriptor, std::size_t, boost::hash<face_descriptor> > quad_cylinder;
+  std::unordered_map<vertex_descriptor, Quad_vertex_kind, boost::hash<vertex_descriptor> > vertex_kind;
+  // the named parameters that make an extraction fill them, on top of `onp`
+  template <typename OutNP>
+  auto output_maps(const OutNP& onp)
+  {
+    return parameters::quad_vertex_kind_map(parameters::quad_cylinder_map(onp, boost::make_assoc_property_map(quad_cylinder)),
+                                            boost::make_assoc_property_map(vertex_kind));
+  }
   std::size_t number_of_cover_boundaries = 0;
   Harmonic_map_report harmonic_map;
   std::vector<double> heights, circumferences;
@@ -419,6 +436,8 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, double input
   for(int attempt = 0;; ++attempt) {
     auto t = std::chrono::steady_clock::now();
     CGAL::clear(run.quads);
+    run.quad_cylinder.clear();
+    run.vertex_kind.clear();
     run.quad_extraction = extract(run.quads, h);
     run.candidate.timings.quad_extraction += ep_seconds(t);
     run.candidate.status = run.quad_extraction.status;
@@ -559,7 +578,7 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   // Step 7: the trajectories traced into quads, the half on the input's sheet kept.
   ep_extract_and_evaluate(tm, Method::CORNER_PRESERVING, input_area, report.number_of_concave_corners, np,
                           [&](QuadMesh& out, double h) {
-                            const auto onp = cnp.vertex_point_map(get(CGAL::vertex_point, out));
+                            const auto onp = run.output_maps(cnp.vertex_point_map(get(CGAL::vertex_point, out)));
                             return h > 0 ? extract_corner_preserving_quad_mesh(cover, fs, out,
                                                                                parameters::target_edge_length(onp, h))
                                          : extract_corner_preserving_quad_mesh(cover, fs, out, onp);
@@ -608,7 +627,7 @@ void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<Triangl
   // Step 7: the trajectories traced into quads.
   ep_extract_and_evaluate(tm, Method::PLAIN, input_area, 0, np,
                           [&](QuadMesh& out, double h) {
-                            const auto onp = np.vertex_point_map(get(CGAL::vertex_point, out));
+                            const auto onp = run.output_maps(np.vertex_point_map(get(CGAL::vertex_point, out)));
                             return h > 0 ? extract_quad_mesh(fs, out, parameters::target_edge_length(onp, h))
                                          : extract_quad_mesh(fs, out, onp);
                           },
@@ -616,9 +635,14 @@ void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<Triangl
 }
 
 // Copies the kept run into the result and the output mesh.
-template <typename TriangleMesh, typename QuadMesh>
-void ep_finish(Ep_run<QuadMesh>& run, Foliation_quad_mesh_result<TriangleMesh>& r, QuadMesh& quad_mesh)
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
+void ep_finish(Ep_run<QuadMesh>& run, Foliation_quad_mesh_result<TriangleMesh>& r, QuadMesh& quad_mesh,
+               const NamedParameters& np)
 {
+  typedef typename boost::graph_traits<QuadMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<QuadMesh>::face_descriptor face_descriptor;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
   r.number_of_cover_boundaries = run.number_of_cover_boundaries;
   r.star_weights = run.candidate.star_weights;
   r.automatic_star_weights = run.candidate.automatic_weights;
@@ -658,7 +682,17 @@ void ep_finish(Ep_run<QuadMesh>& run, Foliation_quad_mesh_result<TriangleMesh>& 
   r.max_aspect_ratio = r.quality.max_aspect_ratio;
   // the output is written only now, on success
   CGAL::clear(quad_mesh);
-  CGAL::copy_face_graph(run.quads, quad_mesh);
+  std::vector<std::pair<vertex_descriptor, vertex_descriptor> > v2v;
+  std::vector<std::pair<face_descriptor, face_descriptor> > f2f;
+  CGAL::copy_face_graph(run.quads, quad_mesh,
+                        parameters::vertex_to_vertex_output_iterator(std::back_inserter(v2v))
+                          .face_to_face_output_iterator(std::back_inserter(f2f)));
+  auto cylinder_map = choose_parameter(get_parameter(np, fqm_np::quad_cylinder_map),
+                                       CGAL::Constant_property_map<face_descriptor, std::size_t>(0));
+  auto kind_map = choose_parameter(get_parameter(np, fqm_np::quad_vertex_kind_map),
+                                   CGAL::Constant_property_map<vertex_descriptor, Quad_vertex_kind>(Quad_vertex_kind::REGULAR));
+  for(const auto& vv : v2v) put(kind_map, vv.second, run.vertex_kind[vv.first]);
+  for(const auto& ff : f2f) put(cylinder_map, ff.second, run.quad_cylinder[ff.first]);
 }
 
 // The best run by is_better_tagging() (the first one on ties), and why, against each other run.
@@ -808,7 +842,7 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   }
   for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
   const std::size_t kept = FQM::internal::ep_pick(runs, r.tagging_reason);
-  FQM::internal::ep_finish(runs[kept], r, quad_mesh);
+  FQM::internal::ep_finish(runs[kept], r, quad_mesh, np);
   if(r.ok()) {
     std::ostringstream msg;
     msg << "plain foliation quad mesh: " << r.number_of_quads << " quads, " << r.number_of_singularities
@@ -935,6 +969,25 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
       \cgalParamType{`double` in `[0, 1)`}
       \cgalParamDefault{`0.35`}
     \cgalParamNEnd
+    \cgalParamNBegin{layer_merge_threshold}
+      \cgalParamDescription{in units of the flat grid size: bridge cylinders lower than this get no row
+        (see `Foliation_quad_meshing::extract_quad_mesh()`)}
+      \cgalParamType{`double` in `[0, 1)`}
+      \cgalParamDefault{`0.45`}
+    \cgalParamNEnd
+    \cgalParamNBegin{quad_cylinder_map}
+      \cgalParamDescription{receives, for each quad of `quad_mesh`, the index of its cylinder (in the order of
+        `Foliation_quad_mesh_result::cylinder_heights`)}
+      \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%face_descriptor`
+                     as key type and `std::size_t` as value type}
+      \cgalParamDefault{unused}
+    \cgalParamNEnd
+    \cgalParamNBegin{quad_vertex_kind_map}
+      \cgalParamDescription{receives, for each vertex of `quad_mesh`, its `Foliation_quad_meshing::Quad_vertex_kind`}
+      \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%vertex_descriptor`
+                     as key type and `Foliation_quad_meshing::Quad_vertex_kind` as value type}
+      \cgalParamDefault{unused}
+    \cgalParamNEnd
     \cgalParamNBegin{verbose}
       \cgalParamDescription{if `true`, the stages write summaries to `std::cerr`}
       \cgalParamType{`bool`}
@@ -1014,7 +1067,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   const std::size_t kept = FQM::internal::ep_pick(runs, r.tagging_reason);
   if(r.tagging_forced) r.tagging_reason = "tagging forced by the named parameter tagging; " + r.tagging_reason;
   r.tagging = runs[kept].candidate.tagging;
-  FQM::internal::ep_finish(runs[kept], r, quad_mesh);
+  FQM::internal::ep_finish(runs[kept], r, quad_mesh, np);
   if(r.ok()) {
     FQM::internal::ep_corner_outcomes(tm, quad_mesh, np, r);
     std::ostringstream msg;

@@ -19,6 +19,7 @@
 #include "fqm_test_meshes.h"
 
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -118,6 +119,58 @@ FQM::Foliation_quad_mesh_result<Mesh> plain_and_check(const std::string& name, c
 fqm_test::Soup one_hole() { return fqm_test::rectangle_with_holes(3, 2, {{1.5, 1.0, 0.45}}, 0.08); }
 fqm_test::Soup two_holes() { return fqm_test::rectangle_with_holes(4, 2, {{1.0, 1.0, 0.4}, {3.0, 0.9, 0.3}}, 0.08); }
 
+// The output maps of the entry points, checked against the mesh's own combinatorics: a regular
+// vertex is interior with 4 edges, a boundary vertex has 2 quads, a corner is at an input corner,
+// every other vertex is a zero; each quad's cylinder exists, and for the plain method (both
+// sheets kept) every cylinder holds whole rows of quads.
+template <typename Mesh>
+void check_output_maps(const std::string& name, const Mesh& quads, const FQM::Foliation_quad_mesh_result<Mesh>& r,
+                       const std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, FQM::Quad_vertex_kind>& kind,
+                       const std::map<typename boost::graph_traits<Mesh>::face_descriptor, std::size_t>& cylinder)
+{
+  typedef FQM::Quad_vertex_kind K;
+  BOOST_REQUIRE_EQUAL(kind.size(), vertices(quads).size());
+  BOOST_REQUIRE_EQUAL(cylinder.size(), faces(quads).size());
+  const double tol = 1e-9 * bbox_diagonal(quads);
+  std::size_t corners = 0, zeros = 0, wrong = 0;
+  for(auto v : vertices(quads)) {
+    const bool border = bool(CGAL::is_border(v, quads));
+    std::size_t edges = 0, nq = 0;
+    for(auto h : CGAL::halfedges_around_target(v, quads)) {
+      ++edges;
+      if(!CGAL::is_border(h, quads)) ++nq;
+    }
+    const auto p = get(CGAL::vertex_point, quads, v);
+    bool at_corner = false;
+    for(const auto& c : r.corners)
+      at_corner = at_corner || (std::abs(p.x() - c.point[0]) + std::abs(p.y() - c.point[1]) + std::abs(p.z() - c.point[2]) < tol);
+    const K k = kind.at(v);
+    bool ok = false;
+    switch(k) {
+    case K::REGULAR: ok = !border && edges == 4; break;
+    case K::BOUNDARY: ok = border && nq == 2 && !at_corner; break;
+    case K::CORNER: ok = border && at_corner; ++corners; break;
+    case K::ZERO: ok = !at_corner && (border ? nq >= 3 : edges >= 6); ++zeros; break;
+    }
+    // and conversely: a singular vertex is never called regular or boundary
+    if(!border && edges != 4) ok = ok && k == K::ZERO;
+    if(border && nq == 1) ok = ok && k == K::CORNER;
+    if(!ok) ++wrong;
+  }
+  BOOST_CHECK_MESSAGE(wrong == 0, name << ": " << wrong << " vertices of the wrong kind");
+  BOOST_CHECK_EQUAL(corners, r.corners.size());
+  BOOST_CHECK_GE(zeros + corners, r.number_of_singularities > 0 ? 1u : 0u);
+  const std::vector<std::size_t>& rows = r.quad_extraction.rows_per_cylinder;
+  std::vector<std::size_t> count(rows.size(), 0);
+  for(const auto& fc : cylinder) {
+    BOOST_REQUIRE_LT(fc.second, count.size());
+    ++count[fc.second];
+  }
+  if(r.method == FQM::Method::PLAIN)
+    for(std::size_t c = 0; c < count.size(); ++c) BOOST_CHECK_EQUAL(count[c] % rows[c], 0u);
+  BOOST_TEST_MESSAGE(name << ": " << corners << " corner and " << zeros << " zero vertices, " << count.size() << " cylinders");
+}
+
 } // namespace
 
 // Rectangle: a regular grid, no singularity, each corner in one quad, on both mesh types.
@@ -203,9 +256,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(monkey_saddle_hexagon, Mesh, fqm_test::Mesh_types)
 }
 
 // The real meshes a user should get a quad mesh for (shared/data/README.md), with the default
-// size except three_peaks.off: its default edge length (step 7: 3 times the mean edge length of
-// the refined mesh) gives 168 quads too coarse for the peaks (2 inverted quad corners, min scaled
-// Jacobian -0.26, both taggings); 1200 quads are fine (see the disabled case below).
+// size (three_peaks.off also at 1200 quads; its default size is checked below).
 BOOST_AUTO_TEST_CASE_TEMPLATE(feasible_data_meshes, Mesh, fqm_test::Mesh_types)
 {
   for(const char* f : {"plane.off", "mesh_with_border.off"}) {
@@ -249,6 +300,24 @@ BOOST_AUTO_TEST_CASE(three_peaks_default_size)
   for(const auto& c : f.tagging_candidates) BOOST_CHECK_EQUAL(c.number_of_size_refinements, 0u);
 }
 
+BOOST_AUTO_TEST_CASE_TEMPLATE(output_maps, Mesh, fqm_test::Mesh_types)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<Mesh>::face_descriptor face_descriptor;
+  for(int corner = 0; corner < 2; ++corner)
+    for(const fqm_test::Soup& soup : {one_hole(), two_holes()}) {
+      const Mesh m = fqm_test::to_mesh<Mesh>(soup);
+      Mesh quads;
+      std::map<vertex_descriptor, FQM::Quad_vertex_kind> kind;
+      std::map<face_descriptor, std::size_t> cylinder;
+      const auto np = FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind)),
+                                              boost::make_assoc_property_map(cylinder));
+      const auto r = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, quads, np) : CGAL::foliation_quad_mesh(m, quads, np);
+      BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+      check_output_maps(corner ? "corner" : "plain", quads, r, kind, cylinder);
+    }
+}
+
 // Refused inputs: their status, and the output untouched.
 BOOST_AUTO_TEST_CASE_TEMPLATE(infeasible_inputs_leave_the_output_untouched, Mesh, fqm_test::Mesh_types)
 {
@@ -282,9 +351,15 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(concave_corners_opt_in, Mesh, fqm_test::Mesh_types
   const auto refused = CGAL::corner_preserving_foliation_quad_mesh(m, out);
   BOOST_CHECK(refused.status == Status::CONCAVE_CORNERS);
   BOOST_CHECK(CGAL::is_empty(out));
-  const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, out, FQMP::allow_concave_corners(true));
+  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, FQM::Quad_vertex_kind> kind;
+  std::map<typename boost::graph_traits<Mesh>::face_descriptor, std::size_t> cylinder;
+  const auto r = CGAL::corner_preserving_foliation_quad_mesh(
+    m, out,
+    FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(FQMP::allow_concave_corners(true), boost::make_assoc_property_map(kind)),
+                            boost::make_assoc_property_map(cylinder)));
   BOOST_REQUIRE_MESSAGE(r.ok(), FQM::status_name(r.status) << ": " << r.message);
   BOOST_CHECK(CGAL::is_quad_mesh(out));
+  check_output_maps("L-shape", out, r, kind, cylinder);
   BOOST_CHECK_EQUAL(r.corners.size(), 6u);
   std::size_t convex_preserved = 0, concave = 0;
   for(const auto& c : r.corners) {

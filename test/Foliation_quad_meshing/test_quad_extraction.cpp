@@ -54,14 +54,27 @@ struct Cover_result
 
 // Corner method: the cover with the given tagging, unit weights, step 5 and step 6.
 template <typename Mesh>
-bool cover_structure(const Mesh& m, int tagging, Cover_result<Mesh>& out, double hole_weight = 1.0)
+// `top_weight > 0`: the weight of the untagged segment with the largest mean y
+bool cover_structure(const Mesh& m, int tagging, Cover_result<Mesh>& out, double hole_weight = 1.0, double top_weight = 0)
 {
   const auto rep = FQM::analyze_corner_preserving_feasibility(m);
   BOOST_REQUIRE_MESSAGE(rep.ok(), rep.message);
   if(FQM::make_partial_double_cover(m, rep, out.cover, FQMP::tagging(tagging)) != FQM::Status::OK) return false;
   typedef FQM::Partial_double_cover<Mesh> Cover;
   std::vector<double> w;
-  for(const auto& b : out.cover.boundaries()) w.push_back(b.kind == Cover::Boundary_kind::CORNER_FREE_LOOP ? hole_weight : 1.0);
+  const auto& D = out.cover.mesh();
+  double ymax = -1e300;
+  std::size_t top = 0;
+  for(std::size_t i = 0; i < out.cover.boundaries().size(); ++i) {
+    const auto& b = out.cover.boundaries()[i];
+    w.push_back(b.kind == Cover::Boundary_kind::CORNER_FREE_LOOP ? hole_weight : 1.0);
+    if(b.kind != Cover::Boundary_kind::UNTAGGED_SEGMENT) continue;
+    double y = 0;
+    for(auto h : b.halfedges) y += get(CGAL::vertex_point, D, target(h, D)).y();
+    y /= double(b.halfedges.size());
+    if(y > ymax) { ymax = y; top = i; }
+  }
+  if(top_weight > 0 && !w.empty()) w[top] = top_weight;
   const auto star = FQM::make_metric_star_graph(out.cover.boundary_partners(), FQMP::boundary_weights(w));
   BOOST_REQUIRE(star.status == FQM::Status::OK);
   std::vector<Star_point> phi(out.cover.mesh().number_of_vertices());
@@ -312,6 +325,50 @@ BOOST_AUTO_TEST_CASE(bridges_between_critical_levels)
   BOOST_CHECK_EQUAL(q.interior_valences.count(8) ? q.interior_valences.at(8) : 0u, double_zeros);
 }
 
+// Thin layers: as the outer weight decreases, the saddle level approaches the centre and the two
+// bridges between them get thinner than the grid. A bridge lower than layer_merge_threshold *
+// delta (0.45) gets 0 rows, its two sides becoming one row of vertices; with the merge disabled
+// (threshold 0) the same structure keeps one row of slivers. Measured (thinnest bridge / delta:
+// max aspect ratio merged vs one row): 0.39: 4.00 vs 5.40; 0.28: 3.62 vs 7.56; 0.14: 3.58 vs 14.2
+// (one row has inverted corners there); at 0.49 and 0.58 one row is better (4.39, 3.76) and is kept.
+BOOST_AUTO_TEST_CASE(thin_layers_get_no_row)
+{
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(
+    fqm_test::rectangle_with_holes(4, 2, {{1.0, 1.0, 0.35}, {3.0, 1.1, 0.45}}, 0.06));
+  std::size_t merged_cases = 0;
+  for(double w : {0.7, 0.55, 0.5, 0.45, 0.4}) {
+    const Structure fs = plain_structure(m, {w, 0.2, 0.2});
+    Surface_mesh merged, one_row;
+    const auto r = FQM::extract_quad_mesh(fs, merged, FQMP::target_edge_length(0.15));
+    const auto r1 = FQM::extract_quad_mesh(fs, one_row, FQMP::layer_merge_threshold(FQMP::target_edge_length(0.15), 0.));
+    BOOST_REQUIRE_MESSAGE(r.ok() && r1.ok(), r.message << " / " << r1.message);
+    BOOST_CHECK_EQUAL(r1.number_of_merged_layers, 0u);
+    std::size_t thin = 0, zero_rows = 0;
+    for(std::size_t c = 0; c < fs.cylinders.size(); ++c) {
+      const bool bridge = !fs.cylinders[c].upper_edges.empty();
+      thin += bridge && fs.cylinders[c].height() < 0.45 * r.delta;
+      zero_rows += r.rows_per_cylinder[c] == 0;
+      if(r.rows_per_cylinder[c] == 0) BOOST_CHECK(bridge);
+      BOOST_CHECK_GE(r1.rows_per_cylinder[c], 1u);
+    }
+    BOOST_CHECK_EQUAL(zero_rows, thin);
+    BOOST_CHECK_EQUAL(r.number_of_merged_layers, thin);
+    const auto q = FQM::evaluate_quad_mesh_quality(merged, m, FQM::Method::PLAIN);
+    const auto q1 = FQM::evaluate_quad_mesh_quality(one_row, m, FQM::Method::PLAIN);
+    const std::string name = "thin layers, outer weight " + std::to_string(w);
+    print(name, r, q);
+    check_quality(name, q, thin > 0 ? 4.01 : 4.4);
+    if(thin > 0) {
+      ++merged_cases;
+      // the merge removes the slivers of the one-row layer
+      BOOST_CHECK_LT(q.max_aspect_ratio, q1.max_aspect_ratio);
+      BOOST_CHECK_EQUAL(r.number_of_quads, faces(merged).size());
+      BOOST_CHECK_LT(faces(merged).size(), faces(one_row).size());
+    }
+  }
+  BOOST_CHECK_EQUAL(merged_cases, 3u);
+}
+
 // Corner method with a small weight on the hole: its region reaches the glued segments, which
 // then carry zeros; each is a boundary vertex of the input with three quads (curvature -pi/2).
 BOOST_AUTO_TEST_CASE(zeros_on_glued_segments)
@@ -334,4 +391,34 @@ BOOST_AUTO_TEST_CASE(zeros_on_glued_segments)
     BOOST_CHECK_EQUAL(q.boundary_quad_counts.count(3) ? q.boundary_quad_counts.at(3) : 0u, glued);
   }
   BOOST_CHECK_GT(glued_total, 0u);
+}
+
+// Thin layers on the partial double cover: the dumbbell configuration of the corner method (a
+// hole at (2, 1.55), weights: hole 0.3, top side 6; the tagging that glues the left and right
+// sides) has a saddle whose bridges are 0.20 delta high. Merged, they respect the sheet swap (the
+// result is a valid quad mesh of the input) and the slivers go: max aspect ratio 8.95 vs 13.1.
+BOOST_AUTO_TEST_CASE(thin_layers_on_the_cover)
+{
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(fqm_test::rectangle_with_holes(4, 2, {{2.0, 1.55, 0.25}}, 0.06));
+  std::size_t merged_cases = 0;
+  for(int tagging = 0; tagging < 2; ++tagging) {
+    Cover_result<Surface_mesh> c;
+    BOOST_REQUIRE(cover_structure(m, tagging, c, 0.3, 6.0));
+    Surface_mesh merged, one_row;
+    const auto r = FQM::extract_corner_preserving_quad_mesh(c.cover, c.fs, merged, FQMP::target_edge_length(0.15));
+    const auto r1 = FQM::extract_corner_preserving_quad_mesh(c.cover, c.fs, one_row,
+                                                             FQMP::layer_merge_threshold(FQMP::target_edge_length(0.15), 0.));
+    BOOST_REQUIRE_MESSAGE(r.ok() && r1.ok(), r.message << " / " << r1.message);
+    const auto q = FQM::evaluate_quad_mesh_quality(merged, m);
+    const auto q1 = FQM::evaluate_quad_mesh_quality(one_row, m);
+    const std::string name = "thin layers on the cover, tagging " + std::to_string(tagging);
+    print(name, r, q);
+    BOOST_CHECK(q.is_structurally_valid());
+    BOOST_CHECK_EQUAL(q.preserved_corners, q.number_of_corners);
+    if(r.number_of_merged_layers == 0) continue;
+    ++merged_cases;
+    BOOST_CHECK_LT(q.max_aspect_ratio, q1.max_aspect_ratio);
+    BOOST_CHECK_LT(faces(merged).size(), faces(one_row).size());
+  }
+  BOOST_CHECK_EQUAL(merged_cases, 1u);
 }

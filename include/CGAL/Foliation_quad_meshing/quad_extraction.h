@@ -16,6 +16,7 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
 
 #include <array>
 #include <chrono>
@@ -32,6 +33,9 @@ namespace fqm_np {
 enum target_edge_length_t { target_edge_length };
 enum number_of_quads_t { number_of_quads };
 enum merge_threshold_t { merge_threshold };
+enum layer_merge_threshold_t { layer_merge_threshold };
+enum quad_cylinder_map_t { quad_cylinder_map };
+enum quad_vertex_kind_map_t { quad_vertex_kind_map };
 } // namespace fqm_np
 
 namespace parameters {
@@ -39,8 +43,32 @@ namespace parameters {
 CGAL_FQM_ADD_NAMED_PARAMETER(target_edge_length, target_edge_length)
 CGAL_FQM_ADD_NAMED_PARAMETER(number_of_quads, number_of_quads)
 CGAL_FQM_ADD_NAMED_PARAMETER(merge_threshold, merge_threshold)
+CGAL_FQM_ADD_NAMED_PARAMETER(layer_merge_threshold, layer_merge_threshold)
+CGAL_FQM_ADD_NAMED_PARAMETER(quad_cylinder_map, quad_cylinder_map)
+CGAL_FQM_ADD_NAMED_PARAMETER(quad_vertex_kind_map, quad_vertex_kind_map)
 #endif
 } // namespace parameters
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief what a vertex of a produced quad mesh is, written to the `quad_vertex_kind_map` named
+  parameter of `extract_quad_mesh()`, `extract_corner_preserving_quad_mesh()` and the entry points.
+  The first kind that applies is given, in the order `CORNER`, `ZERO`, `BOUNDARY`, `REGULAR`.
+*/
+enum class Quad_vertex_kind : unsigned char
+{
+  /// an interior vertex of valence 4 by construction
+  REGULAR = internal::QX_REGULAR,
+  /// a zero of the quadratic differential, or a cluster of merged zeros: a singular vertex (valence
+  /// 6, 8, ... inside, 3 or more quads on a glued segment)
+  ZERO = internal::QX_ZERO,
+  /// an input corner (corner-preserving method): the end of a glued segment on the cover's boundary,
+  /// or a zero there (a concave corner)
+  CORNER = internal::QX_CORNER,
+  /// another vertex on the input's boundary: on a boundary of the surface or, for the corner method,
+  /// on a glued segment
+  BOUNDARY = internal::QX_BOUNDARY
+};
 
 /*!
   \ingroup PkgFoliationQuadMeshingRef
@@ -88,6 +116,8 @@ struct Quad_extraction_report
   std::size_t number_of_merged_edges = 0;
   /// the number of zeros merged into another one (a cluster of `k` zeros counts `k - 1`)
   std::size_t number_of_merged_zeros = 0;
+  /// the number of cylinders given `0` rows (thin layers whose two sides became one row of vertices)
+  std::size_t number_of_merged_layers = 0;
   /// the number of column counts changed after rounding (duplicate edges, balance of the cylinders
   /// with critical edges on both sides)
   std::size_t number_of_adjusted_edges = 0;
@@ -125,6 +155,7 @@ Quad_extraction_options quad_extraction_options(const NamedParameters& np)
   o.target_edge_length = choose_parameter(get_parameter(np, fqm_np::target_edge_length), -1.);
   o.number_of_quads = double(choose_parameter(get_parameter(np, fqm_np::number_of_quads), 0.));
   o.merge_threshold = choose_parameter(get_parameter(np, fqm_np::merge_threshold), 0.35);
+  o.layer_merge_threshold = choose_parameter(get_parameter(np, fqm_np::layer_merge_threshold), 0.45);
   o.verbose = choose_parameter(get_parameter(np, internal_np::verbose), false);
   return o;
 }
@@ -135,6 +166,7 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
                                           int keep_sheet, QuadMesh& out, const NamedParameters& np)
 {
   typedef typename boost::graph_traits<QuadMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<QuadMesh>::face_descriptor face_descriptor;
   typedef typename GetVertexPointMap<QuadMesh, NamedParameters>::type VPM;
   typedef typename boost::property_traits<VPM>::value_type Out_point;
   using parameters::choose_parameter;
@@ -152,6 +184,8 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
   };
   if(!(o.merge_threshold >= 0 && o.merge_threshold < 1))
     return finish(Status::INVALID_PARAMETER, "merge_threshold must be in [0, 1)");
+  if(!(o.layer_merge_threshold >= 0 && o.layer_merge_threshold < 1))
+    return finish(Status::INVALID_PARAMETER, "layer_merge_threshold must be in [0, 1)");
   if(!CGAL::parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value && !(o.target_edge_length > 0))
     return finish(Status::INVALID_PARAMETER, "target_edge_length must be positive");
   if(!CGAL::parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value && !(o.number_of_quads > 0))
@@ -171,6 +205,7 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
   r.twists = num.twists;
   r.number_of_merged_edges = num.merged_edges;
   r.number_of_merged_zeros = num.merged_zeros;
+  r.number_of_merged_layers = num.merged_layers;
   r.number_of_adjusted_edges = num.adjusted_edges;
   r.number_of_glued_vertices = num.glued_columns;
   r.number_of_unlocated_points = num.unlocated_points;
@@ -184,6 +219,10 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
   // output: the kept quads and the vertices they use
   const auto t1 = std::chrono::steady_clock::now();
   VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, out));
+  auto cylinder_map = choose_parameter(get_parameter(np, fqm_np::quad_cylinder_map),
+                                       CGAL::Constant_property_map<face_descriptor, std::size_t>(0));
+  auto kind_map = choose_parameter(get_parameter(np, fqm_np::quad_vertex_kind_map),
+                                   CGAL::Constant_property_map<vertex_descriptor, Quad_vertex_kind>(Quad_vertex_kind::REGULAR));
   const vertex_descriptor null_v = boost::graph_traits<QuadMesh>::null_vertex();
   std::vector<vertex_descriptor> image(soup.points.size(), null_v);
   std::size_t failed = 0;
@@ -196,12 +235,17 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
         image[i] = add_vertex(out);
         const Point_3& p = soup.points[i];
         put(vpm, image[i], Out_point(p.x(), p.y(), p.z()));
+        put(kind_map, image[i], Quad_vertex_kind(soup.point_kind[i]));
         ++r.number_of_vertices;
       }
       vs[std::size_t(k)] = image[i];
     }
-    if(CGAL::Euler::add_face(vs, out) == boost::graph_traits<QuadMesh>::null_face()) ++failed;
-    else ++r.number_of_quads;
+    const face_descriptor f = CGAL::Euler::add_face(vs, out);
+    if(f == boost::graph_traits<QuadMesh>::null_face()) ++failed;
+    else {
+      put(cylinder_map, f, soup.quad_cylinder[q]);
+      ++r.number_of_quads;
+    }
   }
   r.time_output = qx_seconds(t1);
   if(failed > 0) {
@@ -213,7 +257,8 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
   }
   std::ostringstream s;
   s << r.number_of_quads << " quads, " << r.number_of_vertices << " vertices (delta " << r.delta << ", "
-    << r.number_of_merged_edges << " merged critical edges, " << r.number_of_adjusted_edges << " adjusted counts)";
+    << r.number_of_merged_edges << " merged critical edges, " << r.number_of_merged_layers << " merged layers, "
+    << r.number_of_adjusted_edges << " adjusted counts)";
   if(r.number_of_unlocated_points) s << "; " << r.number_of_unlocated_points << " points outside their cylinder's flattening";
   return finish(Status::OK, s.str());
 }
@@ -229,7 +274,12 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
   -# <b>Grid size.</b> `delta = h sqrt(A_flat / A)`, with `h` the target edge length, `A` the area
      of the surface and `A_flat` its flat area `sum_C H_C L_C`: then `A / h^2` quads of flat size
      `delta x delta` cover the surface.
-  -# <b>Rows.</b> A cylinder of height `H` gets `max(1, round(H / delta))` rows.
+  -# <b>Rows.</b> A cylinder of height `H` gets `max(1, round(H / delta))` rows, except that a
+     cylinder with critical edges on both sides (a bridge) lower than `layer_merge_threshold * delta`
+     gets `0`: its lower column `j` and upper column `j + k` (`k` the twist) become one vertex,
+     placed at mid-height, so that no row of slivers appears between two close critical levels.
+     If identifying the two sides would not give a manifold quad mesh (a side visiting a vertex
+     twice), every such layer gets `1` row instead.
   -# <b>Columns.</b> A critical edge of flat length `l` (the mean of its lengths measured from its two
      sides) gets `round(l / delta)` columns, at least `1`, except that an edge shorter than
      `merge_threshold * delta` (not a closed loop) gets `0`: its two end zeros become one vertex of
@@ -284,11 +334,31 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
       \cgalParamType{`double` in `[0, 1)`}
       \cgalParamDefault{`0.35`}
     \cgalParamNEnd
+    \cgalParamNBegin{layer_merge_threshold}
+      \cgalParamDescription{in units of `delta`: a bridge cylinder whose height is smaller gets no row. Measured on
+        a plate with two holes whose saddle level approaches the centre: one row of height `0.14 / 0.28 / 0.39 delta`
+        has max aspect ratio `14.2 / 7.6 / 5.4` (and inverted corners at `0.14`), the merged layer `3.6 / 3.6 / 4.0`;
+        at `0.49 / 0.58 delta` the row is better (`4.4 / 3.8` against `6.6 / 6.8` merged)}
+      \cgalParamType{`double` in `[0, 1)`}
+      \cgalParamDefault{`0.45`}
+    \cgalParamNEnd
     \cgalParamNBegin{vertex_point_map}
       \cgalParamDescription{a property map associating points to the vertices of `out`}
       \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%vertex_descriptor`
                      as key type and a point type constructible from three `double`s as value type}
       \cgalParamDefault{`boost::get(CGAL::vertex_point, out)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{quad_cylinder_map}
+      \cgalParamDescription{receives, for each quad of `out`, the index of its cylinder in `fs.cylinders`}
+      \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%face_descriptor`
+                     as key type and `std::size_t` as value type}
+      \cgalParamDefault{unused}
+    \cgalParamNEnd
+    \cgalParamNBegin{quad_vertex_kind_map}
+      \cgalParamDescription{receives, for each vertex of `out`, its `Quad_vertex_kind`}
+      \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%vertex_descriptor`
+                     as key type and `Quad_vertex_kind` as value type}
+      \cgalParamDefault{unused}
     \cgalParamNEnd
     \cgalParamNBegin{verbose}
       \cgalParamDescription{if `true`, a summary is written to `std::cerr`}
@@ -356,11 +426,31 @@ Quad_extraction_report extract_quad_mesh(const Foliation_structure<Point_3>& fs,
       \cgalParamType{`double` in `[0, 1)`}
       \cgalParamDefault{`0.35`}
     \cgalParamNEnd
+    \cgalParamNBegin{layer_merge_threshold}
+      \cgalParamDescription{in units of `delta`: a bridge cylinder whose height is smaller gets no row. Measured on
+        a plate with two holes whose saddle level approaches the centre: one row of height `0.14 / 0.28 / 0.39 delta`
+        has max aspect ratio `14.2 / 7.6 / 5.4` (and inverted corners at `0.14`), the merged layer `3.6 / 3.6 / 4.0`;
+        at `0.49 / 0.58 delta` the row is better (`4.4 / 3.8` against `6.6 / 6.8` merged)}
+      \cgalParamType{`double` in `[0, 1)`}
+      \cgalParamDefault{`0.45`}
+    \cgalParamNEnd
     \cgalParamNBegin{vertex_point_map}
       \cgalParamDescription{a property map associating points to the vertices of `out`}
       \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%vertex_descriptor`
                      as key type and a point type constructible from three `double`s as value type}
       \cgalParamDefault{`boost::get(CGAL::vertex_point, out)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{quad_cylinder_map}
+      \cgalParamDescription{receives, for each quad of `out`, the index of its cylinder in `fs.cylinders`}
+      \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%face_descriptor`
+                     as key type and `std::size_t` as value type}
+      \cgalParamDefault{unused}
+    \cgalParamNEnd
+    \cgalParamNBegin{quad_vertex_kind_map}
+      \cgalParamDescription{receives, for each vertex of `out`, its `Quad_vertex_kind`}
+      \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%vertex_descriptor`
+                     as key type and `Quad_vertex_kind` as value type}
+      \cgalParamDefault{unused}
     \cgalParamNEnd
     \cgalParamNBegin{verbose}
       \cgalParamDescription{if `true`, a summary is written to `std::cerr`}

@@ -10,6 +10,7 @@
 #include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
 #include <CGAL/Foliation_quad_meshing/internal/quad_extraction_locator.h>
 
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -46,12 +47,16 @@ struct Qx_union_find
   }
 };
 
+// The kinds of quad mesh vertices (the values of the public Quad_vertex_kind).
+enum : unsigned char { QX_REGULAR = 0, QX_ZERO = 1, QX_CORNER = 2, QX_BOUNDARY = 3 };
+
 // The options of the extraction, already resolved from the named parameters.
 struct Quad_extraction_options
 {
   double target_edge_length = -1; // <= 0: from number_of_quads or the default
   double number_of_quads = -1;    // <= 0: unused
   double merge_threshold = 0.35;
+  double layer_merge_threshold = 0.45;
   double default_length_factor = 3;
   bool verbose = false;
 };
@@ -65,6 +70,7 @@ struct Quad_extraction_soup
   std::vector<std::array<std::size_t, 4> > quads;
   std::vector<int> quad_sheet;
   std::vector<std::size_t> quad_cylinder;
+  std::vector<unsigned char> point_kind; // a Quad_vertex_kind per point
 };
 
 // The numbers the public report exposes.
@@ -74,7 +80,7 @@ struct Quad_extraction_numbers
   std::vector<std::size_t> rows;
   std::vector<std::size_t> columns;
   std::vector<long> twists;
-  std::size_t merged_edges = 0, merged_zeros = 0, adjusted_edges = 0;
+  std::size_t merged_edges = 0, merged_zeros = 0, adjusted_edges = 0, merged_layers = 0;
   std::size_t glued_columns = 0, invariant_cylinders = 0;
   double max_closure_error = 0;
   double worst_location = 0;
@@ -117,6 +123,13 @@ public:
     if(!e.empty()) return e;
     t0 = std::chrono::steady_clock::now();
     e = build();
+    if(e == layers_not_mergeable) {
+      // identifying the two sides of the thin layers does not give a manifold: one row each
+      for(std::size_t& r : rows) r = (std::max)(r, std::size_t(1));
+      num.rows = rows;
+      num.merged_layers = 0;
+      e = build();
+    }
     num.time_construction = qx_seconds(t0) - num.time_placement;
     return e;
   }
@@ -160,16 +173,20 @@ private:
   std::vector<std::size_t> rows;           // rows per cylinder
   std::vector<std::size_t> cyl_swap;       // swap of cylinders
   mutable Qx_union_find zuf;               // clusters of zeros
+  static constexpr const char* layers_not_mergeable = "merged layers make a non-manifold mesh";
 
   // quad vertices
   struct Node
   {
     Point_3 p;
     bool fixed = false;
+    unsigned char kind = QX_REGULAR;
   };
   std::vector<Node> nodes;
   std::vector<std::size_t> cluster_node;          // zero -> node
   std::vector<std::vector<std::size_t> > edge_nodes; // per edge, in polyline order (open: m + 1, closed: m)
+  struct Layer_merge { std::size_t a, b; Point_3 p; }; // node a (lower side) is node b (upper side), at p
+  std::vector<Layer_merge> layer_merges;
   std::array<std::vector<std::vector<double> >, 2> edge_node_g; // per side, g of each entry
 
   // ------------------------------------------------------------------ helpers
@@ -197,9 +214,9 @@ private:
     const double x = a.x() - b.x(), y = a.y() - b.y(), z = a.z() - b.z();
     return x * x + y * y + z * z;
   }
-  std::size_t add_node(const Point_3& p, bool fixed)
+  std::size_t add_node(const Point_3& p, bool fixed, unsigned char kind)
   {
-    nodes.push_back(Node{p, fixed});
+    nodes.push_back(Node{p, fixed, kind});
     return nodes.size() - 1;
   }
   // side of cylinder c on edge e: 0 (left) or 1 (right)
@@ -458,6 +475,12 @@ private:
       double H = fs.cylinders[c].height();
       if(corner) H = 0.5 * (H + fs.cylinders[cyl_swap[c]].height());
       rows[c] = std::size_t((std::max)(1., std::floor(H / delta + 0.5)));
+      // a bridge much thinner than delta: its two sides become one row of vertices (a boundary
+      // cylinder keeps a row, its upper side being the surface's boundary)
+      if(!fs.cylinders[c].upper_edges.empty() && H < opt.layer_merge_threshold * delta) {
+        rows[c] = 0;
+        ++nums->merged_layers;
+      }
     }
     // columns, merges
     m.assign(ne, 1);
@@ -677,7 +700,9 @@ private:
           if(d < best) { best = d; p = c.first; fixed = c.second; }
         }
       }
-      const std::size_t id = add_node(p, fixed);
+      // a zero of the cover on the fixed set and on D's boundary is an input corner (concave)
+      const bool corner_zero = fixed && is_border(fs.zeros[r].vertex, R);
+      const std::size_t id = add_node(p, fixed, corner_zero ? QX_CORNER : QX_ZERO);
       for(std::size_t z : members[r]) cluster_node[z] = id;
     }
     // the points on the edges, in polyline order
@@ -692,10 +717,10 @@ private:
       auto add_at = [&](double U, bool fixed) {
         Point_3 p; double g[2]; double pos;
         point_at(e, U, p, g, pos);
-        en.push_back(Entry{pos, add_node(p, fixed), g[0], g[1]});
+        en.push_back(Entry{pos, add_node(p, fixed, fixed ? QX_BOUNDARY : QX_REGULAR), g[0], g[1]});
       };
       auto add_vertex_node = [&](std::size_t i, bool fixed) {
-        en.push_back(Entry{double(i), add_node(P.pts[i], fixed), P.G[0][i], P.G[1][i]});
+        en.push_back(Entry{double(i), add_node(P.pts[i], fixed, fixed ? QX_BOUNDARY : QX_REGULAR), P.G[0][i], P.G[1][i]});
       };
       if(!closed) en.push_back(Entry{0., cluster_node[std::size_t(P.start_zero)], P.G[0][0], P.G[1][0]});
       if(M > 0) {
@@ -944,8 +969,43 @@ private:
     return true;
   }
 
+  // Identifies the nodes of the merged layers (transitively: adjacent thin layers collapse
+  // together) and renumbers the quads; `false` if the result is not a manifold quad soup.
+  bool merge_layers()
+  {
+    Qx_union_find uf(nodes.size());
+    for(const Layer_merge& lm : layer_merges) uf.unite(lm.a, lm.b);
+    auto rank = [](unsigned char k) { return k == QX_CORNER ? 3 : k == QX_ZERO ? 2 : k == QX_BOUNDARY ? 1 : 0; };
+    std::vector<std::size_t> id(nodes.size(), std::size_t(-1));
+    std::vector<Node> merged;
+    for(std::size_t i = 0; i < nodes.size(); ++i) {
+      const std::size_t r = uf.find(i);
+      if(id[r] == std::size_t(-1)) { id[r] = merged.size(); merged.push_back(nodes[r]); }
+      Node& m = merged[id[r]];
+      m.fixed = m.fixed || nodes[i].fixed;
+      if(rank(nodes[i].kind) > rank(m.kind)) m.kind = nodes[i].kind;
+    }
+    std::vector<char> placed(merged.size(), 0);
+    for(const Layer_merge& lm : layer_merges) {
+      const std::size_t k = id[uf.find(lm.a)];
+      if(!placed[k]) { merged[k].p = lm.p; placed[k] = 1; }
+    }
+    for(auto& q : out->quads)
+      for(std::size_t& v : q) v = id[uf.find(v)];
+    nodes.swap(merged);
+    for(const auto& q : out->quads)
+      for(int i = 0; i < 4; ++i)
+        for(int k = i + 1; k < 4; ++k)
+          if(q[std::size_t(i)] == q[std::size_t(k)]) return false;
+    return CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(out->quads);
+  }
+
   std::string build()
   {
+    nodes.clear();
+    layer_merges.clear();
+    *out = Quad_extraction_soup<Point_3>();
+    nums->glued_columns = nums->invariant_cylinders = 0;
     build_critical_nodes();
     collect_glued_pieces();
     collect_boundary_pieces();
@@ -1029,6 +1089,19 @@ private:
       Cylinder_locator L;
       L.build(C.corner_zeta, P);
       const auto tp = std::chrono::steady_clock::now();
+      if(n == 0) {
+        // a merged layer: lower column j is upper column j + twist, placed at mid-height
+        const double f = C.t_min + 0.5 * C.height();
+        for(std::size_t j = 0; j < M; ++j) {
+          const double g = 0.5 * (low.g[j] + gup[j]);
+          Point_3 p;
+          if(!(glued_column[j] && glued_point(c, g, f, p)) && !locate(L, c, g, f, p))
+            return "a point of a merged layer could not be located in its cylinder";
+          layer_merges.push_back(Layer_merge{low.nodes[j], upnodes[j], p});
+        }
+        nums->time_placement += qx_seconds(tp);
+        continue;
+      }
       // grid[r][j]: node ids; rows 0 and n from the sides
       std::vector<std::vector<std::size_t> > grid(n + 1, std::vector<std::size_t>(M));
       std::vector<std::vector<double> > gg(n + 1, std::vector<double>(M));
@@ -1047,7 +1120,9 @@ private:
             if(!boundary_point(c, g, p)) return "a boundary point could not be located on its cylinder's boundary";
           }
           else if(!locate(L, c, g, f, p)) return "a grid point could not be located in its cylinder";
-          grid[r][j] = add_node(p, fixed);
+          // on the input: a glued segment is boundary, its end on D's boundary a corner
+          const unsigned char kind = fixed ? (r == n ? QX_CORNER : QX_BOUNDARY) : (r == n ? QX_BOUNDARY : QX_REGULAR);
+          grid[r][j] = add_node(p, fixed, kind);
         }
       }
       if(bridge)
@@ -1073,8 +1148,12 @@ private:
         }
       nums->time_placement += qx_seconds(tp);
     }
+    if(!layer_merges.empty() && !merge_layers()) return layers_not_mergeable;
     out->points.reserve(nodes.size());
-    for(const Node& v : nodes) out->points.push_back(v.p);
+    for(const Node& v : nodes) {
+      out->points.push_back(v.p);
+      out->point_kind.push_back(v.kind);
+    }
     return std::string();
   }
 };
