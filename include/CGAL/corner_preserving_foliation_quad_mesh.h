@@ -95,7 +95,8 @@ struct Tagging_candidate
   /// the coefficient of variation of its quad edge lengths (`Foliation_quad_meshing::edge_length_variation()`)
   double edge_length_variation = std::numeric_limits<double>::quiet_NaN();
   /// how many times the default quad size was refined (edge length divided by `sqrt(2)`) because
-  /// the mesh had an inverted quad corner (`0` when `target_edge_length` or `number_of_quads` is given)
+  /// the mesh had an inverted quad corner or missed the quality bar, each refinement kept only if
+  /// better (`0` when `target_edge_length` or `number_of_quads` is given)
   std::size_t number_of_size_refinements = 0;
   /// `Status::OK` if steps 3 to 7 succeeded, else the status of the first failing step
   Status status = Status::INVALID_PARAMETER;
@@ -423,17 +424,19 @@ double ep_target_number_of_quads(const NamedParameters& np, const Quad_extractio
 // Step 7 and the evaluation, shared by both methods; `extract(out, h)` calls the extraction
 // with the output's own point map, and with target edge length `h` if `h > 0`. When the size is
 // the default one (neither target_edge_length nor number_of_quads given) and the mesh has an
-// inverted quad corner (the surface is curved too strongly for quads that coarse), the
-// extraction is repeated with the edge length divided by sqrt(2), at most three times. The
-// `tolerated` inverted corners are those a concave input corner in one quad makes anyway.
+// inverted quad corner, or misses the quality bar (the surface is curved too strongly for quads
+// that coarse), the extraction is repeated with the edge length divided by sqrt(2), at most
+// three times, as long as each refinement is better (fewer inverted corners, or a minimum
+// scaled Jacobian higher by 0.02); a refinement that is not is undone. The `tolerated` inverted
+// corners are those a concave input corner in one quad makes anyway; with such corners the
+// quality bar is out of reach and only inverted corners count.
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Extract>
 void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, double input_area, std::size_t tolerated,
                              const NamedParameters& np, Extract extract, Ep_run<QuadMesh>& run)
 {
   const bool default_size = parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value &&
                             parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value;
-  double h = 0;
-  for(int attempt = 0;; ++attempt) {
+  auto run_at = [&](double h) {
     auto t = std::chrono::steady_clock::now();
     CGAL::clear(run.quads);
     run.quad_cylinder.clear();
@@ -442,15 +445,33 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, double input
     run.candidate.timings.quad_extraction += ep_seconds(t);
     run.candidate.status = run.quad_extraction.status;
     run.candidate.message = run.quad_extraction.message;
-    if(!run.quad_extraction.ok()) return;
+    if(!run.quad_extraction.ok()) return false;
     t = std::chrono::steady_clock::now();
     run.candidate.quality = evaluate_quad_mesh_quality(run.quads, tm, method, parameters::default_values(), np);
     run.candidate.timings.quality += ep_seconds(t);
-    if(!default_size || run.candidate.quality.inverted_corners <= tolerated || attempt == 3 ||
-       !(run.quad_extraction.target_edge_length > 0))
-      break;
-    h = run.quad_extraction.target_edge_length / std::sqrt(2.);
-    ++run.candidate.number_of_size_refinements;
+    return true;
+  };
+  auto wants_finer = [&](const Quad_mesh_quality& q) {
+    return q.inverted_corners > tolerated || (tolerated == 0 && !run.candidate.meets_quality_bar());
+  };
+  auto better = [](const Quad_mesh_quality& a, const Quad_mesh_quality& b) {
+    if(a.inverted_corners != b.inverted_corners) return a.inverted_corners < b.inverted_corners;
+    return a.min_scaled_jacobian > b.min_scaled_jacobian + 0.02;
+  };
+  double h = 0;
+  if(!run_at(h)) return;
+  while(default_size && run.candidate.number_of_size_refinements < 3 && wants_finer(run.candidate.quality) &&
+        run.quad_extraction.target_edge_length > 0) {
+    const Quad_mesh_quality coarser = run.candidate.quality;
+    const double finer = run.quad_extraction.target_edge_length / std::sqrt(2.);
+    if(run_at(finer) && better(run.candidate.quality, coarser)) {
+      h = finer;
+      ++run.candidate.number_of_size_refinements;
+      continue;
+    }
+    // not better (or failed): back to the coarser mesh, deterministic to rebuild
+    if(!run_at(h)) return;
+    break;
   }
   run.candidate.number_of_quads = faces(run.quads).size();
   run.candidate.target_number_of_quads = ep_target_number_of_quads(np, run.quad_extraction, input_area);
@@ -957,7 +978,10 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
       \cgalParamType{`double`}
       \cgalParamDefault{from `number_of_quads` if given, else `3` times the mean edge length of the
         refined mesh, divided by `sqrt(2)` (at most three times) while the quad mesh has an inverted
-        quad corner other than at a concave input corner (`Tagging_candidate::number_of_size_refinements`)}
+        quad corner other than at a concave input corner or, on an input without concave corners, misses
+        the quality bar of `Tagging_candidate::meets_quality_bar()`; a refinement is kept only if it has
+        fewer inverted corners or a minimum scaled Jacobian higher by `0.02`
+        (`Tagging_candidate::number_of_size_refinements`)}
     \cgalParamNEnd
     \cgalParamNBegin{number_of_quads}
       \cgalParamDescription{the target number of quads, used if `target_edge_length` is not given}

@@ -284,7 +284,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(feasible_data_meshes, Mesh, fqm_test::Mesh_types)
 
 // The default size of step 7 is too coarse for three_peaks.off (168 quads, 2 inverted quad
 // corners, min scaled Jacobian -0.26); the entry points then refine it by sqrt(2) in edge length
-// until no quad corner is inverted. An explicit size is never refined.
+// while a refinement improves a mesh that misses the quality bar. An explicit size is never refined.
 BOOST_AUTO_TEST_CASE(three_peaks_default_size)
 {
   const Surface_mesh m = read_data<Surface_mesh>("three_peaks.off");
@@ -294,6 +294,9 @@ BOOST_AUTO_TEST_CASE(three_peaks_default_size)
   for(const auto& c : r.tagging_candidates) refinements += c.number_of_size_refinements;
   BOOST_CHECK_GE(refinements, 1u);
   BOOST_CHECK_GT(r.number_of_quads, 168u);
+  // the result meets the quality bar (min scaled Jacobian >= 0.3, max aspect ratio <= 4)
+  BOOST_CHECK_GE(r.min_scaled_jacobian, 0.3);
+  BOOST_CHECK_LE(r.max_aspect_ratio, 4.);
   Surface_mesh fixed;
   const auto f = CGAL::corner_preserving_foliation_quad_mesh(m, fixed, FQMP::number_of_quads(168.));
   BOOST_REQUIRE(f.ok());
