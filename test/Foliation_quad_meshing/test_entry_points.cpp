@@ -167,7 +167,7 @@ void check_output_maps(const std::string& name, const Mesh& quads, const FQM::Fo
     ++count[fc.second];
   }
   if(r.method == FQM::Method::PLAIN)
-    for(std::size_t c = 0; c < count.size(); ++c) BOOST_CHECK_EQUAL(count[c] % rows[c], 0u);
+    for(std::size_t c = 0; c < count.size(); ++c) BOOST_CHECK_EQUAL(rows[c] == 0 ? count[c] : count[c] % rows[c], 0u);
   BOOST_TEST_MESSAGE(name << ": " << corners << " corner and " << zeros << " zero vertices, " << count.size() << " cylinders");
 }
 
@@ -208,6 +208,28 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(plates_with_holes, Mesh, fqm_test::Mesh_types)
     int order = 0;
     for(int o : p.zero_orders) order += o;
     BOOST_CHECK_EQUAL(order, int(2 * b - 4));
+  }
+}
+
+// The rectangle and the plates bent onto a cylinder of radius 2 (a developable surface: the
+// rectangle stays a regular grid of nearly square quads).
+BOOST_AUTO_TEST_CASE_TEMPLATE(cylinder_patches, Mesh, fqm_test::Mesh_types)
+{
+  const auto bend = [](const Point_3& p) { return fqm_test::on_cylinder(p, 2.0); };
+  {
+    const Mesh m = fqm_test::to_mesh<Mesh>(fqm_test::mapped(fqm_test::rectangle_grid(3, 2, 30, 20), bend));
+    Mesh quads;
+    const auto r = corner_and_check("rectangle, cylinder", m, quads);
+    BOOST_CHECK_EQUAL(r.number_of_singularities, 0u);
+    BOOST_CHECK_GT(r.min_scaled_jacobian, 0.95);
+    BOOST_CHECK_LT(r.max_aspect_ratio, 1.3);
+  }
+  for(const auto& in : std::vector<std::pair<std::string, fqm_test::Soup> >{{"one hole, cylinder", fqm_test::mapped(one_hole(), bend)},
+                                                                          {"two holes, cylinder", fqm_test::mapped(two_holes(), bend)}}) {
+    const Mesh m = fqm_test::to_mesh<Mesh>(in.second);
+    Mesh q1, q2;
+    corner_and_check(in.first + ", corner", m, q1);
+    plain_and_check(in.first + ", plain", m, q2);
   }
 }
 
