@@ -279,13 +279,11 @@ BOOST_AUTO_TEST_CASE(known_failures)
     {
       Soup s = b.soup;
       s.points.push_back(s.points.front()); // an unreferenced duplicate: an isolated vertex
-      // CGAL's is_valid_polygon_mesh() refuses isolated vertices (INVALID_MESH); the report's
-      // documentation ("an isolated vertex is a component") suggests NOT_CONNECTED: either is
-      // an honest refusal.
+      // an isolated vertex is a component of its own
       for(const Pipeline_result& r : {run_and_check(build_by_faces<Surface_mesh>(s), b.name + " isolated duplicate"),
                                       run_and_check(build_by_faces<Polyhedron>(s), b.name + " isolated duplicate")})
         for(Status st : {r.corner_status, r.plain_status})
-          BOOST_TEST((st == Status::INVALID_MESH || st == Status::NOT_CONNECTED), FQM::status_name(st));
+          BOOST_TEST((st == Status::NOT_CONNECTED), FQM::status_name(st));
     }
     {
       const Soup s = merge_points(b.soup, rng);
@@ -530,7 +528,7 @@ BOOST_AUTO_TEST_CASE(fuzz_corpus_replays)
     {"l_shape.off", Status::CONCAVE_CORNERS}, {"l_shape_concave_allowed.off", Status::OK},
     {"square_hole.off", Status::SEVERAL_CORNERED_LOOPS}, {"tetrahedron.off", Status::CLOSED_SURFACE},
     {"quad.off", Status::NOT_TRIANGLE_MESH}, {"two_components.off", Status::NOT_CONNECTED},
-    {"isolated_vertex.off", Status::INVALID_MESH}, {"degenerate_triangle.off", Status::DEGENERATE_FACES}};
+    {"isolated_vertex.off", Status::NOT_CONNECTED}, {"degenerate_triangle.off", Status::DEGENERATE_FACES}};
   std::size_t loaded = 0;
   for(const auto& p : files) {
     const std::string name = p.filename().string();

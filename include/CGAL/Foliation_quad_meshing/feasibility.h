@@ -159,6 +159,14 @@ Feasibility_report<TriangleMesh> analyze_feasibility(const TriangleMesh& tm, Met
     msg << "not a triangle mesh: a face has more than three sides";
     return finish();
   }
+  // an isolated vertex is a component of its own (CGAL's validity check would call the mesh
+  // invalid, which hides the reason)
+  for(auto v : vertices(tm))
+    if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge()) {
+      fail(Status::NOT_CONNECTED);
+      msg << "vertex " << get(vim, v) << " is isolated (in no face): the mesh has more than one connected component";
+      return finish();
+    }
   if(!is_valid_polygon_mesh(tm) || !all_vertices_are_manifold(tm)) {
     fail(Status::INVALID_MESH);
     msg << "not a valid manifold triangle mesh (broken halfedge structure or a non-manifold vertex)";

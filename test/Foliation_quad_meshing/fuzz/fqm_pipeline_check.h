@@ -226,7 +226,12 @@ void check_report(Checker& c, const Mesh& m, const FQM::Feasibility_report<Mesh>
   c.check(r.euler_characteristic == chi(m), "euler_characteristic != V - E + F");
 
   // Structural claims that an OK status (or a later failed condition) implies.
-  const bool structural_ok = r.status == Status::OK || int(r.status) > int(Status::DEGENERATE_FACES);
+  // (an isolated vertex is reported as NOT_CONNECTED before the halfedge structure is checked)
+  bool isolated = false;
+  for(auto v : vertices(m)) isolated = isolated || halfedge(v, m) == boost::graph_traits<Mesh>::null_halfedge();
+  if(isolated && r.status != Status::NOT_TRIANGLE_MESH)
+    c.check(r.status == Status::NOT_CONNECTED, "a mesh with an isolated vertex not reported as NOT_CONNECTED");
+  const bool structural_ok = !isolated && (r.status == Status::OK || int(r.status) > int(Status::DEGENERATE_FACES));
   if(structural_ok) {
     c.check(CGAL::is_valid_polygon_mesh(m) && CGAL::is_triangle_mesh(m), "passed structure checks but is not a valid triangle mesh");
     c.check(finite_points(m), "passed structure checks with a non-finite coordinate");

@@ -748,7 +748,11 @@ private:
           }
         }
         else
-          for(long k = closed ? 0 : 1; k < M; ++k) add_at(loop_phase[e] + double(k) / double(M), corner && P.kind == 2);
+          for(long k = closed ? 0 : 1; k < M; ++k) {
+            // the phase was chosen for the count before the bridges' balance: wrap
+            const double U = loop_phase[e] + double(k) / double(M);
+            add_at(U < 1 ? U : U - 1, corner && P.kind == 2);
+          }
       }
       if(!closed) en.push_back(Entry{double(P.nh), cluster_node[std::size_t(P.end_zero)], P.G[0][P.nh], P.G[1][P.nh]});
       std::stable_sort(en.begin(), en.end(), [](const Entry& a, const Entry& b) { return a.pos < b.pos; });
