@@ -427,10 +427,8 @@ Quad_extraction_report extract_quad_mesh(const Foliation_structure<Point_3>& fs,
       \cgalParamDefault{`0.35`}
     \cgalParamNEnd
     \cgalParamNBegin{layer_merge_threshold}
-      \cgalParamDescription{in units of `delta`: a bridge cylinder whose height is smaller gets no row. Measured on
-        a plate with two holes whose saddle level approaches the centre: one row of height `0.14 / 0.28 / 0.39 delta`
-        has max aspect ratio `14.2 / 7.6 / 5.4` (and inverted corners at `0.14`), the merged layer `3.6 / 3.6 / 4.0`;
-        at `0.49 / 0.58 delta` the row is better (`4.4 / 3.8` against `6.6 / 6.8` merged)}
+      \cgalParamDescription{in units of `delta`: a bridge cylinder whose height is smaller gets no row (see
+        `extract_quad_mesh()`)}
       \cgalParamType{`double` in `[0, 1)`}
       \cgalParamDefault{`0.45`}
     \cgalParamNEnd
@@ -441,15 +439,13 @@ Quad_extraction_report extract_quad_mesh(const Foliation_structure<Point_3>& fs,
       \cgalParamDefault{`boost::get(CGAL::vertex_point, out)`}
     \cgalParamNEnd
     \cgalParamNBegin{quad_cylinder_map}
-      \cgalParamDescription{receives, for each quad of `out`, the index of its cylinder in `fs.cylinders`}
-      \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%face_descriptor`
-                     as key type and `std::size_t` as value type}
+      \cgalParamDescription{as for `extract_quad_mesh()`: each quad's cylinder in `fs.cylinders`}
+      \cgalParamType{a `WritablePropertyMap`, face descriptors of `QuadMesh` to `std::size_t`}
       \cgalParamDefault{unused}
     \cgalParamNEnd
     \cgalParamNBegin{quad_vertex_kind_map}
-      \cgalParamDescription{receives, for each vertex of `out`, its `Quad_vertex_kind`}
-      \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%vertex_descriptor`
-                     as key type and `Quad_vertex_kind` as value type}
+      \cgalParamDescription{as for `extract_quad_mesh()`: each vertex's `Quad_vertex_kind` (the input's corners are `CORNER`)}
+      \cgalParamType{a `WritablePropertyMap`, vertex descriptors of `QuadMesh` to `Quad_vertex_kind`}
       \cgalParamDefault{unused}
     \cgalParamNEnd
     \cgalParamNBegin{verbose}
