@@ -451,8 +451,8 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, double input
     run.candidate.timings.quality += ep_seconds(t);
     return true;
   };
-  auto wants_finer = [&](const Quad_mesh_quality& q) {
-    return q.inverted_corners > tolerated || (tolerated == 0 && !run.candidate.meets_quality_bar());
+  auto wants_finer = [&]() {
+    return run.candidate.quality.inverted_corners > tolerated || (tolerated == 0 && !run.candidate.meets_quality_bar());
   };
   auto better = [](const Quad_mesh_quality& a, const Quad_mesh_quality& b) {
     if(a.inverted_corners != b.inverted_corners) return a.inverted_corners < b.inverted_corners;
@@ -460,7 +460,7 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, double input
   };
   double h = 0;
   if(!run_at(h)) return;
-  while(default_size && run.candidate.number_of_size_refinements < 3 && wants_finer(run.candidate.quality) &&
+  while(default_size && run.candidate.number_of_size_refinements < 3 && wants_finer() &&
         run.quad_extraction.target_edge_length > 0) {
     const Quad_mesh_quality coarser = run.candidate.quality;
     const double finer = run.quad_extraction.target_edge_length / std::sqrt(2.);
@@ -662,8 +662,6 @@ void ep_finish(Ep_run<QuadMesh>& run, Foliation_quad_mesh_result<TriangleMesh>& 
 {
   typedef typename boost::graph_traits<QuadMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<QuadMesh>::face_descriptor face_descriptor;
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
   r.number_of_cover_boundaries = run.number_of_cover_boundaries;
   r.star_weights = run.candidate.star_weights;
   r.automatic_star_weights = run.candidate.automatic_weights;
@@ -708,10 +706,8 @@ void ep_finish(Ep_run<QuadMesh>& run, Foliation_quad_mesh_result<TriangleMesh>& 
   CGAL::copy_face_graph(run.quads, quad_mesh,
                         parameters::vertex_to_vertex_output_iterator(std::back_inserter(v2v))
                           .face_to_face_output_iterator(std::back_inserter(f2f)));
-  auto cylinder_map = choose_parameter(get_parameter(np, fqm_np::quad_cylinder_map),
-                                       CGAL::Constant_property_map<face_descriptor, std::size_t>(0));
-  auto kind_map = choose_parameter(get_parameter(np, fqm_np::quad_vertex_kind_map),
-                                   CGAL::Constant_property_map<vertex_descriptor, Quad_vertex_kind>(Quad_vertex_kind::REGULAR));
+  auto cylinder_map = quad_cylinder_map_of<QuadMesh>(np);
+  auto kind_map = quad_vertex_kind_map_of<QuadMesh>(np);
   for(const auto& vv : v2v) put(kind_map, vv.second, run.vertex_kind[vv.first]);
   for(const auto& ff : f2f) put(cylinder_map, ff.second, run.quad_cylinder[ff.first]);
 }

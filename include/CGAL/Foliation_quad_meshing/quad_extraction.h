@@ -160,6 +160,23 @@ Quad_extraction_options quad_extraction_options(const NamedParameters& np)
   return o;
 }
 
+// The output maps `quad_cylinder_map` and `quad_vertex_kind_map` of `np`, or maps that ignore
+// what is written (for the extraction and for the entry points).
+template <typename QuadMesh, typename NamedParameters>
+auto quad_cylinder_map_of(const NamedParameters& np)
+{
+  typedef typename boost::graph_traits<QuadMesh>::face_descriptor face_descriptor;
+  return parameters::choose_parameter(parameters::get_parameter(np, fqm_np::quad_cylinder_map),
+                                      CGAL::Constant_property_map<face_descriptor, std::size_t>(0));
+}
+template <typename QuadMesh, typename NamedParameters>
+auto quad_vertex_kind_map_of(const NamedParameters& np)
+{
+  typedef typename boost::graph_traits<QuadMesh>::vertex_descriptor vertex_descriptor;
+  return parameters::choose_parameter(parameters::get_parameter(np, fqm_np::quad_vertex_kind_map),
+                                      CGAL::Constant_property_map<vertex_descriptor, Quad_vertex_kind>(Quad_vertex_kind::REGULAR));
+}
+
 // Runs the extractor and writes the quads with `keep_sheet` (or all if -1) into `out`.
 template <typename Point_3, typename QuadMesh, typename NamedParameters>
 Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs, const std::vector<int>& face_sheet,
@@ -219,10 +236,8 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
   // output: the kept quads and the vertices they use
   const auto t1 = std::chrono::steady_clock::now();
   VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, out));
-  auto cylinder_map = choose_parameter(get_parameter(np, fqm_np::quad_cylinder_map),
-                                       CGAL::Constant_property_map<face_descriptor, std::size_t>(0));
-  auto kind_map = choose_parameter(get_parameter(np, fqm_np::quad_vertex_kind_map),
-                                   CGAL::Constant_property_map<vertex_descriptor, Quad_vertex_kind>(Quad_vertex_kind::REGULAR));
+  auto cylinder_map = quad_cylinder_map_of<QuadMesh>(np);
+  auto kind_map = quad_vertex_kind_map_of<QuadMesh>(np);
   const vertex_descriptor null_v = boost::graph_traits<QuadMesh>::null_vertex();
   std::vector<vertex_descriptor> image(soup.points.size(), null_v);
   std::size_t failed = 0;

@@ -545,11 +545,10 @@ private:
   // part (a blade's trailing edge) a node pair straddling the sharp fold has a chord much shorter
   // than its arc and makes needle quads along the whole loop's columns; a node on the fold avoids
   // it. Score of (M nodes, phase): the smallest chord / arc ratio of consecutive nodes.
-  double loop_chord_score(std::size_t e, long M, double phase) const
+  // `s`: the surface arc length along the polyline at each of its points.
+  double loop_chord_score(std::size_t e, const std::vector<double>& s, long M, double phase) const
   {
     const Edge_profile& P = prof[e];
-    std::vector<double> s(P.nh + 1, 0.); // surface arc length along the polyline
-    for(std::size_t i = 0; i < P.nh; ++i) s[i + 1] = s[i] + std::sqrt(sqdist(P.pts[i], P.pts[i + 1]));
     std::vector<Point_3> q(static_cast<std::size_t>(M));
     std::vector<double> a(static_cast<std::size_t>(M));
     std::size_t i = 0;
@@ -574,6 +573,9 @@ private:
   // minimum), and 32 phases each, the best chord score minus 0.5 x the relative rounding error.
   void choose_loop_columns(std::size_t e, double raw_columns)
   {
+    const Edge_profile& P = prof[e];
+    std::vector<double> s(P.nh + 1, 0.);
+    for(std::size_t i = 0; i < P.nh; ++i) s[i + 1] = s[i] + std::sqrt(sqdist(P.pts[i], P.pts[i + 1]));
     const long lo = (std::max)(minimum_columns(e), m[e] - 1);
     double best = -std::numeric_limits<double>::infinity();
     long best_m = m[e];
@@ -582,7 +584,7 @@ private:
       const double penalty = 0.5 * std::abs(double(M) - raw_columns) / (std::max)(raw_columns, 1.);
       for(int k = 0; k < 32; ++k) {
         const double phase = double(k) / (32. * double(M));
-        const double score = loop_chord_score(e, M, phase) - penalty;
+        const double score = loop_chord_score(e, s, M, phase) - penalty;
         if(score > best + 1e-12) { best = score; best_m = M; best_phase = phase; }
       }
     }
