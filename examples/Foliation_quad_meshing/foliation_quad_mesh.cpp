@@ -2,22 +2,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The package's command-line tool: meshes a triangle surface with quads by the
-// corner-preserving foliation method (or the plain one with --plain).
-//
-//   foliation_quad_mesh [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain]
-//                       [--tagging 0|1] [--equal-weights] [--allow-concave] [--report FILE.json]
-//                       [--svg FILE.svg]
-//
-// INPUT: any format CGAL::IO::read_polygon_mesh() reads (default: data/plate_with_hole.off).
-// OUTPUT: .off, .obj or .ply (default: INPUT's name with "_quads.off", in the current directory).
-// A picture of the quad mesh (projected onto its best-fit plane, irregular vertices marked) is
-// written to OUTPUT's name with ".svg" instead of its extension, or to the --svg file.
-// Exit status: 0 meshed, 2 infeasible or failed (one line with the status and the reason),
-// 1 unreadable input, unwritable output or bad usage.
-
+// corner-preserving foliation method (or the plain one with --plain). `--help` prints the
+// synopsis and the exit statuses:
+//   0  a quad mesh that passes the package's output contract was written;
+//   2  the input was refused, or the mesh failed the contract (one line on stderr with the
+//      status and the reason; a mesh that failed its check is still written, for inspection);
+//   1  unreadable input, unwritable output, or a bad argument (one line on stderr: why).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Foliation_quad_meshing/IO/read_triangle_mesh.h>
 
 #include <CGAL/corner_preserving_foliation_quad_mesh.h>
 
@@ -26,6 +20,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -52,15 +47,41 @@ struct Options
   std::string svg;
   double edge_length = 0;
   double quads = 0;
+  double memory_limit_mib = 8192;
   bool plain = false, allow_concave = false, equal_weights = false;
   int tagging = -1;
 };
 
-int usage(const char* program)
+const char* synopsis =
+  " [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain] [--tagging 0|1] [--equal-weights]"
+  " [--allow-concave] [--memory-limit MIB] [--report FILE.json] [--svg FILE.svg] [--help]";
+
+void help(const char* program)
 {
-  std::cerr << "usage: " << program
-            << " [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain] [--tagging 0|1] [--equal-weights]"
-               " [--allow-concave] [--report FILE.json] [--svg FILE.svg]\n";
+  std::cout << "usage: " << program << synopsis << "\n\n"
+            << "Meshes a triangulated genus-0 surface with boundary (INPUT: .off, .obj, .ply or .stl; default:\n"
+            << "the bundled plate_with_hole.off) with quads by the corner-preserving foliation method, or the\n"
+            << "plain one with --plain, and writes OUTPUT (.off, .obj or .ply; default: INPUT's name with\n"
+            << "_quads.off) and a picture (.svg).\n\n"
+            << "  --edge-length H   target quad edge length, in [1e-6, 1] x the input's bounding box diagonal\n"
+            << "  --quads N         target number of quads, at least 1\n"
+            << "  --plain           the plain method: every boundary loop a leaf, no corner kept\n"
+            << "  --tagging 0|1     force one of the two alternating taggings of the corner segments\n"
+            << "  --equal-weights   all star weights 1 instead of the automatic choice\n"
+            << "  --allow-concave   mesh an input with concave corners anyway, for inspection (exit 2)\n"
+            << "  --memory-limit M  refuse a run whose memory estimate exceeds M MiB (default 8192)\n"
+            << "  --report F.json   write every number of the run to F.json\n"
+            << "  --svg F.svg       the picture's file (default: OUTPUT's name with .svg)\n\n"
+            << "Exit status: 0 a quad mesh that passes the output contract (pure quads, manifold, the input's\n"
+            << "topology, every corner with its 2 - n quads, no inverted quad, vertices on the input) was\n"
+            << "written; 2 the input was refused or the mesh failed the contract (the status and the reason on\n"
+            << "stderr; a mesh that failed its check is written anyway, for inspection); 1 unreadable input,\n"
+            << "unwritable output or a bad argument (the reason on stderr).\n";
+}
+
+int bad_usage(const char* program, const std::string& why)
+{
+  std::cerr << "error: " << why << "\nusage: " << program << synopsis << "\n";
   return EXIT_FAILURE;
 }
 
@@ -69,6 +90,15 @@ bool parse_positive(const char* s, double& x)
   char* end = nullptr;
   x = std::strtod(s, &end);
   return end != s && *end == '\0' && std::isfinite(x) && x > 0;
+}
+
+// true iff `file` can be written; checked before the run, and leaves no file behind.
+bool writable(const std::string& file)
+{
+  const bool existed = bool(std::ifstream(file));
+  const bool ok = bool(std::ofstream(file, std::ios::app));
+  if(ok && !existed) std::remove(file.c_str());
+  return ok;
 }
 
 // "dir/name.off" -> "name_quads.off"
@@ -143,7 +173,9 @@ std::string jhistogram(const std::map<int, std::size_t>& h)
 std::string jquality(const FQM::Quad_mesh_quality& q)
 {
   std::ostringstream o;
-  o << "{\"structurally_valid\": " << (q.is_structurally_valid() ? "true" : "false")
+  o << "{\"output_contract\": " << (q.satisfies_output_contract() ? "true" : "false")
+    << ", \"failed_checks\": " << js(q.failed_checks())
+    << ", \"structurally_valid\": " << (q.is_structurally_valid() ? "true" : "false")
     << ", \"vertices\": " << q.number_of_vertices << ", \"faces\": " << q.number_of_faces
     << ", \"pure_quads\": " << (q.pure_quads ? "true" : "false") << ", \"manifold\": " << (q.manifold ? "true" : "false")
     << ", \"components\": " << q.number_of_components << ", \"euler_characteristic\": " << q.euler_characteristic
@@ -168,7 +200,8 @@ bool write_json(const std::string& file, const Options& opt, const Result& r)
   std::ofstream o(file);
   if(!o) return false;
   const auto& f = r.feasibility;
-  o << "{\n  \"input\": " << js(opt.input) << ",\n  \"output\": " << js(r.ok() ? opt.output : std::string()) << ",\n"
+  o << "{\n  \"input\": " << js(opt.input) << ",\n  \"output\": "
+    << js(r.ok() || r.status == FQM::Status::QUAD_MESH_CHECK_FAILED ? opt.output : std::string()) << ",\n"
     << "  \"method\": " << js(r.method == FQM::Method::PLAIN ? "plain" : "corner_preserving") << ",\n"
     << "  \"ran_plain_method_without_corners\": " << (r.ran_plain_method_without_corners ? "true" : "false") << ",\n"
     << "  \"status\": " << js(FQM::status_name(r.status)) << ",\n  \"message\": " << js(r.message) << ",\n";
@@ -273,11 +306,11 @@ void print_summary(const Options& opt, const Result& r)
     return; // the reason follows on one line
   }
   std::cout << ": " << r.feasibility.message << "\n";
-  if(!r.ok()) return;
+  if(!r.ok() && r.status != FQM::Status::QUAD_MESH_CHECK_FAILED) return;
   std::cout << "kept:           " << r.tagging_reason << "\n";
   for(const auto& c : r.tagging_candidates) {
     std::cout << "                " << FQM::internal::ep_candidate_name(c) << ": " << FQM::status_name(c.status) << ", "
-              << c.number_of_quads << " quads, valid " << (c.quality.is_structurally_valid() ? "yes" : "no")
+              << c.number_of_quads << " quads, contract " << (c.quality.satisfies_output_contract() ? "passed" : "failed")
               << ", min SJ " << c.quality.min_scaled_jacobian << ", max aspect " << c.quality.max_aspect_ratio
               << ", edge CV " << c.edge_length_variation << ", weights";
     for(double w : c.star_weights) std::cout << " " << w;
@@ -289,8 +322,8 @@ void print_summary(const Options& opt, const Result& r)
       if(c.preserved) ++kept;
     std::cout << "corners:        " << kept << " of " << r.corners.size() << " with their 2 - n quads\n";
   }
-  std::cout << "quads:          " << r.number_of_quads << " (structurally valid: "
-            << (r.quality.is_structurally_valid() ? "yes" : "no") << ")\n";
+  std::cout << "quads:          " << r.number_of_quads << " (output contract: "
+            << (r.quality.satisfies_output_contract() ? "passed" : "FAILED: " + r.quality.failed_checks()) << ")\n";
   std::cout << "singularities:  " << r.number_of_singularities << " (" << r.number_of_zeros() << " zero(s) of the differential)\n";
   std::cout << "scaled Jacobian: min " << r.min_scaled_jacobian << ", mean " << r.mean_scaled_jacobian << "\n";
   std::cout << "max aspect:     " << r.max_aspect_ratio << "\n";
@@ -356,41 +389,69 @@ int main(int argc, char** argv)
 {
   Options opt;
   std::vector<std::string> positional;
+  auto value = [&](int& i, const std::string& name) -> const char* {
+    if(i + 1 >= argc) return nullptr;
+    (void)name;
+    return argv[++i];
+  };
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if(a == "--plain") opt.plain = true;
+    if(a == "--help" || a == "-h") {
+      help(argv[0]);
+      return EXIT_SUCCESS;
+    } else if(a == "--plain") opt.plain = true;
     else if(a == "--allow-concave") opt.allow_concave = true;
     else if(a == "--equal-weights") opt.equal_weights = true;
-    else if(a == "--tagging" && i + 1 < argc) {
-      const std::string t = argv[++i];
-      if(t != "0" && t != "1") return usage(argv[0]);
-      opt.tagging = t == "1" ? 1 : 0;
-    } else if(a == "--edge-length" && i + 1 < argc) {
-      if(!parse_positive(argv[++i], opt.edge_length)) return usage(argv[0]);
-    } else if(a == "--quads" && i + 1 < argc) {
-      if(!parse_positive(argv[++i], opt.quads)) return usage(argv[0]);
-    } else if(a == "--report" && i + 1 < argc) opt.report = argv[++i];
-    else if(a == "--svg" && i + 1 < argc) opt.svg = argv[++i];
-    else if(!a.empty() && a[0] == '-') return usage(argv[0]);
+    else if(a == "--tagging" || a == "--edge-length" || a == "--quads" || a == "--report" || a == "--svg" ||
+            a == "--memory-limit") {
+      const char* v = value(i, a);
+      if(!v) return bad_usage(argv[0], a + " needs a value");
+      const std::string t = v;
+      if(a == "--tagging") {
+        if(t != "0" && t != "1") return bad_usage(argv[0], "--tagging takes 0 or 1, not '" + t + "'");
+        opt.tagging = t == "1" ? 1 : 0;
+      } else if(a == "--edge-length") {
+        if(!parse_positive(v, opt.edge_length)) return bad_usage(argv[0], "--edge-length takes a positive finite number, not '" + t + "'");
+      } else if(a == "--quads") {
+        if(!parse_positive(v, opt.quads)) return bad_usage(argv[0], "--quads takes a positive finite number, not '" + t + "'");
+      } else if(a == "--memory-limit") {
+        if(!parse_positive(v, opt.memory_limit_mib))
+          return bad_usage(argv[0], "--memory-limit takes a positive number of MiB, not '" + t + "'");
+      } else if(a == "--report") opt.report = t;
+      else opt.svg = t;
+    } else if(!a.empty() && a[0] == '-') return bad_usage(argv[0], "unknown option '" + a + "'");
     else positional.push_back(a);
   }
-  if(positional.size() > 2 || (opt.edge_length > 0 && opt.quads > 0)) return usage(argv[0]);
+  if(positional.size() > 2) return bad_usage(argv[0], "at most two file names (INPUT and OUTPUT)");
+  if(opt.edge_length > 0 && opt.quads > 0) return bad_usage(argv[0], "--edge-length and --quads exclude each other");
   if(positional.size() >= 1) opt.input = positional[0];
   opt.output = positional.size() == 2 ? positional[1] : default_output(opt.input);
   const std::string ext = extension(opt.output);
-  if(ext != "off" && ext != "obj" && ext != "ply") {
-    std::cerr << "error: the output must be .off, .obj or .ply: " << opt.output << "\n";
-    return EXIT_FAILURE;
-  }
+  if(ext != "off" && ext != "obj" && ext != "ply") return bad_usage(argv[0], "the output must be .off, .obj or .ply: " + opt.output);
+  if(opt.svg.empty()) opt.svg = opt.output.substr(0, opt.output.size() - ext.size()) + "svg";
+  // every output file is checked before the run, not after it
+  for(const std::string& f : {opt.output, opt.svg, opt.report})
+    if(!f.empty() && !writable(f)) {
+      std::cerr << "error: cannot write " << f << "\n";
+      return EXIT_FAILURE;
+    }
 
   Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(opt.input, mesh) || mesh.is_empty()) {
-    std::cerr << "error: cannot read a polygon mesh from " << opt.input << "\n";
+  const FQM::Mesh_file_report read = FQM::read_triangle_mesh(opt.input, mesh);
+  if(read.file_status != FQM::Mesh_file_status::OK) {
+    std::cerr << "error: " << read.message << "\n";
     return EXIT_FAILURE;
   }
+  if(read.mesh_status != FQM::Status::OK) {
+    std::cerr << "refused: " << FQM::status_name(read.mesh_status) << ": " << read.message << "\n";
+    return 2;
+  }
+  if(read.number_of_reoriented_faces > 0) std::cout << "note:           " << read.message << "\n";
 
   Mesh quads;
-  const auto base = FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights);
+  const auto base = FQMP::memory_limit(
+    FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights),
+    opt.memory_limit_mib * 1024. * 1024.);
   const Result r = opt.tagging >= 0 ? run_with_size(mesh, quads, opt, FQMP::tagging(base, opt.tagging))
                                     : run_with_size(mesh, quads, opt, base);
   print_summary(opt, r);
@@ -399,20 +460,26 @@ int main(int argc, char** argv)
     std::cerr << "error: cannot write the report " << opt.report << "\n";
     return EXIT_FAILURE;
   }
-  if(!r.ok()) {
-    std::cout << (r.feasibility.ok() ? "failed: " : "refused: ") << FQM::status_name(r.status) << ": " << r.message << "\n";
+  const bool inspect = r.status == FQM::Status::QUAD_MESH_CHECK_FAILED;
+  if(!r.ok() && !inspect) {
+    const bool refused = !r.feasibility.ok() || r.status == FQM::Status::INVALID_PARAMETER ||
+                         r.status == FQM::Status::MEMORY_LIMIT_EXCEEDED;
+    std::cerr << (refused ? "refused: " : "failed: ") << FQM::status_name(r.status) << ": " << r.message << "\n";
     return 2;
   }
   if(!CGAL::IO::write_polygon_mesh(opt.output, quads, CGAL::parameters::stream_precision(17))) {
     std::cerr << "error: cannot write " << opt.output << "\n";
     return EXIT_FAILURE;
   }
-  std::cout << "output:         " << opt.output << "\n";
-  if(opt.svg.empty()) opt.svg = opt.output.substr(0, opt.output.size() - ext.size()) + "svg";
+  std::cout << "output:         " << opt.output << (inspect ? " (fails the output contract; for inspection only)" : "") << "\n";
   if(!write_svg(opt.svg, quads)) {
     std::cerr << "error: cannot write " << opt.svg << "\n";
     return EXIT_FAILURE;
   }
   std::cout << "picture:        " << opt.svg << "\n";
+  if(inspect) {
+    std::cerr << "failed: " << FQM::status_name(r.status) << ": " << r.message << "\n";
+    return 2;
+  }
   return EXIT_SUCCESS;
 }

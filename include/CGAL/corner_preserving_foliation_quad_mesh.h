@@ -18,8 +18,11 @@
 #include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
 #include <CGAL/Foliation_quad_meshing/star_weights.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
+#include <CGAL/Foliation_quad_meshing/internal/scale_normalisation.h>
 
 #include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/bounding_box.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -44,6 +47,16 @@
 
 namespace CGAL {
 namespace Foliation_quad_meshing {
+
+namespace fqm_np {
+enum memory_limit_t { memory_limit };
+} // namespace fqm_np
+
+namespace parameters {
+#ifndef DOXYGEN_RUNNING
+CGAL_FQM_ADD_NAMED_PARAMETER(memory_limit, memory_limit)
+#endif
+} // namespace parameters
 
 /*!
   \ingroup PkgFoliationQuadMeshingRef
@@ -113,11 +126,13 @@ struct Tagging_candidate
   Foliation_quad_mesh_timings timings;
   /// `true` iff `status == Status::OK`
   bool ok() const { return status == Status::OK; }
-  /// `true` iff OK, structurally valid, minimum scaled Jacobian at least `0.3` and maximum
-  /// aspect ratio at most `4`: the bar below which automatic weights are not trusted
+  /// `true` iff OK, the output contract holds (`Quad_mesh_quality::satisfies_output_contract()`),
+  /// minimum scaled Jacobian at least `0.3` and maximum aspect ratio at most `4`: the bar below
+  /// which automatic weights are not trusted
   bool meets_quality_bar() const
   {
-    return ok() && quality.is_structurally_valid() && quality.min_scaled_jacobian >= 0.3 && quality.max_aspect_ratio <= 4;
+    return ok() && quality.satisfies_output_contract() && quality.min_scaled_jacobian >= 0.3 &&
+           quality.max_aspect_ratio <= 4;
   }
 };
 
@@ -274,7 +289,8 @@ inline std::string ep_candidate_name(const Tagging_candidate& c)
 
   Lexicographic, the first measure that differs decides:
   -# a candidate whose pipeline succeeded beats one that failed;
-  -# a structurally valid quad mesh (`Quad_mesh_quality::is_structurally_valid()`) beats one that is not;
+  -# a quad mesh that satisfies the output contract (`Quad_mesh_quality::satisfies_output_contract()`)
+     beats one that does not;
   -# one that meets the quality bar (`Tagging_candidate::meets_quality_bar()`: minimum scaled
      Jacobian at least `0.3`, maximum aspect ratio at most `4`) beats one that does not;
   -# if both have a minimum scaled Jacobian of at least `0.5` and a maximum aspect ratio of at
@@ -307,9 +323,9 @@ inline bool is_better_tagging(const Tagging_candidate& a, const Tagging_candidat
     decide(a.ok(), "only " + name(a.ok() ? a : b) + " succeeded");
   } else if(!a.ok()) {
     decide(false, "both failed");
-  } else if(a.quality.is_structurally_valid() != b.quality.is_structurally_valid()) {
-    decide(a.quality.is_structurally_valid(), "only " + name(a.quality.is_structurally_valid() ? a : b) +
-                                                " gives a structurally valid quad mesh");
+  } else if(a.quality.satisfies_output_contract() != b.quality.satisfies_output_contract()) {
+    decide(a.quality.satisfies_output_contract(), "only " + name(a.quality.satisfies_output_contract() ? a : b) +
+                                                    " gives a quad mesh that passes the output contract");
   } else if(a.meets_quality_bar() != b.meets_quality_bar()) {
     decide(a.meets_quality_bar(), "only " + name(a.meets_quality_bar() ? a : b) +
                                     " meets the quality bar (minimum scaled Jacobian >= 0.3, maximum aspect ratio <= 4)");
@@ -421,6 +437,89 @@ double ep_target_number_of_quads(const NamedParameters& np, const Quad_extractio
   return h > 0 ? area / (h * h) : 0.;
 }
 
+// What the steps need to know of the input, in the normalised frame (the points scaled by
+// `scale`, a power of two; internal/scale_normalisation.h).
+struct Ep_input
+{
+  double scale = 1;        // normalised = user coordinates x scale
+  double area = 0;         // surface area
+  double diagonal = 0;     // bounding box diagonal
+  double edge_length = 0;  // the user's target_edge_length, normalised; 0 if not given
+};
+
+template <typename TriangleMesh, typename NamedParameters>
+Ep_input ep_input(const TriangleMesh& tm, double scale, const NamedParameters& snp)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Ep_input in;
+  in.scale = scale;
+  in.area = CGAL::to_double(Polygon_mesh_processing::area(tm, snp));
+  const auto vpm = choose_parameter(get_parameter(snp, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
+  std::vector<typename boost::property_traits<decltype(vpm)>::value_type> points;
+  for(auto v : vertices(tm)) points.push_back(get(vpm, v));
+  const auto box = CGAL::bounding_box(points.begin(), points.end());
+  in.diagonal = std::sqrt(CGAL::to_double(CGAL::squared_distance(box.min(), box.max())));
+  if(!parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value)
+    in.edge_length = scale * double(choose_parameter(get_parameter(snp, fqm_np::target_edge_length), 0.));
+  return in;
+}
+
+// Memory of a run, estimated before any allocation, in bytes: per input triangle (the cover,
+// its refinement, the Laplacian and its factorisation; measured peak 1.25 kB at 1M triangles,
+// corner method) and per quad (the candidate meshes kept until the tagging is chosen, the
+// extraction's grid, the quality evaluation; measured 650 B at 400k quads), each with a margin.
+inline double ep_estimated_memory(std::size_t input_faces, double quads)
+{
+  return 2048. * double(input_faces) + 1024. * quads;
+}
+
+// The requested size against what the input can carry, and the memory estimate against the
+// cap: false (with the result failed and a sentence in user units) if either is out of range.
+template <typename TriangleMesh, typename NamedParameters, typename Result>
+bool ep_check_size(const TriangleMesh& tm, const Ep_input& in, const NamedParameters& np, Result& r)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  std::ostringstream msg;
+  const double diagonal = in.diagonal / in.scale; // user units
+  const double lo = 1e-6 * in.diagonal, hi = in.diagonal;
+  double quads = double(faces(tm).size()); // the default size: 3 mean edges, fewer quads than triangles
+  if(!parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value) {
+    const double h = in.edge_length;
+    if(!(h >= lo && h <= hi)) {
+      msg << "target_edge_length " << h / in.scale << " is outside [1e-6, 1] x the bounding box diagonal "
+          << diagonal << ", i.e. [" << lo / in.scale << ", " << hi / in.scale << "]";
+      r.status = Status::INVALID_PARAMETER;
+      r.message = msg.str();
+      return false;
+    }
+    quads = in.area / (h * h);
+  } else if(!parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value) {
+    const double n = double(choose_parameter(get_parameter(np, fqm_np::number_of_quads), 0.));
+    const double most = in.area / (lo * lo);
+    if(!(n >= 1 && n <= most)) {
+      msg << "number_of_quads " << n << " is outside [1, " << most
+          << "] (at most one quad per square of 1e-6 x the bounding box diagonal)";
+      r.status = Status::INVALID_PARAMETER;
+      r.message = msg.str();
+      return false;
+    }
+    quads = n;
+  }
+  const double limit = double(choose_parameter(get_parameter(np, fqm_np::memory_limit), 8. * (1u << 30)));
+  const double estimate = ep_estimated_memory(faces(tm).size(), quads);
+  if(!(estimate <= limit)) {
+    msg << "the run would need about " << estimate / double(1u << 20) << " MiB (" << faces(tm).size()
+        << " input triangles, about " << quads << " quads), more than memory_limit = " << limit / double(1u << 20)
+        << " MiB; ask for fewer quads or raise memory_limit";
+    r.status = Status::MEMORY_LIMIT_EXCEEDED;
+    r.message = msg.str();
+    return false;
+  }
+  return true;
+}
+
 // Step 7 and the evaluation, shared by both methods; `extract(out, h)` calls the extraction
 // with the output's own point map, and with target edge length `h` if `h > 0`. When the size is
 // the default one (neither target_edge_length nor number_of_quads given) and the mesh has an
@@ -431,7 +530,7 @@ double ep_target_number_of_quads(const NamedParameters& np, const Quad_extractio
 // corners are those a concave input corner in one quad makes anyway; with such corners the
 // quality bar is out of reach and only inverted corners count.
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Extract>
-void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, double input_area, std::size_t tolerated,
+void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, const Ep_input& input, std::size_t tolerated,
                              const NamedParameters& np, Extract extract, Ep_run<QuadMesh>& run)
 {
   const bool default_size = parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value &&
@@ -458,7 +557,7 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, double input
     if(a.inverted_corners != b.inverted_corners) return a.inverted_corners < b.inverted_corners;
     return a.min_scaled_jacobian > b.min_scaled_jacobian + 0.02;
   };
-  double h = 0;
+  double h = input.edge_length; // the user's edge length in the normalised frame, or 0
   if(!run_at(h)) return;
   while(default_size && run.candidate.number_of_size_refinements < 3 && wants_finer() &&
         run.quad_extraction.target_edge_length > 0) {
@@ -474,31 +573,8 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, double input
     break;
   }
   run.candidate.number_of_quads = faces(run.quads).size();
-  run.candidate.target_number_of_quads = ep_target_number_of_quads(np, run.quad_extraction, input_area);
+  run.candidate.target_number_of_quads = ep_target_number_of_quads(np, run.quad_extraction, input.area);
   run.candidate.edge_length_variation = edge_length_variation(run.quads);
-}
-
-template <typename TriangleMesh, typename NamedParameters>
-double ep_area(const TriangleMesh& tm, const NamedParameters& np)
-{
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
-  double a = 0;
-  for(auto f : faces(tm)) {
-    std::vector<std::array<double, 3> > p;
-    for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
-      const auto& q = get(vpm, v);
-      p.push_back({{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}});
-    }
-    for(std::size_t i = 1; i + 1 < p.size(); ++i) {
-      const double u[3] = {p[i][0] - p[0][0], p[i][1] - p[0][1], p[i][2] - p[0][2]};
-      const double w[3] = {p[i + 1][0] - p[0][0], p[i + 1][1] - p[0][1], p[i + 1][2] - p[0][2]};
-      const double c[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-      a += 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-    }
-  }
-  return a;
 }
 
 // Where the star weights of a run come from.
@@ -540,7 +616,7 @@ void ep_fail(Ep_run<QuadMesh>& run, Status status, const std::string& stage, con
 // Steps 3 to 7 of the corner-preserving method for one tagging, with the weights of `mode`.
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
 void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, int tagging,
-                         Ep_weights mode, double input_area, const NamedParameters& np, Ep_run<QuadMesh>& run)
+                         Ep_weights mode, const Ep_input& input, const NamedParameters& np, Ep_run<QuadMesh>& run)
 {
   typedef typename Get_traits<TriangleMesh, NamedParameters>::type GT;
   typedef Partial_double_cover<TriangleMesh, GT> Cover;
@@ -597,7 +673,7 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
 
   // Step 7: the trajectories traced into quads, the half on the input's sheet kept.
-  ep_extract_and_evaluate(tm, Method::CORNER_PRESERVING, input_area, report.number_of_concave_corners, np,
+  ep_extract_and_evaluate(tm, Method::CORNER_PRESERVING, input, report.number_of_concave_corners, np,
                           [&](QuadMesh& out, double h) {
                             const auto onp = run.output_maps(cnp.vertex_point_map(get(CGAL::vertex_point, out)));
                             return h > 0 ? extract_corner_preserving_quad_mesh(cover, fs, out,
@@ -611,7 +687,7 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
 // (`automatic`, for Ep_weights::AUTOMATIC, is the choice already made).
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
 void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, Ep_weights mode,
-                        const Star_weight_choice* automatic, double input_area, const NamedParameters& np,
+                        const Star_weight_choice* automatic, const Ep_input& input, const NamedParameters& np,
                         Ep_run<QuadMesh>& run)
 {
   run.candidate.tagging = -1;
@@ -646,7 +722,7 @@ void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<Triangl
   if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
 
   // Step 7: the trajectories traced into quads.
-  ep_extract_and_evaluate(tm, Method::PLAIN, input_area, 0, np,
+  ep_extract_and_evaluate(tm, Method::PLAIN, input, 0, np,
                           [&](QuadMesh& out, double h) {
                             const auto onp = run.output_maps(np.vertex_point_map(get(CGAL::vertex_point, out)));
                             return h > 0 ? extract_quad_mesh(fs, out, parameters::target_edge_length(onp, h))
@@ -655,10 +731,12 @@ void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<Triangl
                           run);
 }
 
-// Copies the kept run into the result and the output mesh.
+// Copies the kept run into the result and the output mesh, back in the user's coordinates
+// (the inverse of the normalising power of two: exact). A mesh that fails the output contract
+// is copied too, for inspection, but its status is QUAD_MESH_CHECK_FAILED.
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
-void ep_finish(Ep_run<QuadMesh>& run, Foliation_quad_mesh_result<TriangleMesh>& r, QuadMesh& quad_mesh,
-               const NamedParameters& np)
+void ep_finish(Ep_run<QuadMesh>& run, const Ep_input& input, Foliation_quad_mesh_result<TriangleMesh>& r,
+               QuadMesh& quad_mesh, const NamedParameters& np)
 {
   typedef typename boost::graph_traits<QuadMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<QuadMesh>::face_descriptor face_descriptor;
@@ -675,6 +753,8 @@ void ep_finish(Ep_run<QuadMesh>& run, Foliation_quad_mesh_result<TriangleMesh>& 
   r.number_of_critical_edges = run.critical_edges;
   r.foliation_message = run.foliation_message;
   r.quad_extraction = run.quad_extraction;
+  r.quad_extraction.target_edge_length /= input.scale;
+  r.quad_extraction.surface_area /= input.scale * input.scale;
   const Foliation_quad_mesh_timings& t = run.candidate.timings;
   r.timings.cover = t.cover;
   r.timings.star_graph = t.star_graph;
@@ -699,7 +779,12 @@ void ep_finish(Ep_run<QuadMesh>& run, Foliation_quad_mesh_result<TriangleMesh>& 
   r.min_scaled_jacobian = r.quality.min_scaled_jacobian;
   r.mean_scaled_jacobian = r.quality.mean_scaled_jacobian;
   r.max_aspect_ratio = r.quality.max_aspect_ratio;
-  // the output is written only now, on success
+  if(!r.quality.satisfies_output_contract()) {
+    r.status = Status::QUAD_MESH_CHECK_FAILED;
+    r.message = "the quad mesh fails the output contract: " + r.quality.failed_checks() +
+                " (it is returned for inspection; a concave corner, or a size too coarse for the input, can cause this)";
+  }
+  // the output is written only now, when a mesh was made
   CGAL::clear(quad_mesh);
   std::vector<std::pair<vertex_descriptor, vertex_descriptor> > v2v;
   std::vector<std::pair<face_descriptor, face_descriptor> > f2f;
@@ -710,6 +795,15 @@ void ep_finish(Ep_run<QuadMesh>& run, Foliation_quad_mesh_result<TriangleMesh>& 
   auto kind_map = quad_vertex_kind_map_of<QuadMesh>(np);
   for(const auto& vv : v2v) put(kind_map, vv.second, run.vertex_kind[vv.first]);
   for(const auto& ff : f2f) put(cylinder_map, ff.second, run.quad_cylinder[ff.first]);
+  if(input.scale != 1) {
+    auto qpm = get(CGAL::vertex_point, quad_mesh);
+    typedef typename boost::property_traits<decltype(qpm)>::value_type Quad_point;
+    const double back = 1. / input.scale;
+    for(auto v : vertices(quad_mesh)) {
+      const auto& p = get(qpm, v);
+      put(qpm, v, Quad_point(back * CGAL::to_double(p.x()), back * CGAL::to_double(p.y()), back * CGAL::to_double(p.z())));
+    }
+  }
 }
 
 // The best run by is_better_tagging() (the first one on ties), and why, against each other run.
@@ -818,7 +912,8 @@ void ep_corner_outcomes(const TriangleMesh& tm, const QuadMesh& quads, const Nam
   \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
   \param tm the input triangle mesh
   \param quad_mesh receives the quad mesh (its previous content is replaced) if the status is
-     `Status::OK`; it is left untouched otherwise
+     `Status::OK` or `Status::QUAD_MESH_CHECK_FAILED` (see `CGAL::corner_preserving_foliation_quad_mesh()`);
+     it is left untouched otherwise
   \param np the named parameters of `CGAL::corner_preserving_foliation_quad_mesh()` (those of
      steps 1 and 3 are ignored)
   \return the result; it never throws on bad input
@@ -834,8 +929,12 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   FQM::Foliation_quad_mesh_result<TriangleMesh> r;
   r.method = FQM::Method::PLAIN;
 
+  // Every stage sees the points scaled by a power of two into the unit range (exact).
+  double scale = 1;
+  const auto snp = FQM::internal::with_normalised_points(tm, np, scale);
+
   // Step 2 (there is no step 1: no corners): the topology, Q = 2 chi, and the conditions.
-  r.feasibility = FQM::analyze_plain_foliation_feasibility(tm, np);
+  r.feasibility = FQM::analyze_plain_foliation_feasibility(tm, snp);
   r.timings.feasibility = FQM::internal::ep_seconds(t0);
   if(!r.feasibility.ok()) {
     r.status = r.feasibility.status;
@@ -843,23 +942,27 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
     r.timings.total = FQM::internal::ep_seconds(t0);
     return r;
   }
+  const FQM::internal::Ep_input input = FQM::internal::ep_input(tm, scale, snp);
+  if(!FQM::internal::ep_check_size(tm, input, snp, r)) {
+    r.timings.total = FQM::internal::ep_seconds(t0);
+    return r;
+  }
 
   // Steps 4 to 7 (no step 3: the input itself is foliated), with the automatic weights by
   // default; if they are not all equal, with equal weights as well, the better mesh kept.
-  const double area = FQM::internal::ep_area(tm, np);
   const FQM::internal::Ep_weights mode = FQM::internal::ep_weight_mode(np);
   FQM::Star_weight_choice w;
-  if(mode == FQM::internal::Ep_weights::AUTOMATIC) w = FQM::choose_plain_star_weights(tm, r.feasibility, np);
+  if(mode == FQM::internal::Ep_weights::AUTOMATIC) w = FQM::choose_plain_star_weights(tm, r.feasibility, snp);
   std::deque<FQM::internal::Ep_run<QuadMesh> > runs(1);
-  FQM::internal::ep_run_plain_steps(tm, r.feasibility, mode, &w, area, np, runs[0]);
+  FQM::internal::ep_run_plain_steps(tm, r.feasibility, mode, &w, input, snp, runs[0]);
   if(mode == FQM::internal::Ep_weights::AUTOMATIC &&
      (!w.ok() || !FQM::internal::ep_all_weights_one(w.weights))) {
     runs.emplace_back();
-    FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, &w, area, np, runs.back());
+    FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, &w, input, snp, runs.back());
   }
   for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
   const std::size_t kept = FQM::internal::ep_pick(runs, r.tagging_reason);
-  FQM::internal::ep_finish(runs[kept], r, quad_mesh, np);
+  FQM::internal::ep_finish(runs[kept], input, r, quad_mesh, np);
   if(r.ok()) {
     std::ostringstream msg;
     msg << "plain foliation quad mesh: " << r.number_of_quads << " quads, " << r.number_of_singularities
@@ -907,9 +1010,30 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   nothing to preserve and its cover does not exist; this function then runs
   `CGAL::foliation_quad_mesh()` and sets `ran_plain_method_without_corners`.
 
+  <b>The output contract.</b> The status is `Status::OK` only if the quad mesh passes the
+  package's own independent check, `Quad_mesh_quality::satisfies_output_contract()`: pure quads,
+  manifold, one component with the input's Euler characteristic and boundary loop count, the
+  valence defects Gauss-Bonnet requires, every corner with its `2 - n` quads, no quad corner
+  inverted against the input's normal, every vertex on the input surface and every boundary
+  vertex on its boundary (within `1e-6` of the bounding box diagonal). A mesh that was built but
+  fails it is returned with `Status::QUAD_MESH_CHECK_FAILED`, the failed checks in the message
+  and in `Foliation_quad_mesh_result::quality`.
+
+  <b>Sizes and memory.</b> Before any step runs, `target_edge_length` must lie in `[1e-6, 1]`
+  times the input's bounding box diagonal and `number_of_quads` in `[1, A / (1e-6 d)^2]` (`A` the
+  area, `d` the diagonal), else `Status::INVALID_PARAMETER`; and the memory the run needs is
+  estimated from the input's triangle count and the quad count asked for: above `memory_limit`
+  the input is refused with `Status::MEMORY_LIMIT_EXCEEDED`.
+
+  <b>Scale.</b> Every step sees the input's points multiplied by the power of two that brings
+  the largest absolute coordinate into `[0.5, 1)`, and the output is scaled back: both are exact
+  in floating point, so an input and its copy scaled by any power of two give the same statuses
+  and the same mesh, scaled, from about `1e-300` to `1e300`.
+
   <b>Concave corners.</b> By default an input with a concave corner (`n < 0`) is refused with
-  `Status::CONCAVE_CORNERS`. With `allow_concave_corners(true)` the paper's mesh is built anyway;
-  a concave corner then generally gets one quad instead of `2 - n`, and
+  `Status::CONCAVE_CORNERS`. With `allow_concave_corners(true)` the paper's mesh is built anyway,
+  for inspection: a concave corner then gets one quad instead of `2 - n`, so the mesh fails the
+  output contract and the status is `Status::QUAD_MESH_CHECK_FAILED`;
   `Foliation_quad_mesh_result::corners` says, per corner, whether it got its `2 - n` quads.
 
   \tparam TriangleMesh a model of `FaceListGraph` (e.g. `CGAL::Surface_mesh`, `CGAL::Polyhedron_3`)
@@ -918,7 +1042,9 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
   \param tm the input triangle mesh: connected, manifold, oriented, genus 0, with boundary
   \param quad_mesh receives the quad mesh (its previous content is replaced, through its
-     internal vertex point map) if the status is `Status::OK`; it is left untouched otherwise
+     internal vertex point map) if the status is `Status::OK`, and, for inspection, the mesh
+     that failed the output contract if it is `Status::QUAD_MESH_CHECK_FAILED`; it is left
+     untouched otherwise
   \param np an optional sequence of \ref bgl_namedparameters "Named Parameters"; the main ones
      are listed below. Every named parameter of the stage functions is also accepted and
      forwarded unchanged: those of `Foliation_quad_meshing::classify_boundary_corners()`,
@@ -1008,6 +1134,12 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
                      as key type and `Foliation_quad_meshing::Quad_vertex_kind` as value type}
       \cgalParamDefault{unused}
     \cgalParamNEnd
+    \cgalParamNBegin{memory_limit}
+      \cgalParamDescription{the most memory, in bytes, the run may need by the estimate made before any
+        allocation (2 KiB per input triangle plus 1 KiB per quad asked for; see the user manual)}
+      \cgalParamType{`double`}
+      \cgalParamDefault{`8 GiB`}
+    \cgalParamNEnd
     \cgalParamNBegin{verbose}
       \cgalParamDescription{if `true`, the stages write summaries to `std::cerr`}
       \cgalParamType{`bool`}
@@ -1029,9 +1161,13 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   FQM::Foliation_quad_mesh_result<TriangleMesh> r;
   r.method = FQM::Method::CORNER_PRESERVING;
 
+  // Every stage sees the points scaled by a power of two into the unit range (exact).
+  double scale = 1;
+  const auto snp = FQM::internal::with_normalised_points(tm, np, scale);
+
   // Steps 1 and 2: the corner classes (curvature thresholds or the user's map), Q, and every
   // condition of the method; the analysis checks the mesh before classifying its corners.
-  r.feasibility = FQM::analyze_corner_preserving_feasibility(tm, np);
+  r.feasibility = FQM::analyze_corner_preserving_feasibility(tm, snp);
   r.timings.feasibility = ep_seconds(t0);
 
   // No corner at all: nothing to preserve, so the plain method runs (documented above).
@@ -1057,9 +1193,14 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     return r;
   }
 
+  const FQM::internal::Ep_input input = FQM::internal::ep_input(tm, scale, snp);
+  if(!FQM::internal::ep_check_size(tm, input, snp, r)) {
+    r.timings.total = ep_seconds(t0);
+    return r;
+  }
+
   // Steps 3 to 7 for the forced tagging, or for both, with the automatic weights by default;
   // if no configuration meets the quality bar, with equal weights as well.
-  const double area = FQM::internal::ep_area(tm, np);
   const FQM::internal::Ep_weights mode = FQM::internal::ep_weight_mode(np);
   r.tagging_forced = !FQM::parameters::is_default_parameter<NamedParameters, FQM::fqm_np::tagging_t>::value;
   std::vector<int> taggings = {0, 1};
@@ -1071,7 +1212,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   std::deque<FQM::internal::Ep_run<QuadMesh> > runs;
   for(int t : taggings) {
     runs.emplace_back();
-    FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, mode, area, np, runs.back());
+    FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, mode, input, snp, runs.back());
   }
   if(mode == FQM::internal::Ep_weights::AUTOMATIC &&
      std::none_of(runs.begin(), runs.end(), [](const auto& run) { return run.candidate.meets_quality_bar(); }))
@@ -1079,7 +1220,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
       if(runs[i].candidate.ok() && FQM::internal::ep_all_weights_one(runs[i].candidate.star_weights)) continue; // already equal
       const int t = taggings[i];
       runs.emplace_back();
-      FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, FQM::internal::Ep_weights::EQUAL, area, np, runs.back());
+      FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, FQM::internal::Ep_weights::EQUAL, input, snp, runs.back());
     }
   for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
 
@@ -1087,9 +1228,9 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   const std::size_t kept = FQM::internal::ep_pick(runs, r.tagging_reason);
   if(r.tagging_forced) r.tagging_reason = "tagging forced by the named parameter tagging; " + r.tagging_reason;
   r.tagging = runs[kept].candidate.tagging;
-  FQM::internal::ep_finish(runs[kept], r, quad_mesh, np);
+  FQM::internal::ep_finish(runs[kept], input, r, quad_mesh, np);
+  if(r.ok() || r.status == FQM::Status::QUAD_MESH_CHECK_FAILED) FQM::internal::ep_corner_outcomes(tm, quad_mesh, np, r);
   if(r.ok()) {
-    FQM::internal::ep_corner_outcomes(tm, quad_mesh, np, r);
     std::ostringstream msg;
     msg << "corner-preserving foliation quad mesh (tagging " << r.tagging << "): " << r.number_of_quads << " quads, "
         << r.number_of_singularities << " singularities, " << r.corners.size() << " corner(s)";

@@ -18,8 +18,10 @@
 
 #include "fqm_test_meshes.h"
 
+#include <chrono>
 #include <cmath>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -319,9 +321,15 @@ BOOST_AUTO_TEST_CASE(three_peaks_default_size)
   // the result meets the quality bar (min scaled Jacobian >= 0.3, max aspect ratio <= 4)
   BOOST_CHECK_GE(r.min_scaled_jacobian, 0.3);
   BOOST_CHECK_LE(r.max_aspect_ratio, 4.);
+  // At the explicit coarse size the mesh has inverted quad corners: the output contract makes
+  // that a failure (it was OK before the contract), and the mesh is still there to inspect.
   Surface_mesh fixed;
   const auto f = CGAL::corner_preserving_foliation_quad_mesh(m, fixed, FQMP::number_of_quads(168.));
-  BOOST_REQUIRE(f.ok());
+  BOOST_CHECK_MESSAGE(f.status == Status::QUAD_MESH_CHECK_FAILED, FQM::status_name(f.status) << ": " << f.message);
+  BOOST_CHECK_GT(f.quality.inverted_corners, 0u);
+  BOOST_CHECK(f.message.find("inverted") != std::string::npos);
+  BOOST_CHECK_EQUAL(faces(fixed).size(), f.number_of_quads);
+  BOOST_CHECK_GT(f.number_of_quads, 0u);
   for(const auto& c : f.tagging_candidates) BOOST_CHECK_EQUAL(c.number_of_size_refinements, 0u);
 }
 
@@ -368,7 +376,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(infeasible_inputs_leave_the_output_untouched, Mesh
   }
 }
 
-// Concave corners: refused by default, meshed with allow_concave_corners(true), each corner flagged.
+// Concave corners: refused by default; with allow_concave_corners(true) meshed for inspection,
+// each corner flagged, and QUAD_MESH_CHECK_FAILED since the reflex corner keeps one quad.
 BOOST_AUTO_TEST_CASE_TEMPLATE(concave_corners_opt_in, Mesh, fqm_test::Mesh_types)
 {
   const Mesh m = fqm_test::to_mesh<Mesh>(fqm_test::l_shape(0.08));
@@ -382,7 +391,11 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(concave_corners_opt_in, Mesh, fqm_test::Mesh_types
     m, out,
     FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(FQMP::allow_concave_corners(true), boost::make_assoc_property_map(kind)),
                             boost::make_assoc_property_map(cylinder)));
-  BOOST_REQUIRE_MESSAGE(r.ok(), FQM::status_name(r.status) << ": " << r.message);
+  // the reflex corner gets one quad: the mesh is built for inspection, but it fails the output
+  // contract, so the status says so
+  BOOST_REQUIRE_MESSAGE(r.status == Status::QUAD_MESH_CHECK_FAILED, FQM::status_name(r.status) << ": " << r.message);
+  BOOST_CHECK(r.message.find("corners without their 2 - n quads") != std::string::npos);
+  BOOST_CHECK(!r.quality.satisfies_output_contract());
   BOOST_CHECK(CGAL::is_quad_mesh(out));
   check_output_maps("L-shape", out, r, kind, cylinder);
   BOOST_CHECK_EQUAL(r.corners.size(), 6u);
@@ -519,4 +532,165 @@ BOOST_AUTO_TEST_CASE(user_vertex_point_map)
   const auto rc = CGAL::foliation_quad_mesh(m, c, CGAL::parameters::vertex_point_map(get(CGAL::vertex_point, m)));
   BOOST_REQUIRE(rc.ok());
   BOOST_CHECK(rc.quality.is_structurally_valid());
+}
+
+// ------------------------------------------------------------------ the output contract (issue 15)
+
+namespace {
+
+// The contract, judged by the independent checker on the mesh the entry point returned: OK
+// only for a mesh that passes it, and a failure never leaves a mesh claimed as good.
+template <typename Mesh>
+void check_contract(const std::string& name, const Mesh& tm, const Mesh& quads, const FQM::Foliation_quad_mesh_result<Mesh>& r)
+{
+  if(r.ok()) {
+    const FQM::Quad_mesh_quality q = FQM::evaluate_quad_mesh_quality(quads, tm, r.method);
+    BOOST_CHECK_MESSAGE(q.satisfies_output_contract(), name << ": OK but the checker says: " << q.failed_checks());
+    BOOST_CHECK(std::isfinite(r.min_scaled_jacobian) && r.min_scaled_jacobian > 0);
+  } else if(r.status == Status::QUAD_MESH_CHECK_FAILED) {
+    BOOST_CHECK_MESSAGE(!r.quality.satisfies_output_contract(), name);
+    BOOST_CHECK(!r.quality.failed_checks().empty());
+    BOOST_CHECK_EQUAL(faces(quads).size(), r.number_of_quads); // returned for inspection
+  } else {
+    BOOST_CHECK_MESSAGE(!r.message.empty(), name << ": " << FQM::status_name(r.status) << " without a message");
+  }
+  // every number in a message is finite
+  BOOST_CHECK_MESSAGE(!std::regex_search(r.message, std::regex("(^|[^a-z])-?(nan|inf)([^a-z]|$)")), name << ": " << r.message);
+}
+
+} // namespace
+
+// Coarse sizes on one- and two-hole plates, both methods: the tool used to exit 0 with a
+// reversed quad (quads 0.5..4, edge lengths 2..5) and, on a two-hole plate at edge length 4..6,
+// with a non-manifold mesh of 7 boundary loops ranked first because its unmeasured minimum
+// scaled Jacobian stayed +inf.
+BOOST_AUTO_TEST_CASE(contract_holds_at_coarse_sizes)
+{
+  std::size_t ok = 0, failed_check = 0, refused = 0;
+  for(const fqm_test::Soup& soup : {one_hole(), two_holes()}) {
+    const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(soup);
+    for(int corner = 0; corner < 2; ++corner) {
+      for(double n : {1., 2., 3., 4., 6., 10.}) {
+        Surface_mesh quads;
+        const auto np = FQMP::number_of_quads(n);
+        const auto r = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, quads, np) : CGAL::foliation_quad_mesh(m, quads, np);
+        check_contract("quads " + std::to_string(n), m, quads, r);
+        (r.ok() ? ok : r.status == Status::QUAD_MESH_CHECK_FAILED ? failed_check : refused) += 1;
+      }
+      for(double h : {0.8, 1.2, 1.6, 2., 3., 4.}) {
+        Surface_mesh quads;
+        const auto np = FQMP::target_edge_length(h);
+        const auto r = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, quads, np) : CGAL::foliation_quad_mesh(m, quads, np);
+        check_contract("edge length " + std::to_string(h), m, quads, r);
+        (r.ok() ? ok : r.status == Status::QUAD_MESH_CHECK_FAILED ? failed_check : refused) += 1;
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE("coarse sizes: " << ok << " OK, " << failed_check << " QUAD_MESH_CHECK_FAILED, " << refused << " other");
+  BOOST_CHECK_GT(failed_check, 0u); // the sweep does reach meshes that fail their check
+}
+
+// Sizes validated before any work: a quad count or an edge length the input cannot carry is
+// INVALID_PARAMETER at once (was: an empty mesh with exit 0 at 1e45+ quads, bad_alloc at 1e9),
+// and a memory estimate above memory_limit is MEMORY_LIMIT_EXCEEDED.
+BOOST_AUTO_TEST_CASE_TEMPLATE(sizes_are_checked_before_the_work, Mesh, fqm_test::Mesh_types)
+{
+  const Mesh m = fqm_test::to_mesh<Mesh>(one_hole());
+  struct Case
+  {
+    double quads, edge;
+    Status expected;
+    const char* words;
+  };
+  const double diagonal = std::sqrt(13.);
+  for(const Case& c : {Case{1e100, 0, Status::INVALID_PARAMETER, "number_of_quads"},
+                       Case{1e45, 0, Status::INVALID_PARAMETER, "number_of_quads"},
+                       Case{0.5, 0, Status::INVALID_PARAMETER, "number_of_quads"},
+                       Case{std::nan(""), 0, Status::INVALID_PARAMETER, "number_of_quads"},
+                       Case{1e9, 0, Status::MEMORY_LIMIT_EXCEEDED, "memory_limit"},
+                       Case{0, 1e-100, Status::INVALID_PARAMETER, "target_edge_length"},
+                       Case{0, 1e-20, Status::INVALID_PARAMETER, "target_edge_length"},
+                       Case{0, 0.5e-6 * diagonal, Status::INVALID_PARAMETER, "target_edge_length"},
+                       Case{0, 1.01 * diagonal, Status::INVALID_PARAMETER, "bounding box diagonal"},
+                       Case{0, 1e-4, Status::MEMORY_LIMIT_EXCEEDED, "MiB"}}) {
+    Mesh out = fqm_test::to_mesh<Mesh>(fqm_test::rectangle_grid(1, 1, 1, 1));
+    const std::size_t before = faces(out).size();
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = c.quads != 0 ? CGAL::corner_preserving_foliation_quad_mesh(m, out, FQMP::number_of_quads(c.quads))
+                                : CGAL::corner_preserving_foliation_quad_mesh(m, out, FQMP::target_edge_length(c.edge));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    BOOST_CHECK_MESSAGE(r.status == c.expected, c.quads << " / " << c.edge << ": " << FQM::status_name(r.status) << ": " << r.message);
+    BOOST_CHECK_MESSAGE(r.message.find(c.words) != std::string::npos, r.message);
+    BOOST_CHECK_EQUAL(faces(out).size(), before); // untouched
+    BOOST_CHECK_LT(seconds, 2.);                  // refused before the work, not after it
+  }
+  // the cap is a named parameter: a small one refuses the default size, a large one lets 1e6 quads through the check
+  Mesh out;
+  const auto tight = CGAL::corner_preserving_foliation_quad_mesh(m, out, FQMP::memory_limit(1e5));
+  BOOST_CHECK(tight.status == Status::MEMORY_LIMIT_EXCEEDED);
+  // the edge length at the top of the range is accepted by the check (the mesh may then fail its own)
+  const auto coarse = CGAL::foliation_quad_mesh(m, out, FQMP::target_edge_length(diagonal));
+  BOOST_CHECK(coarse.status != Status::INVALID_PARAMETER);
+  BOOST_CHECK(coarse.status != Status::MEMORY_LIMIT_EXCEEDED);
+}
+
+// Scale: a power-of-two scaling is exact, so the mesh of a scaled input is the scaled mesh,
+// bit for bit, from 2^-900 to 2^900; a decimal scaling (1e100, 1e-100: was Q_POSITIVE with
+// "182 concave corners" and DEGENERATE_FACES with "-nan") gives the same status and structure.
+BOOST_AUTO_TEST_CASE(scale_invariance)
+{
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(one_hole());
+  Surface_mesh reference;
+  const auto r0 = CGAL::corner_preserving_foliation_quad_mesh(m, reference);
+  BOOST_REQUIRE(r0.ok());
+  auto scaled = [&](double s) {
+    Surface_mesh c = m;
+    for(auto v : vertices(c)) {
+      const Point_3 p = c.point(v);
+      c.point(v) = Point_3(s * p.x(), s * p.y(), s * p.z());
+    }
+    return c;
+  };
+  for(int e : {-900, -300, -40, 3, 40, 300, 900}) {
+    const double s = std::ldexp(1., e);
+    const Surface_mesh c = scaled(s);
+    Surface_mesh quads;
+    const auto r = CGAL::corner_preserving_foliation_quad_mesh(c, quads);
+    BOOST_REQUIRE_MESSAGE(r.ok(), "2^" << e << ": " << FQM::status_name(r.status) << ": " << r.message);
+    BOOST_REQUIRE_EQUAL(quads.number_of_vertices(), reference.number_of_vertices());
+    std::size_t differ = 0;
+    for(auto v : vertices(quads)) {
+      const Point_3 p = quads.point(v), q = reference.point(v);
+      if(p.x() != s * q.x() || p.y() != s * q.y() || p.z() != s * q.z()) ++differ;
+    }
+    BOOST_CHECK_MESSAGE(differ == 0, "2^" << e << ": " << differ << " vertices differ from the scaled reference");
+    BOOST_CHECK_EQUAL(r.tagging, r0.tagging);
+    check_contract("2^" + std::to_string(e), c, quads, r);
+  }
+  for(double s : {1e-300, 1e-100, 1e100, 1e300}) {
+    const Surface_mesh c = scaled(s);
+    Surface_mesh quads;
+    const auto r = CGAL::corner_preserving_foliation_quad_mesh(c, quads);
+    BOOST_CHECK_MESSAGE(r.ok(), s << ": " << FQM::status_name(r.status) << ": " << r.message);
+    BOOST_CHECK_EQUAL(r.feasibility.number_of_convex_corners, 4u);
+    BOOST_CHECK_EQUAL(r.feasibility.number_of_concave_corners, 0u);
+    BOOST_CHECK_EQUAL(r.number_of_quads, r0.number_of_quads);
+    check_contract(std::to_string(s), c, quads, r);
+    // the standalone analysis and checker are scale-free too
+    const auto f = FQM::analyze_corner_preserving_feasibility(c);
+    BOOST_CHECK_MESSAGE(f.ok(), f.message);
+    const auto q = FQM::evaluate_quad_mesh_quality(quads, c);
+    BOOST_CHECK(q.satisfies_output_contract());
+  }
+}
+
+// A mesh whose halfedge structure is broken gets the worst measures, so no ranking prefers it.
+BOOST_AUTO_TEST_CASE(quality_of_an_empty_mesh_ranks_last)
+{
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(one_hole());
+  Surface_mesh empty;
+  const FQM::Quad_mesh_quality q = FQM::evaluate_quad_mesh_quality(empty, m);
+  BOOST_CHECK(!q.satisfies_output_contract());
+  BOOST_CHECK(q.min_scaled_jacobian < 0);
+  BOOST_CHECK(q.failed_checks().find("no quad") != std::string::npos);
 }

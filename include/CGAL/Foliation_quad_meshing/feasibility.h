@@ -12,6 +12,7 @@
 #include <CGAL/Foliation_quad_meshing/status.h>
 #include <CGAL/Foliation_quad_meshing/internal/boundary_loops.h>
 #include <CGAL/Foliation_quad_meshing/internal/mesh_checks.h>
+#include <CGAL/Foliation_quad_meshing/internal/scale_normalisation.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -125,9 +126,10 @@ struct Feasibility_report
 
 namespace internal {
 
+// The analysis proper, on points normalised by analyze_feasibility() below.
 template <typename TriangleMesh, typename NamedParameters>
-Feasibility_report<TriangleMesh> analyze_feasibility(const TriangleMesh& tm, Method method,
-                                                     const NamedParameters& np)
+Feasibility_report<TriangleMesh> analyze_normalised_feasibility(const TriangleMesh& tm, Method method,
+                                                                const NamedParameters& np)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -321,6 +323,16 @@ Feasibility_report<TriangleMesh> analyze_feasibility(const TriangleMesh& tm, Met
     msg << details.str();
   }
   return finish();
+}
+
+// Every length the analysis compares is relative, so it runs on the points scaled by a power
+// of two into the unit range (exact; see internal/scale_normalisation.h): the same statuses
+// from 1e-300 to 1e300.
+template <typename TriangleMesh, typename NamedParameters>
+Feasibility_report<TriangleMesh> analyze_feasibility(const TriangleMesh& tm, Method method, const NamedParameters& np)
+{
+  double scale = 1;
+  return analyze_normalised_feasibility(tm, method, with_normalised_points(tm, np, scale));
 }
 
 } // namespace internal

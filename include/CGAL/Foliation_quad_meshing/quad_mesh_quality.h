@@ -11,6 +11,7 @@
 #include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Foliation_quad_meshing/internal/boundary_loops.h>
 #include <CGAL/Foliation_quad_meshing/internal/mesh_checks.h>
+#include <CGAL/Foliation_quad_meshing/internal/scale_normalisation.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_halfedge_graph_segment_primitive.h>
@@ -25,6 +26,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -103,6 +106,51 @@ struct Quad_mesh_quality
            interior_defect + boundary_defect == expected_defect && preserved_corners == number_of_corners &&
            inverted_corners == 0;
   }
+
+  /// the largest distance, relative to the input's bounding box diagonal, at which a quad mesh
+  /// vertex still counts as on the input surface (and a boundary vertex as on its boundary)
+  static constexpr double surface_tolerance() { return 1e-6; }
+
+  /// `true` iff the quad mesh meets the entry points' output contract: at least one quad,
+  /// `is_structurally_valid()`, and every vertex within `surface_tolerance()` of the input
+  /// surface, every boundary vertex within it of the input boundary. The entry points return
+  /// `Status::OK` only for a mesh that satisfies it.
+  bool satisfies_output_contract() const
+  {
+    return number_of_faces > 0 && is_structurally_valid() && max_distance_to_surface <= surface_tolerance() &&
+           max_boundary_distance <= surface_tolerance();
+  }
+
+  /// the checks of `satisfies_output_contract()` that fail, as one sentence (empty if none)
+  std::string failed_checks() const
+  {
+    std::ostringstream o;
+    const char* sep = "";
+    auto say = [&](const auto&... parts) {
+      o << sep;
+      (o << ... << parts);
+      sep = "; ";
+    };
+    if(number_of_faces == 0) say("no quad");
+    if(!manifold) say("not a manifold polygon mesh");
+    if(manifold && !pure_quads) say("a face is not a quad");
+    if(manifold && number_of_components != 1) say(number_of_components, " connected components instead of 1");
+    if(manifold && euler_characteristic != input_euler_characteristic)
+      say("Euler characteristic ", euler_characteristic, " instead of the input's ", input_euler_characteristic);
+    if(manifold && number_of_boundary_loops != input_number_of_boundary_loops)
+      say(number_of_boundary_loops, " boundary loops instead of the input's ", input_number_of_boundary_loops);
+    if(odd_interior_vertices > 0) say(odd_interior_vertices, " interior vertices of odd valence");
+    if(manifold && interior_defect + boundary_defect != expected_defect)
+      say("valence defect ", interior_defect + boundary_defect, " instead of -2Q = ", expected_defect);
+    if(preserved_corners != number_of_corners)
+      say(number_of_corners - preserved_corners, " of ", number_of_corners, " corners without their 2 - n quads");
+    if(inverted_corners > 0) say(inverted_corners, " inverted quad corners (scaled Jacobian <= 0)");
+    if(!(max_distance_to_surface <= surface_tolerance()))
+      say("a vertex at ", max_distance_to_surface, " x the diagonal from the input surface");
+    if(!(max_boundary_distance <= surface_tolerance()))
+      say("a boundary vertex at ", max_boundary_distance, " x the diagonal from the input boundary");
+    return o.str();
+  }
 };
 
 /*!
@@ -127,8 +175,12 @@ struct Quad_mesh_quality
   \param np_quads optional named parameters for `quads`: `vertex_point_map`
   \param np_tm optional named parameters for `tm`: `vertex_point_map`, `geom_traits`, and
      the corner classification parameters of `classify_boundary_corners()`
-  \return the measures; if `quads` is not a valid polygon mesh, only the counts and
-     `manifold == false`.
+  \return the measures; if `quads` is not a valid polygon mesh (its halfedge structure is
+     broken), only the counts, `manifold == false`, and the worst value of every measure
+     (minimum scaled Jacobian `-inf`, aspect ratio and distances `+inf`); an empty mesh has
+     minimum scaled Jacobian `-inf`. Both meshes are measured with their points scaled by the
+     same power of two, exactly, so the measures are scale-invariant over the whole
+     floating-point range.
   \pre `tm` is a valid triangle mesh (see `analyze_corner_preserving_feasibility()`)
 */
 template <typename QuadMesh, typename TriangleMesh,
@@ -144,14 +196,19 @@ Quad_mesh_quality evaluate_quad_mesh_quality(const QuadMesh& quads, const Triang
   typedef typename internal::Get_traits<TriangleMesh, NamedParametersT>::type GT;
   typedef typename GT::Point_3 Point_3;
   typedef typename GT::Vector_3 Vector_3;
-  typedef typename GetVertexPointMap<TriangleMesh, NamedParametersT>::const_type VPM_T;
-  const VPM_T vpm_t = choose_parameter(get_parameter(np_tm, internal_np::vertex_point),
-                                       get_const_property_map(vertex_point, tm));
+  typedef typename GetVertexPointMap<TriangleMesh, NamedParametersT>::const_type VPM_T_user;
+  // both meshes scaled by the input's normalising power of two (exact, see
+  // internal/scale_normalisation.h), so that no square over- or underflows at any scale
+  typedef internal::Scaled_point_map<VPM_T_user> VPM_T;
+  const VPM_T_user vpm_t_user = choose_parameter(get_parameter(np_tm, internal_np::vertex_point),
+                                                 get_const_property_map(vertex_point, tm));
+  const double scale = internal::normalising_scale(tm, vpm_t_user);
+  const VPM_T vpm_t(vpm_t_user, scale);
   const auto vpm_q = choose_parameter(get_parameter(np_quads, internal_np::vertex_point),
                                       get_const_property_map(vertex_point, quads));
   auto point_q = [&](typename boost::graph_traits<QuadMesh>::vertex_descriptor v) {
     const auto& p = get(vpm_q, v);
-    return Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    return Point_3(scale * CGAL::to_double(p.x()), scale * CGAL::to_double(p.y()), scale * CGAL::to_double(p.z()));
   };
 
   Quad_mesh_quality q;
@@ -165,8 +222,17 @@ Quad_mesh_quality evaluate_quad_mesh_quality(const QuadMesh& quads, const Triang
   q.input_number_of_boundary_loops = report.boundary_loops.size();
   q.expected_defect = -report.twice_Q;
 
-  q.manifold = is_valid_polygon_mesh(quads) && internal::all_vertices_are_manifold(quads);
-  if(!q.manifold) return q;
+  // A broken halfedge structure cannot be traversed: only the counts, and the worst values of
+  // the measures, so that no ranking prefers such a mesh. A valid one with non-manifold
+  // vertices is measured in full.
+  const bool valid = is_valid_polygon_mesh(quads);
+  q.manifold = valid && internal::all_vertices_are_manifold(quads);
+  if(!valid) {
+    q.min_scaled_jacobian = -std::numeric_limits<double>::infinity();
+    q.max_aspect_ratio = std::numeric_limits<double>::infinity();
+    q.max_distance_to_surface = q.max_boundary_distance = std::numeric_limits<double>::infinity();
+    return q;
+  }
   q.pure_quads = true;
   for(auto f : faces(quads)) {
     std::size_t sides = 0;
@@ -282,6 +348,7 @@ Quad_mesh_quality evaluate_quad_mesh_quality(const QuadMesh& quads, const Triang
     sum_aspect += aspect;
   }
   if(corners > 0) q.mean_scaled_jacobian = sum_sj / double(corners);
+  else q.min_scaled_jacobian = -std::numeric_limits<double>::infinity(); // no quad: nothing to rank it by
   if(q.number_of_faces > 0) q.mean_aspect_ratio = sum_aspect / double(q.number_of_faces);
   return q;
 }

@@ -36,7 +36,9 @@ enum class Status
   SOLVER_FAILED,             ///< the sparse linear solver failed (factorisation or solve) in the harmonic map
   NOT_CONVERGED,             ///< the harmonic map did not reach its tolerance within the iteration limits
   INVALID_FOLIATION,         ///< step 6: the critical graph does not cut the surface into annuli (cylinders), or a conjugate solve failed
-  QUAD_EXTRACTION_FAILED     ///< step 7: the quantisation or the construction of the quad mesh failed (see the report's message)
+  QUAD_EXTRACTION_FAILED,    ///< step 7: the quantisation or the construction of the quad mesh failed (see the report's message)
+  QUAD_MESH_CHECK_FAILED,    ///< the quad mesh was built but fails the output contract (`Quad_mesh_quality::satisfies_output_contract()`); it is returned for inspection
+  MEMORY_LIMIT_EXCEEDED      ///< the estimated memory of the run exceeds the named parameter `memory_limit`: refused before any allocation
 };
 
 /// \ingroup PkgFoliationQuadMeshingRef
@@ -64,6 +66,8 @@ inline const char* status_name(Status s)
     case Status::NOT_CONVERGED: return "NOT_CONVERGED";
     case Status::INVALID_FOLIATION: return "INVALID_FOLIATION";
     case Status::QUAD_EXTRACTION_FAILED: return "QUAD_EXTRACTION_FAILED";
+    case Status::QUAD_MESH_CHECK_FAILED: return "QUAD_MESH_CHECK_FAILED";
+    case Status::MEMORY_LIMIT_EXCEEDED: return "MEMORY_LIMIT_EXCEEDED";
   }
   return "UNKNOWN";
 }

@@ -5,7 +5,8 @@
 // load a mesh, and runs the pipeline checks on it. Used by the libFuzzer harness and, on the
 // committed corpus and regressions, by test_robustness.
 //
-// Selector byte b: mode = b % 8, allow_concave_corners = (b / 8) % 2.
+// Selector byte b: mode = b % 8, allow_concave_corners = (b / 8) % 2, the entry points' size
+// option from the table in run_fuzz_input() at b / 16 (the digits '0'-'9': the default size).
 //   mode & 1 : 0 = OFF, 1 = OBJ
 //   mode >> 1: 0 = CGAL::IO::read_OFF / read_OBJ into a CGAL::Surface_mesh
 //              1 = the same into a CGAL::Polyhedron_3
@@ -27,7 +28,7 @@
 #include <CGAL/boost/graph/IO/OFF.h>
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
-#include <CGAL/IO/OFF/File_scanner_OFF.h>
+#include <CGAL/Foliation_quad_meshing/IO/read_triangle_mesh.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
@@ -53,107 +54,23 @@ struct Fuzz_outcome
   Pipeline_result result;     // the pipeline run, when loaded
 };
 
-/// Inputs that would only exercise known properties of CGAL 5.5's OFF reader, not the
-/// package, are skipped (the harness's job is the pipeline):
-/// - the reader sizes its arrays from the header and from each face's vertex count before
-///   reading them, so a 20-byte file can ask for gigabytes: counts beyond what the file could
-///   hold are skipped;
-/// - its header parser itself computes `int(2.1 * (vertices + facets + 10))` when the file
-///   gives no edge count, undefined behaviour for counts near 2^31 (found by this harness;
-///   regressions/cgal_off_header_count_overflow.off): the header's counts are screened from the
-///   text before CGAL's scanner sees them;
-/// - it converts every entry of a face line, read as a double, to an integer or a colour
-///   channel with a plain cast, which is undefined behaviour for negative, huge or NaN values:
-///   face lines must hold non-negative integers below 1e15 and no face colour;
-/// - the binary and coloured variants (more such casts) are skipped; and anything over 1 MB;
-/// - OBJ: a face index equal to the vertex count, or 0 (unchecked by CGAL 5.5's read_OBJ()).
+/// Inputs that would only exercise known defects of CGAL 5.5's readers, not the package, are
+/// skipped (the harness's job is the pipeline): the screens of the package's own reader
+/// (CGAL/Foliation_quad_meshing/IO/read_triangle_mesh.h: counts beyond the file's size, face
+/// entries CGAL casts unchecked, binary and coloured OFF, OBJ index 0 or past the end), and
+/// anything over 1 MB.
 ///
 /// Reading into a Polyhedron_3 directly: CGAL 5.5's Polyhedron_incremental_builder_3 loops
 /// forever on some soups that are not polygon meshes (18 triangles, one of them repeated with
 /// the opposite orientation; regressions/cgal_polyhedron_builder_loops.off), so that path first
 /// reads the polygon soup and skips it unless it is read and PMP::is_polygon_soup_a_polygon_mesh()
 /// holds (that input is not even a valid soup: a face line ends in a stray byte).
-/// The scan mirrors CGAL's reader (CGAL/IO/OFF.h, File_scanner_OFF) with the same scanner.
-///
-/// Header screen: the first tokens of the file (comments skipped as skip_comment_OFF does)
-/// hold the keyword and the counts; each integer prefix CGAL would read with `in >> int` must
-/// not exceed the file's size, and the binary variant is refused before its counts are read.
-inline bool off_header_is_plausible(const std::string& text)
-{
-  std::istringstream is(text);
-  std::string token;
-  for(int read = 0; read < 6 && (is >> token); ) {
-    if(token[0] == '#') { std::getline(is, token); continue; }
-    ++read;
-    if(token.find("BINARY") != std::string::npos) return false;
-    std::size_t i = (token[0] == '-' || token[0] == '+') ? 1 : 0;
-    double value = 0;
-    for(; i < token.size() && std::isdigit(static_cast<unsigned char>(token[i])); ++i)
-      value = 10 * value + (token[i] - '0');
-    if(value > double(text.size())) return false;
-  }
-  return true;
-}
-
 inline bool input_is_plausible(const std::string& text, bool obj)
 {
   if(text.size() > (1u << 20)) return false;
-  if(obj) {
-    // CGAL 5.5's read_OBJ() checks its face indices with `maxi > points.size()` instead of
-    // `>=`, and reads index 0 as the relative index "points.size() + 0", so a face index equal
-    // to the vertex count, or 0, reaches the mesh builder as an out-of-bounds read (both found
-    // by this harness; regressions/cgal_read_obj_index_*). Same parse as CGAL/IO/OBJ.h;
-    // relative (negative) indices must point to a vertex read before the face.
-    std::istringstream is(text);
-    std::string line, s;
-    long nv = 0, maxi = 0;
-    while(std::getline(is, line)) {
-      std::istringstream iss(line);
-      if(!(iss >> s)) continue;
-      if(s == "v") ++nv;
-      else if(s == "f") {
-        int i;
-        while(iss >> i) {
-          if(i == 0 || (i < 0 && -long(i) > nv)) return false;
-          maxi = (std::max)(maxi, long(i));
-          iss.ignore(256, ' ');
-        }
-      }
-    }
-    return maxi <= nv;
-  }
-  if(!off_header_is_plausible(text)) return false;
-  std::istringstream is(text);
-  CGAL::File_scanner_OFF scanner(is, false);
-  if(is.fail()) return true; // the reader will refuse it
-  if(scanner.binary() || scanner.has_colors() || scanner.size_of_vertices() > text.size() ||
-     scanner.size_of_facets() > text.size())
-    return false;
-  for(std::size_t i = 0; i < scanner.size_of_vertices(); ++i) {
-    double x(0), y(0), z(0), w(0);
-    scanner.scan_vertex(x, y, z, w);
-    if(scanner.has_normals()) { double a, b, c; scanner.scan_normal(a, b, c); }
-    if(scanner.has_textures()) { double a, b; scanner.scan_texture(a, b); }
-    if(!is.good()) return true;
-  }
-  const double limit = double(text.size());
-  for(std::size_t i = 0; i < scanner.size_of_facets(); ++i) {
-    CGAL::skip_comment_OFF(is);
-    std::string line;
-    std::getline(is, line);
-    const std::size_t pos = line.find('#');
-    if(pos != std::string::npos) line = line.substr(0, pos);
-    std::istringstream ls(line);
-    std::vector<double> entries;
-    double d;
-    while(ls >> CGAL::IO::iformat(d)) entries.push_back(d);
-    if(entries.empty()) return true; // the reader stops here
-    for(double e : entries)
-      if(!(e >= 0 && e < 1e15)) return false;
-    if(!(entries[0] <= limit) || entries.size() != std::size_t(entries[0]) + 1) return false;
-    if(!is.good() && !is.eof()) return true;
-  }
-  return true;
+  std::string why;
+  return obj ? CGAL::Foliation_quad_meshing::internal::obj_text_is_plausible(text, why)
+             : CGAL::Foliation_quad_meshing::internal::off_text_is_plausible(text, why);
 }
 
 inline bool soup_is_a_polygon_mesh(const std::string& text, bool obj)
@@ -202,6 +119,13 @@ inline Fuzz_outcome run_fuzz_input(const std::uint8_t* data, std::size_t size,
   if(size == 0) { out.skipped = true; return out; }
   const unsigned mode = data[0] % 8;
   opt.allow_concave = (data[0] / 8) % 2 == 1;
+  // the size asked of the entry points: the table is indexed by the selector's high nibble,
+  // the ASCII digits (high nibble 3, the committed corpus) asking for the default size
+  struct Size { int kind; double value; };
+  static const Size sizes[16] = {{1, 1e100}, {1, 0.5}, {1, 3}, {0, 0}, {1, 1e9}, {2, 1e-100}, {2, 1e-4}, {2, 0.3},
+                                 {2, 1e3}, {1, 1e45}, {1, 7}, {2, 1.5}, {1, 40}, {2, 0.05}, {1, 1e6}, {2, 1e300}};
+  opt.size_kind = sizes[data[0] / 16].kind;
+  opt.size = sizes[data[0] / 16].value;
   const bool obj = (mode & 1) != 0;
   const unsigned path = mode >> 1;
   const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);

@@ -17,6 +17,8 @@
 #include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
 #include <CGAL/Foliation_quad_meshing/metric_star_graph.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
+#include <CGAL/corner_preserving_foliation_quad_mesh.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/IO/OFF.h>
@@ -28,6 +30,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -51,6 +54,14 @@ struct Pipeline_options
   std::size_t max_sweeps = 4000;
   /// a cover status other than OK on a feasible input with corners is a violation
   bool strict_cover = true;
+  /// run the entry points (equal weights, to keep a fuzz run short) on inputs with at most
+  /// this many faces, and check the output contract: OK only with a mesh the independent
+  /// checker passes, finite numbers in every message
+  std::size_t entry_point_max_faces = 400;
+  /// the size asked of the entry points: 0 the default, 1 `number_of_quads(size)`,
+  /// 2 `target_edge_length(size)` (absolute)
+  int size_kind = 0;
+  double size = 0;
 };
 
 /// what one run did; `violations` is empty iff every invariant held
@@ -587,9 +598,36 @@ Pipeline_result run_pipeline(const Mesh& tm, const Pipeline_options& opt = Pipel
       }
     }
 
-    // ---- NEW STAGES PLUG IN HERE (step 6: quadratic differential, step 7: quad extraction):
-    // run the stage on the outputs above, push its status, check "OK implies a valid result"
-    // with `c.check(...)`, and append its output to `canon`.
+    // ---- the entry points and their output contract
+    if(faces(tm).size() <= opt.entry_point_max_faces) {
+      const auto base = FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), false);
+      for(int corner = 0; corner < 2; ++corner) {
+        c.context(std::string(corner ? "corner-preserving" : "plain") + " entry point, size " + std::to_string(opt.size_kind) +
+                  " " + detail::hex(opt.size));
+        CGAL::Surface_mesh<typename CGAL::Kernel_traits<
+          typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::const_type>::value_type>::Kernel::Point_3>
+          quads;
+        auto call = [&](const auto& np) {
+          return corner ? CGAL::corner_preserving_foliation_quad_mesh(tm, quads, np) : CGAL::foliation_quad_mesh(tm, quads, np);
+        };
+        const auto r = opt.size_kind == 1 ? call(FQMP::number_of_quads(base, opt.size))
+                     : opt.size_kind == 2 ? call(FQMP::target_edge_length(base, opt.size))
+                                          : call(base);
+        ++res.stages_run;
+        c.check(!r.message.empty(), "empty message");
+        c.check(!std::regex_search(r.message, std::regex("(^|[^a-z])-?(nan|inf)([^a-z]|$)")),
+                "a non-finite number in the message: " + r.message);
+        if(r.ok()) {
+          const FQM::Quad_mesh_quality q = FQM::evaluate_quad_mesh_quality(quads, tm, r.method, FQMP::default_values(),
+                                                                           FQMP::allow_concave_corners(opt.allow_concave));
+          c.check(q.satisfies_output_contract(), "OK with a mesh the checker refuses: " + q.failed_checks());
+        } else if(r.status == Status::QUAD_MESH_CHECK_FAILED) {
+          c.check(!r.quality.satisfies_output_contract(), "QUAD_MESH_CHECK_FAILED with a mesh that passes");
+          c.check(faces(quads).size() == r.number_of_quads, "the failed mesh is not returned for inspection");
+        }
+        canon << "entry " << corner << " " << FQM::status_name(r.status) << " " << faces(quads).size() << "\n";
+      }
+    }
   } catch(const std::exception& e) {
     c.context("");
     c.check(false, std::string("exception escaped a stage: ") + e.what());
