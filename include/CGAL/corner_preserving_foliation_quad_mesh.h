@@ -530,8 +530,8 @@ bool ep_check_size(const TriangleMesh& tm, const Ep_input& in, const NamedParame
 // corners are those a concave input corner in one quad makes anyway; with such corners the
 // quality bar is out of reach and only inverted corners count.
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Extract>
-void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, const Ep_input& input, std::size_t tolerated,
-                             const NamedParameters& np, Extract extract, Ep_run<QuadMesh>& run)
+void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, const Ep_input& input,
+                             std::size_t tolerated, const NamedParameters& np, Extract extract, Ep_run<QuadMesh>& run)
 {
   const bool default_size = parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value &&
                             parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value;
@@ -546,7 +546,7 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, Method method, const Ep_inp
     run.candidate.message = run.quad_extraction.message;
     if(!run.quad_extraction.ok()) return false;
     t = std::chrono::steady_clock::now();
-    run.candidate.quality = evaluate_quad_mesh_quality(run.quads, tm, method, parameters::default_values(), np);
+    run.candidate.quality = evaluate_quad_mesh_quality_against(run.quads, tm, report, parameters::default_values(), np);
     run.candidate.timings.quality += ep_seconds(t);
     return true;
   };
@@ -673,7 +673,7 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
 
   // Step 7: the trajectories traced into quads, the half on the input's sheet kept.
-  ep_extract_and_evaluate(tm, Method::CORNER_PRESERVING, input, report.number_of_concave_corners, np,
+  ep_extract_and_evaluate(tm, report, input, report.number_of_concave_corners, np,
                           [&](QuadMesh& out, double h) {
                             const auto onp = run.output_maps(cnp.vertex_point_map(get(CGAL::vertex_point, out)));
                             return h > 0 ? extract_corner_preserving_quad_mesh(cover, fs, out,
@@ -722,7 +722,7 @@ void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<Triangl
   if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
 
   // Step 7: the trajectories traced into quads.
-  ep_extract_and_evaluate(tm, Method::PLAIN, input, 0, np,
+  ep_extract_and_evaluate(tm, report, input, 0, np,
                           [&](QuadMesh& out, double h) {
                             const auto onp = run.output_maps(np.vertex_point_map(get(CGAL::vertex_point, out)));
                             return h > 0 ? extract_quad_mesh(fs, out, parameters::target_edge_length(onp, h))

@@ -570,20 +570,14 @@ BOOST_AUTO_TEST_CASE(contract_holds_at_coarse_sizes)
   for(const fqm_test::Soup& soup : {one_hole(), two_holes()}) {
     const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(soup);
     for(int corner = 0; corner < 2; ++corner) {
-      for(double n : {1., 2., 3., 4., 6., 10.}) {
+      auto run = [&](const std::string& name, const auto& np) {
         Surface_mesh quads;
-        const auto np = FQMP::number_of_quads(n);
         const auto r = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, quads, np) : CGAL::foliation_quad_mesh(m, quads, np);
-        check_contract("quads " + std::to_string(n), m, quads, r);
+        check_contract(name, m, quads, r);
         (r.ok() ? ok : r.status == Status::QUAD_MESH_CHECK_FAILED ? failed_check : refused) += 1;
-      }
-      for(double h : {0.8, 1.2, 1.6, 2., 3., 4.}) {
-        Surface_mesh quads;
-        const auto np = FQMP::target_edge_length(h);
-        const auto r = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, quads, np) : CGAL::foliation_quad_mesh(m, quads, np);
-        check_contract("edge length " + std::to_string(h), m, quads, r);
-        (r.ok() ? ok : r.status == Status::QUAD_MESH_CHECK_FAILED ? failed_check : refused) += 1;
-      }
+      };
+      for(double n : {1., 2., 3., 4., 6., 10.}) run("quads " + std::to_string(n), FQMP::number_of_quads(n));
+      for(double h : {0.8, 1.2, 1.6, 2., 3., 4.}) run("edge length " + std::to_string(h), FQMP::target_edge_length(h));
     }
   }
   BOOST_TEST_MESSAGE("coarse sizes: " << ok << " OK, " << failed_check << " QUAD_MESH_CHECK_FAILED, " << refused << " other");

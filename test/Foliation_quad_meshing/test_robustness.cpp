@@ -558,3 +558,43 @@ BOOST_AUTO_TEST_CASE(fuzz_regressions_replay)
   }
 }
 
+
+// The package's reader on the broken files (data/broken/README.md): the file status, the mesh
+// status and the element named, on both mesh types; a repaired orientation reads as a mesh.
+BOOST_AUTO_TEST_CASE_TEMPLATE(reader_says_what_is_wrong, Mesh, fqm_test::Mesh_types)
+{
+  struct Case
+  {
+    const char* file;
+    FQM::Mesh_file_status file_status;
+    Status mesh_status;
+    const char* words;
+  };
+  typedef FQM::Mesh_file_status F;
+  for(const Case& c : {Case{"nan_coordinate.off", F::OK, Status::NON_FINITE_COORDINATES, "line 4"},
+                       Case{"flipped_face.off", F::OK, Status::OK, "1 faces reoriented"},
+                       Case{"duplicate_face.off", F::OK, Status::INVALID_MESH, "faces 0 and 1"},
+                       Case{"nonmanifold_edge.off", F::OK, Status::INVALID_MESH, "in 3 faces"},
+                       Case{"moebius.off", F::OK, Status::INVALID_MESH, "cannot be oriented"},
+                       Case{"huge_counts.off", F::IMPLAUSIBLE_COUNTS, Status::INVALID_MESH, "34 bytes"},
+                       Case{"face_count_3e8.off", F::IMPLAUSIBLE_COUNTS, Status::INVALID_MESH, "300000000"},
+                       Case{"negative_face_count.off", F::IMPLAUSIBLE_COUNTS, Status::INVALID_MESH, "face 0"},
+                       Case{"binary_negative_counts.off", F::IMPLAUSIBLE_COUNTS, Status::INVALID_MESH, "binary"},
+                       Case{"missing.off", F::CANNOT_OPEN, Status::INVALID_MESH, "cannot open"},
+                       Case{"README.md", F::UNSUPPORTED_FORMAT, Status::INVALID_MESH, "unsupported format"}}) {
+    Mesh m;
+    const FQM::Mesh_file_report r = FQM::read_triangle_mesh(std::string("data/broken/") + c.file, m);
+    BOOST_CHECK_MESSAGE(r.file_status == c.file_status && (r.file_status != F::OK || r.mesh_status == c.mesh_status),
+                        c.file << ": " << int(r.file_status) << " " << FQM::status_name(r.mesh_status) << ": " << r.message);
+    BOOST_CHECK_MESSAGE(r.message.find(c.words) != std::string::npos, c.file << ": " << r.message);
+    BOOST_CHECK_EQUAL(r.ok(), c.mesh_status == Status::OK && c.file_status == F::OK);
+    if(r.ok()) BOOST_CHECK_EQUAL(faces(m).size(), r.number_of_polygons);
+    else BOOST_CHECK(CGAL::is_empty(m));
+  }
+  // a valid file reads unchanged
+  Mesh m;
+  const FQM::Mesh_file_report r = FQM::read_triangle_mesh("data/l_shape.off", m);
+  BOOST_CHECK(r.ok());
+  BOOST_CHECK_EQUAL(faces(m).size(), 384u);
+  BOOST_CHECK_EQUAL(r.number_of_reoriented_faces, 0u);
+}

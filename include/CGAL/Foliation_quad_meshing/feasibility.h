@@ -313,7 +313,7 @@ Feasibility_report<TriangleMesh> analyze_normalised_feasibility(const TriangleMe
     fail(Status::CONCAVE_CORNERS);
     if(!details.str().empty()) details << "; ";
     details << r.number_of_concave_corners << " concave corner(s) (n < 0): a generic quadratic differential gives "
-            << "them one quad, not 2 - n; pass allow_concave_corners(true) to mesh anyway";
+            << "them one quad, not 2 - n; allow_concave_corners(true) builds that mesh for inspection (it fails the output contract)";
   }
   if(r.failed_conditions.empty()) {
     msg << "feasible: chi = " << r.euler_characteristic << ", " << b << " boundary loop(s), "

@@ -153,43 +153,14 @@ struct Quad_mesh_quality
   }
 };
 
-/*!
-  \ingroup PkgFoliationQuadMeshingRef
-  \brief checks a quad mesh against the triangle mesh it meshes, independently of how it was made.
+namespace internal {
 
-  The input's corners and `Q` come from `analyze_corner_preserving_feasibility(tm, np_tm)`
-  (or `analyze_plain_foliation_feasibility()` when `method == Method::PLAIN`, so that every
-  boundary vertex is expected to have two quads). A corner with target `n` is preserved if a
-  quad mesh vertex lies at it (within `1e-6` of the bounding box diagonal) with `2 - n` quads.
-
-  The scaled Jacobian at a quad corner `p` with neighbours `a` (next) and `b` (previous) is
-  `((a - p) x (b - p)) . N / (|a - p| |b - p|)`, `N` the unit normal of the input face nearest
-  to the quad's centroid: it is `1` at a right angle and not positive where the quad folds
-  over or turns against the input's orientation.
-
-  \tparam QuadMesh a model of `FaceListGraph`
-  \tparam TriangleMesh a model of `FaceListGraph`
-  \param quads the quad mesh
-  \param tm the input triangle mesh
-  \param method which method's boundary expectations apply
-  \param np_quads optional named parameters for `quads`: `vertex_point_map`
-  \param np_tm optional named parameters for `tm`: `vertex_point_map`, `geom_traits`, and
-     the corner classification parameters of `classify_boundary_corners()`
-  \return the measures; if `quads` is not a valid polygon mesh (its halfedge structure is
-     broken), only the counts, `manifold == false`, and the worst value of every measure
-     (minimum scaled Jacobian `-inf`, aspect ratio and distances `+inf`); an empty mesh has
-     minimum scaled Jacobian `-inf`. Both meshes are measured with their points scaled by the
-     same power of two, exactly, so the measures are scale-invariant over the whole
-     floating-point range.
-  \pre `tm` is a valid triangle mesh (see `analyze_corner_preserving_feasibility()`)
-*/
-template <typename QuadMesh, typename TriangleMesh,
-          typename NamedParametersQ = parameters::Default_named_parameters,
-          typename NamedParametersT = parameters::Default_named_parameters>
-Quad_mesh_quality evaluate_quad_mesh_quality(const QuadMesh& quads, const TriangleMesh& tm,
-                                             Method method = Method::CORNER_PRESERVING,
-                                             const NamedParametersQ& np_quads = parameters::default_values(),
-                                             const NamedParametersT& np_tm = parameters::default_values())
+// evaluate_quad_mesh_quality() against the feasibility report of `tm` the caller already has
+// (the entry points evaluate every candidate against the report of their own analysis).
+template <typename QuadMesh, typename TriangleMesh, typename NamedParametersQ, typename NamedParametersT>
+Quad_mesh_quality evaluate_quad_mesh_quality_against(const QuadMesh& quads, const TriangleMesh& tm,
+                                                     const Feasibility_report<TriangleMesh>& report,
+                                                     const NamedParametersQ& np_quads, const NamedParametersT& np_tm)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -216,8 +187,6 @@ Quad_mesh_quality evaluate_quad_mesh_quality(const QuadMesh& quads, const Triang
   q.number_of_faces = faces(quads).size();
   q.euler_characteristic = int(q.number_of_vertices) - int(edges(quads).size()) + int(q.number_of_faces);
 
-  const auto report = method == Method::PLAIN ? analyze_plain_foliation_feasibility(tm, np_tm)
-                                              : analyze_corner_preserving_feasibility(tm, np_tm);
   q.input_euler_characteristic = report.euler_characteristic;
   q.input_number_of_boundary_loops = report.boundary_loops.size();
   q.expected_defect = -report.twice_Q;
@@ -351,6 +320,52 @@ Quad_mesh_quality evaluate_quad_mesh_quality(const QuadMesh& quads, const Triang
   else q.min_scaled_jacobian = -std::numeric_limits<double>::infinity(); // no quad: nothing to rank it by
   if(q.number_of_faces > 0) q.mean_aspect_ratio = sum_aspect / double(q.number_of_faces);
   return q;
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief checks a quad mesh against the triangle mesh it meshes, independently of how it was made.
+
+  The input's corners and `Q` come from `analyze_corner_preserving_feasibility(tm, np_tm)`
+  (or `analyze_plain_foliation_feasibility()` when `method == Method::PLAIN`, so that every
+  boundary vertex is expected to have two quads). A corner with target `n` is preserved if a
+  quad mesh vertex lies at it (within `1e-6` of the bounding box diagonal) with `2 - n` quads.
+
+  The scaled Jacobian at a quad corner `p` with neighbours `a` (next) and `b` (previous) is
+  `((a - p) x (b - p)) . N / (|a - p| |b - p|)`, `N` the unit normal of the input face nearest
+  to the quad's centroid: it is `1` at a right angle and not positive where the quad folds
+  over or turns against the input's orientation.
+
+  \tparam QuadMesh a model of `FaceListGraph`
+  \tparam TriangleMesh a model of `FaceListGraph`
+  \param quads the quad mesh
+  \param tm the input triangle mesh
+  \param method which method's boundary expectations apply
+  \param np_quads optional named parameters for `quads`: `vertex_point_map`
+  \param np_tm optional named parameters for `tm`: `vertex_point_map`, `geom_traits`, and
+     the corner classification parameters of `classify_boundary_corners()`
+  \return the measures; if `quads` is not a valid polygon mesh (its halfedge structure is
+     broken), only the counts, `manifold == false`, and the worst value of every measure
+     (minimum scaled Jacobian `-inf`, aspect ratio and distances `+inf`); an empty mesh has
+     minimum scaled Jacobian `-inf`. Both meshes are measured with their points scaled by the
+     same power of two, exactly, so the measures are scale-invariant over the whole
+     floating-point range.
+  \pre `tm` is a valid triangle mesh (see `analyze_corner_preserving_feasibility()`)
+*/
+template <typename QuadMesh, typename TriangleMesh,
+          typename NamedParametersQ = parameters::Default_named_parameters,
+          typename NamedParametersT = parameters::Default_named_parameters>
+Quad_mesh_quality evaluate_quad_mesh_quality(const QuadMesh& quads, const TriangleMesh& tm,
+                                             Method method = Method::CORNER_PRESERVING,
+                                             const NamedParametersQ& np_quads = parameters::default_values(),
+                                             const NamedParametersT& np_tm = parameters::default_values())
+{
+  return internal::evaluate_quad_mesh_quality_against(quads, tm,
+                                                      method == Method::PLAIN ? analyze_plain_foliation_feasibility(tm, np_tm)
+                                                                              : analyze_corner_preserving_feasibility(tm, np_tm),
+                                                      np_quads, np_tm);
 }
 
 } // namespace Foliation_quad_meshing

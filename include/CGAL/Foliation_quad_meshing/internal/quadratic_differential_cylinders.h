@@ -170,7 +170,7 @@ struct Cylinder_conjugate
     std::set<typename boost::graph_traits<Seam>::vertex_descriptor> plus;
     bool seam_ok = true;
     for(std::size_t k = 0; k + 1 < path.size(); ++k) {
-      const Vertex a(typename Mesh::size_type(path[k])), b(typename Mesh::size_type(path[k + 1]));
+      const Vertex a = Vertex(typename Mesh::size_type(path[k])), b = Vertex(typename Mesh::size_type(path[k + 1]));
       seam_ok = seam_ok && sm.add_seam(a, b);
       const Halfedge h = CGAL::halfedge(a, b, C).first;
       seam.push_back(h);
