@@ -23,3 +23,20 @@ fqm_add_test(test_quadratic_differential LABELS fast)
 fqm_add_test(test_quad_extraction LABELS fast)
 fqm_add_test(test_entry_points LABELS fast)
 fqm_add_test(test_star_weights LABELS fast)
+
+# Issue 14: the solver output (Gmsh, VTU) and the Gmsh reader. test_io writes its files to
+# io_output/ in the build tree; the external checks (gmsh -check, meshio) read them.
+fqm_add_test(test_io LABELS fast)
+set(FQM_IO_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/io_output)
+set_tests_properties(test_io PROPERTIES ENVIRONMENT "FQM_IO_OUTPUT_DIR=${FQM_IO_OUTPUT_DIR}"
+                     FIXTURES_SETUP fqm_io_files)
+# Debian's interpreter explicitly: the python3 on PATH may be another one without python3-meshio.
+find_program(FQM_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(FQM_DEBIAN_PYTHON)
+  foreach(check gmsh meshio)
+    add_test(NAME test_io_${check}_check
+             COMMAND ${FQM_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_io_files.py ${check} ${FQM_IO_OUTPUT_DIR})
+    # exit code 77: the tool is missing, the test is reported as skipped (with the script's message)
+    set_tests_properties(test_io_${check}_check PROPERTIES FIXTURES_REQUIRED fqm_io_files SKIP_RETURN_CODE 77 LABELS fast)
+  endforeach()
+endif()
