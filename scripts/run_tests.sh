@@ -13,11 +13,13 @@ cd "$build"
 ctest --output-on-failure -j "$jobs"
 
 # Reliability (issue 6), after the main run: the fast tests again under AddressSanitizer and
-# UndefinedBehaviorSanitizer, in their own build directory (tests only: no examples, no doc).
+# UndefinedBehaviorSanitizer, in their own build directory (tests only: no examples, no doc, no
+# Python module: an instrumented extension cannot be loaded by an uninstrumented interpreter).
 sanitize="${FQM_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 # -O1 (not RelWithDebInfo's -O2): the instrumented CGAL translation units compile about twice as fast.
 cmake -S "$root" -B "$sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g -DNDEBUG" \
-      -DFQM_SANITIZE=ON -DFQM_BUILD_TESTS=ON -DFQM_BUILD_EXAMPLES=OFF -DFQM_BUILD_DOC=OFF -DFQM_BUILD_BENCHMARKS=OFF
+      -DFQM_SANITIZE=ON -DFQM_BUILD_TESTS=ON -DFQM_BUILD_EXAMPLES=OFF -DFQM_BUILD_DOC=OFF -DFQM_BUILD_BENCHMARKS=OFF \
+      -DFQM_BUILD_PYTHON=OFF
 cmake --build "$sanitize" -j "$jobs"
 (cd "$sanitize" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
    ctest -L fast --output-on-failure -j "$jobs")
