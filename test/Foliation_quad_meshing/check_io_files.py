@@ -3,10 +3,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """External checks of the files test_io writes (issue 14).
 
-    check_io_files.py gmsh   DIR   -- `gmsh FILE -check` on every .msh: exit code 0, no "Error"
+    check_io_files.py gmsh   DIR   -- `gmsh FILE -check` on every .msh: exit code 0, no "Error";
+                                      every 4.1 file re-saved by gmsh as 2.2 has the elements per
+                                      (type, physical group) of the 2.2 file the writer made
     check_io_files.py meshio DIR   -- meshio reads every .msh and .vtu: counts and data names
 
-DIR holds test_io's output and expected_counts.txt. Exit code 77 (CTest: skipped) if the tool
+DIR holds test_io's output, each FILE with FILE.expected (counts and group names). Exit code 77 (CTest: skipped) if the tool
 is missing, with a message saying which Debian package provides it.
 """
 import glob
@@ -18,9 +20,9 @@ import sys
 SKIP = 77
 
 
-def expected(directory):
+def expected(path):
     e = {}
-    with open(os.path.join(directory, "expected_counts.txt")) as f:
+    with open(path + ".expected") as f:
         for line in f:
             key, *values = line.split()
             e[key] = values if key == "groups" else int(values[0])
@@ -34,6 +36,26 @@ def files(directory, ext):
     return found
 
 
+def msh22_groups(path):
+    """{(element type, physical name): count} and the names of a MSH 2.2 file."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    names = {}
+    i = lines.index("$PhysicalNames")
+    for line in lines[i + 2:i + 2 + int(lines[i + 1])]:
+        dim, tag, name = line.split(maxsplit=2)
+        names[(int(dim), int(tag))] = name.strip('"')
+    dim_of_type = {1: 1, 3: 2, 15: 0}
+    counts = {}
+    i = lines.index("$Elements")
+    for line in lines[i + 2:i + 2 + int(lines[i + 1])]:
+        w = line.split()
+        t, phys = int(w[1]), int(w[3])
+        key = (t, names[(dim_of_type[t], phys)])
+        counts[key] = counts.get(key, 0) + 1
+    return counts
+
+
 def check_gmsh(directory):
     gmsh = shutil.which("gmsh")
     if gmsh is None:
@@ -42,8 +64,8 @@ def check_gmsh(directory):
     env = dict(os.environ)
     env.pop("DISPLAY", None)  # headless
     failures = 0
-    e = expected(directory)
     for f in files(directory, "msh"):
+        e = expected(f)
         p = subprocess.run([gmsh, f, "-check", "-nopopup"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                            text=True, timeout=300, env=env, stdin=subprocess.DEVNULL)
         errors = [line for line in p.stdout.splitlines() if "Error" in line]
@@ -56,6 +78,14 @@ def check_gmsh(directory):
         for line in errors + warnings[:5]:
             print("   ", line)
         failures += 0 if ok else 1
+        if f.endswith("_4_1.msh") and os.path.exists(f[:-8] + "_2_2.msh"):
+            resaved = os.path.join(directory, "gmsh_resaved_" + os.path.basename(f)[:-8] + ".msh22")
+            p = subprocess.run([gmsh, f, "-save", "-format", "msh22", "-o", resaved, "-nopopup"], stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True, timeout=300, env=env, stdin=subprocess.DEVNULL)
+            same = p.returncode == 0 and "Error" not in p.stdout and msh22_groups(resaved) == msh22_groups(f[:-8] + "_2_2.msh")
+            print(f"{os.path.basename(f)}: re-saved by gmsh as 2.2: {'the same groups and elements' if same else 'DIFFERENT'}"
+                  f" as {os.path.basename(f[:-8])}_2_2.msh")
+            failures += 0 if same else 1
     return 1 if failures else 0
 
 
@@ -67,7 +97,6 @@ def check_meshio(directory):
               " (Debian package python3-meshio; scripts/install_dependencies.sh installs it)")
         return SKIP
     import numpy as np
-    e = expected(directory)
     failures = []
 
     def check(cond, what):
@@ -76,6 +105,7 @@ def check_meshio(directory):
 
     reference = None
     for f in files(directory, "msh"):
+        e = expected(f)
         m = meshio.read(f)
         name = os.path.basename(f)
         cells = {}
@@ -86,7 +116,7 @@ def check_meshio(directory):
         # 2.2 writes each boundary line once per physical group (loop, segment)
         lines = cells.get("line", 0)
         check(lines in (e["boundary_edges"], 2 * e["boundary_edges"]), f"{name}: {lines} lines")
-        check(cells.get("vertex", 0) == e["corners"], f"{name}: {cells.get('vertex')} corner points")
+        check(cells.get("vertex", 0) == e["corners"], f"{name}: {cells.get('vertex', 0)} corner points")
         check(sorted(m.field_data) == sorted(e["groups"]), f"{name}: groups {sorted(m.field_data)}")
         check("gmsh:physical" in m.cell_data, f"{name}: no gmsh:physical cell data")
         # the quads' corner coordinates, quad by quad (meshio may order the 4.1 nodes by entity)
@@ -98,6 +128,7 @@ def check_meshio(directory):
         print(f"{name}: meshio {meshio.__version__}: {len(m.points)} points, cells {cells}, "
               f"{len(m.field_data)} physical groups")
     for f in files(directory, "vtu"):
+        e = expected(f)
         m = meshio.read(f)
         name = os.path.basename(f)
         quads = sum(len(b.data) for b in m.cells if b.type == "quad")

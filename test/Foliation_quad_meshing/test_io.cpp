@@ -213,6 +213,16 @@ std::vector<double> vtu_points(const std::string& xml)
   return v;
 }
 
+// What check_io_files.py compares the reading of gmsh and meshio with: FILE.expected.
+void write_expected(const std::string& file, const FQM::Quad_mesh_write_report& w)
+{
+  std::ofstream expect(file + ".expected");
+  expect << "nodes " << w.number_of_nodes << "\nquads " << w.number_of_quads << "\nboundary_edges "
+         << w.number_of_boundary_edges << "\ncorners " << w.number_of_corners << "\ngroups";
+  for(const auto& name : w.physical_groups) expect << ' ' << name;
+  expect << "\n";
+}
+
 fqm_test::Soup plate_soup() { return fqm_test::rectangle_with_holes(3, 2, {{1.5, 1.0, 0.45}}, 0.1); }
 
 struct Plate
@@ -350,12 +360,24 @@ BOOST_AUTO_TEST_CASE(gmsh_writers)
     for(const auto& e : t.edges) seg0 += (e.loop == 0 && e.segment == 0) ? 1 : 0;
     BOOST_CHECK_EQUAL(g.at("loop_0_segment_0"), seg0);
     BOOST_CHECK_EQUAL(w.physical_groups.size(), expected.size());
-    // what check_io_files.py compares meshio's reading with
-    std::ofstream expect(output_dir() + "/expected_counts.txt");
-    expect << "nodes " << w.number_of_nodes << "\nquads " << w.number_of_quads << "\nboundary_edges "
-           << w.number_of_boundary_edges << "\ncorners " << w.number_of_corners << "\ngroups";
-    for(const auto& name : w.physical_groups) expect << ' ' << name;
-    expect << "\n";
+    write_expected(file, w);
+  }
+  // the plain method's tagging: no corners, so no point entity, closed curves, no "corners" group
+  const auto tp = FQM::tag_quad_mesh_boundary(p.quads, p.tm, FQM::Method::PLAIN);
+  for(const auto format : {FQM::Gmsh_format::ASCII_4_1, FQM::Gmsh_format::ASCII_2_2}) {
+    const bool v4 = format == FQM::Gmsh_format::ASCII_4_1;
+    const std::string file = output_dir() + (v4 ? "/plate_plain_4_1.msh" : "/plate_plain_2_2.msh");
+    const auto w = FQM::write_gmsh(file, p.quads, p.tm, format, FQM::Method::PLAIN);
+    BOOST_REQUIRE_MESSAGE(w.ok, w.message);
+    write_expected(file, w);
+    const Msh m = parse_msh(file);
+    BOOST_CHECK_EQUAL(m.count_of_type().count(15), 0u);
+    const auto g = m.group_sizes();
+    BOOST_CHECK_EQUAL(g.size(), 5u);
+    BOOST_CHECK_EQUAL(g.count("corners"), 0u);
+    BOOST_CHECK_EQUAL(g.at("loop_0") + g.at("loop_1"), tp.edges.size());
+    BOOST_CHECK_EQUAL(g.at("loop_0"), g.at("loop_0_segment_0"));
+    BOOST_CHECK_EQUAL(g.at("surface"), faces(p.quads).size());
   }
 }
 
@@ -388,6 +410,9 @@ BOOST_AUTO_TEST_CASE(vtu_writer)
     corners += p.kind[v] == FQM::Quad_vertex_kind::CORNER ? 1 : 0;
   }
   BOOST_CHECK_EQUAL(corners, 4u);
+  FQM::Quad_mesh_write_report expected = w;
+  expected.number_of_corners = corners;
+  write_expected(file, expected);
   const auto xyz = vtu_points(xml);
   BOOST_REQUIRE_EQUAL(xyz.size(), 3 * nv);
   i = 0;
@@ -399,7 +424,9 @@ BOOST_AUTO_TEST_CASE(vtu_writer)
   BOOST_CHECK_LE(err, 1e-12);
   // without the maps: no cylinder, no vertex kind
   const std::string bare = output_dir() + "/plate_with_hole_bare.vtu";
-  BOOST_REQUIRE(FQM::write_vtu(bare, p.quads, p.tm).ok);
+  const auto wb = FQM::write_vtu(bare, p.quads, p.tm);
+  BOOST_REQUIRE(wb.ok);
+  write_expected(bare, wb);
   const std::string xml2 = read_file(bare);
   BOOST_CHECK(xml2.find("\"cylinder\"") == std::string::npos);
   BOOST_CHECK(xml2.find("\"vertex_kind\"") == std::string::npos);
@@ -509,6 +536,36 @@ BOOST_AUTO_TEST_CASE(reader_round_trip)
   BOOST_CHECK(r.reoriented);
   BOOST_CHECK_EQUAL(faces(m).size(), 2u);
   BOOST_CHECK(CGAL::is_valid_polygon_mesh(m));
+}
+
+// Files written by Gmsh 4.8.4 itself (data/gmsh_plate_with_hole.geo, both versions): the same
+// mesh from both, with its lines and points ignored, accepted by the pipeline with 4 corners.
+BOOST_AUTO_TEST_CASE(reader_on_gmsh_files)
+{
+  Surface_mesh a, b;
+  const auto ra = FQM::read_gmsh_triangle_mesh(std::string("data/gmsh_plate_with_hole_4_1.msh"), a);
+  const auto rb = FQM::read_gmsh_triangle_mesh(std::string("data/gmsh_plate_with_hole_2_2.msh"), b);
+  BOOST_REQUIRE_MESSAGE(ra.ok, ra.message);
+  BOOST_REQUIRE_MESSAGE(rb.ok, rb.message);
+  BOOST_TEST_MESSAGE(ra.message);
+  BOOST_TEST_MESSAGE(rb.message);
+  BOOST_CHECK_EQUAL(ra.format, "4.1");
+  BOOST_CHECK_EQUAL(rb.format, "2.2");
+  BOOST_CHECK_EQUAL(vertices(a).size(), vertices(b).size());
+  BOOST_CHECK_EQUAL(faces(a).size(), faces(b).size());
+  BOOST_CHECK_GT(ra.number_of_ignored_elements, 0u);
+  double err = 0;
+  auto vb = vertices(b).begin();
+  for(auto v : vertices(a)) err = (std::max)(err, std::sqrt(CGAL::squared_distance(a.point(v), b.point(*vb++))));
+  BOOST_CHECK_LE(err, 1e-12);
+  Surface_mesh quads;
+  const auto r = CGAL::corner_preserving_foliation_quad_mesh(a, quads);
+  BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+  BOOST_CHECK_EQUAL(r.corners.size(), 4u);
+  BOOST_CHECK(r.all_corners_preserved);
+  // and its quads go back out to Gmsh
+  std::ostringstream os;
+  BOOST_CHECK(FQM::write_gmsh(os, quads, a).ok);
 }
 
 BOOST_AUTO_TEST_CASE(reader_errors)
