@@ -59,6 +59,12 @@ Soup to_soup(const py::object& V_in, const py::object& F_in)
   if(py::hasattr(V_in, "points") && py::hasattr(V_in, "cells")) {
     if(!F_in.is_none()) throw py::type_error("F must be None when the first argument is a meshio Mesh");
     V = V_in.attr("points");
+    // meshio keeps planar meshes as (n, 2) points: they lie in z = 0
+    const py::array p = as_array(V, "the meshio Mesh's points");
+    if(p.ndim() == 2 && p.shape(1) == 2) {
+      py::module_ np = py::module_::import("numpy");
+      V = np.attr("hstack")(py::make_tuple(p, np.attr("zeros")(py::make_tuple(p.shape(0), 1))));
+    }
     py::list triangles;
     for(py::handle block : V_in.attr("cells"))
       if(py::str(block.attr("type")).cast<std::string>() == "triangle") triangles.append(block.attr("data"));
@@ -177,20 +183,31 @@ FQM::Foliation_quad_mesh_result<Mesh> dispatch(const Run& run, double h, double 
 py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, const Options& o)
 {
   const Soup s = to_soup(V, F);
+  auto number = [](const py::object& x, const char* name) {
+    try {
+      return x.cast<double>();
+    } catch(const py::cast_error&) {
+      throw py::type_error(std::string(name) + " must be a number or None");
+    }
+  };
   double h = -1, n = 0;
   if(!o.edge_length.is_none()) {
-    h = o.edge_length.cast<double>();
+    h = number(o.edge_length, "edge_length");
     if(!(h > 0) || !std::isfinite(h)) throw py::value_error("edge_length must be a positive finite number");
   }
   if(!o.quads.is_none()) {
-    n = o.quads.cast<double>();
+    n = number(o.quads, "quads");
     if(!(n >= 1) || !std::isfinite(n)) throw py::value_error("quads must be a finite number >= 1");
   }
   const bool has_tagging = !o.tagging.is_none();
   int tagging = 0;
   if(has_tagging) {
     if(!corner) throw py::value_error("tagging applies to corner_preserving_quad_mesh only");
-    tagging = o.tagging.cast<int>();
+    try {
+      tagging = o.tagging.cast<int>();
+    } catch(const py::cast_error&) {
+      throw py::type_error("tagging must be 0, 1 or None");
+    }
     if(tagging != 0 && tagging != 1) throw py::value_error("tagging must be 0, 1 or None");
   }
 

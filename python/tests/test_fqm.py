@@ -116,6 +116,18 @@ def test_meshio_input(plate):
         fqm.corner_preserving_quad_mesh(meshio.Mesh(V, [("line", np.array([[0, 1]]))]))
     with pytest.raises(TypeError, match="F must be None"):
         fqm.corner_preserving_quad_mesh(mesh, F)
+    # planar meshio meshes have (n, 2) points
+    QV3, QF3, _ = fqm.corner_preserving_quad_mesh(meshio.Mesh(V[:, :2], [("triangle", F)]))
+    assert np.array_equal(QV3, QV) and np.array_equal(QF3, QF)
+    # a file read by meshio: the triangle mesh written as Gmsh 2.2 ASCII
+    path = os.path.join(os.environ.get("TMPDIR", "/tmp"), f"fqm_test_{os.getpid()}.msh")
+    try:
+        meshio.write(path, meshio.Mesh(V, [("triangle", F)]), file_format="gmsh22", binary=False)
+        _, QF4, r4 = fqm.corner_preserving_quad_mesh(meshio.read(path))
+    finally:
+        if os.path.exists(path):
+            os.remove(path)
+    assert r4["status"] == "OK" and len(QF4) > 0
 
 
 def bad(V, F, exc, match, **kw):
@@ -150,6 +162,8 @@ def test_bad_inputs(plate):
     bad(V, G, ValueError, "repeats a vertex")
     bad(V, np.vstack([F, F[:1]]), ValueError, "manifold")
     bad(V, F, ValueError, "tagging", tagging=2)
+    bad(V, F, TypeError, "tagging", tagging="one")
+    bad(V, F, TypeError, "quads must be a number", quads="many")
     bad(V, F, ValueError, "quads", quads=-3)
     bad(V, F, ValueError, "edge_length", edge_length=float("nan"))
     with pytest.raises(TypeError):

@@ -16,6 +16,7 @@
 #include "fqm_test_meshes.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -616,6 +617,40 @@ BOOST_AUTO_TEST_CASE(reader_errors)
     refused += read_string(good2.substr(0, n), m).ok ? 0 : 1;
   }
   BOOST_CHECK_GT(refused, 0u);
+  // deterministic mutations of valid files (bytes replaced, deleted, inserted, huge numbers):
+  // an error or a valid mesh, never a crash (the sanitizer pass runs this too)
+  std::uint32_t seed = 12345;
+  auto rnd = [&seed](std::uint32_t n) {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) % n;
+  };
+  const std::string alphabet = "0123456789-+.eE $\n\t\rnaif", huge = "99999999999999999999";
+  std::size_t accepted = 0, mutations = 0;
+  for(const std::string* good : {&good2, &good4})
+    for(int k = 0; k < 1500; ++k) {
+      std::string text = *good;
+      for(std::uint32_t m = 0, nm = 1 + rnd(4); m < nm; ++m) {
+        const std::size_t at = rnd(std::uint32_t(text.size()));
+        switch(rnd(5)) {
+        case 0: text[at] = alphabet[rnd(std::uint32_t(alphabet.size()))]; break;
+        case 1: text.erase(at, 1 + rnd(8)); break;
+        case 2: text.insert(at, 1, alphabet[rnd(std::uint32_t(alphabet.size()))]); break;
+        case 3: text.insert(at, huge.substr(0, 1 + rnd(std::uint32_t(huge.size())))); break;
+        default: text[at] = char(rnd(256)); break;
+        }
+      }
+      Surface_mesh m;
+      const auto r = read_string(text, m);
+      ++mutations;
+      if(r.ok) {
+        ++accepted;
+        BOOST_CHECK(CGAL::is_valid_polygon_mesh(m));
+        BOOST_CHECK_GT(faces(m).size(), 0u);
+      } else {
+        BOOST_CHECK(vertices(m).size() == 0 && !r.message.empty());
+      }
+    }
+  BOOST_TEST_MESSAGE(mutations << " mutated files: " << accepted << " accepted, the others refused");
   // the written quad mesh has no triangle
   const Plate& p = plate();
   std::ostringstream q;
