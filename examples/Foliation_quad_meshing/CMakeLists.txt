@@ -54,6 +54,10 @@ if(FQM_BUILD_TESTS)
   fqm_cli_case(quads_nan "${FQM_PLATE}|out.off|--quads|nan" 1 "--quads takes a positive finite number, not 'nan'")
   fqm_cli_case(unwritable_output "${FQM_PLATE}|/nonexistent-dir/out.off" 1 "cannot write /nonexistent-dir/out.off")
   fqm_cli_case(help "--help" 0 "Exit status: 0 a quad mesh that passes the output contract")
+  # Gmsh and VTK (issue 14): a .msh triangle mesh in, .msh (4.1, 2.2) and .vtu out
+  fqm_cli_case(gmsh_in_msh_out "${FQM_TEST_DATA}/gmsh_plate_with_hole_4_1.msh|cli_plate.msh" 0 "output: +cli_plate.msh")
+  fqm_cli_case(msh22_out "${FQM_PLATE}|cli_plate22.msh|--msh22" 0 "output: +cli_plate22.msh")
+  fqm_cli_case(vtu_out "${FQM_PLATE}|cli_plate.vtu" 0 "output: +cli_plate.vtu")
   set_tests_properties(${FQM_CLI_TESTS} PROPERTIES LABELS fast)
 endif()
 

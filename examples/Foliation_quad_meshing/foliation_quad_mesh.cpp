@@ -11,7 +11,10 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Foliation_quad_meshing/IO/quad_mesh_io.h>
 #include <CGAL/Foliation_quad_meshing/IO/read_triangle_mesh.h>
+
+#include <boost/property_map/property_map.hpp>
 
 #include <CGAL/corner_preserving_foliation_quad_mesh.h>
 
@@ -48,21 +51,22 @@ struct Options
   double edge_length = 0;
   double quads = 0;
   double memory_limit_mib = 8192;
-  bool plain = false, allow_concave = false, equal_weights = false;
+  bool plain = false, allow_concave = false, equal_weights = false, msh22 = false;
   int tagging = -1;
 };
 
 const char* synopsis =
   " [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain] [--tagging 0|1] [--equal-weights]"
-  " [--allow-concave] [--memory-limit MIB] [--report FILE.json] [--svg FILE.svg] [--help]";
+  " [--allow-concave] [--memory-limit MIB] [--msh22] [--report FILE.json] [--svg FILE.svg] [--help]";
 
 void help(const char* program)
 {
   std::cout << "usage: " << program << synopsis << "\n\n"
-            << "Meshes a triangulated genus-0 surface with boundary (INPUT: .off, .obj, .ply or .stl; default:\n"
-            << "the bundled plate_with_hole.off) with quads by the corner-preserving foliation method, or the\n"
-            << "plain one with --plain, and writes OUTPUT (.off, .obj or .ply; default: INPUT's name with\n"
-            << "_quads.off) and a picture (.svg).\n\n"
+            << "Meshes a triangulated genus-0 surface with boundary (INPUT: .off, .obj, .ply, .stl or Gmsh .msh;\n"
+            << "default: the bundled plate_with_hole.off) with quads by the corner-preserving foliation method,\n"
+            << "or the plain one with --plain, and writes OUTPUT (.off, .obj, .ply, Gmsh .msh with the boundary\n"
+            << "loops, segments and corners as physical groups, or VTK .vtu with cylinder, scaled Jacobian,\n"
+            << "aspect ratio and vertex kind; default: INPUT's name with _quads.off) and a picture (.svg).\n\n"
             << "  --edge-length H   target quad edge length, in [1e-6, 1] x the input's bounding box diagonal\n"
             << "  --quads N         target number of quads, at least 1\n"
             << "  --plain           the plain method: every boundary loop a leaf, no corner kept\n"
@@ -70,6 +74,7 @@ void help(const char* program)
             << "  --equal-weights   all star weights 1 instead of the automatic choice\n"
             << "  --allow-concave   mesh an input with concave corners anyway, for inspection (exit 2)\n"
             << "  --memory-limit M  refuse a run whose memory estimate exceeds M MiB (default 8192)\n"
+            << "  --msh22           write .msh in Gmsh format 2.2 instead of 4.1\n"
             << "  --report F.json   write every number of the run to F.json\n"
             << "  --svg F.svg       the picture's file (default: OUTPUT's name with .svg)\n\n"
             << "Exit status: 0 a quad mesh that passes the output contract (pure quads, manifold, the input's\n"
@@ -402,6 +407,7 @@ int main(int argc, char** argv)
     } else if(a == "--plain") opt.plain = true;
     else if(a == "--allow-concave") opt.allow_concave = true;
     else if(a == "--equal-weights") opt.equal_weights = true;
+    else if(a == "--msh22") opt.msh22 = true;
     else if(a == "--tagging" || a == "--edge-length" || a == "--quads" || a == "--report" || a == "--svg" ||
             a == "--memory-limit") {
       const char* v = value(i, a);
@@ -427,7 +433,8 @@ int main(int argc, char** argv)
   if(positional.size() >= 1) opt.input = positional[0];
   opt.output = positional.size() == 2 ? positional[1] : default_output(opt.input);
   const std::string ext = extension(opt.output);
-  if(ext != "off" && ext != "obj" && ext != "ply") return bad_usage(argv[0], "the output must be .off, .obj or .ply: " + opt.output);
+  if(ext != "off" && ext != "obj" && ext != "ply" && ext != "msh" && ext != "vtu")
+    return bad_usage(argv[0], "the output must be .off, .obj, .ply, .msh or .vtu: " + opt.output);
   if(opt.svg.empty()) opt.svg = opt.output.substr(0, opt.output.size() - ext.size()) + "svg";
   // every output file is checked before the run, not after it
   for(const std::string& f : {opt.output, opt.svg, opt.report})
@@ -437,7 +444,16 @@ int main(int argc, char** argv)
     }
 
   Mesh mesh;
-  const FQM::Mesh_file_report read = FQM::read_triangle_mesh(opt.input, mesh);
+  if(extension(opt.input) == "msh") {
+    const FQM::Gmsh_read_report gr = FQM::read_gmsh_triangle_mesh(opt.input, mesh);
+    if(!gr.ok) {
+      std::cerr << "error: " << gr.message << "\n";
+      return EXIT_FAILURE;
+    }
+  }
+  const FQM::Mesh_file_report read =
+    extension(opt.input) == "msh" ? FQM::Mesh_file_report{FQM::Mesh_file_status::OK, FQM::Status::OK, "MSH", opt.input}
+                                  : FQM::read_triangle_mesh(opt.input, mesh);
   if(read.file_status != FQM::Mesh_file_status::OK) {
     std::cerr << "error: " << read.message << "\n";
     return EXIT_FAILURE;
@@ -449,9 +465,15 @@ int main(int argc, char** argv)
   if(read.number_of_reoriented_faces > 0) std::cout << "note:           " << read.message << "\n";
 
   Mesh quads;
-  const auto base = FQMP::memory_limit(
-    FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights),
-    opt.memory_limit_mib * 1024. * 1024.);
+  // the output maps for .vtu (std::map based: the entry point clears `quads`, which would drop
+  // Surface_mesh properties)
+  std::map<Mesh::Face_index, std::size_t> cylinder;
+  std::map<Mesh::Vertex_index, FQM::Quad_vertex_kind> kind;
+  const auto maps = FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind)),
+                                            boost::make_assoc_property_map(cylinder));
+  const auto base = FQMP::combine(
+    maps, FQMP::memory_limit(FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights),
+                             opt.memory_limit_mib * 1024. * 1024.));
   const Result r = opt.tagging >= 0 ? run_with_size(mesh, quads, opt, FQMP::tagging(base, opt.tagging))
                                     : run_with_size(mesh, quads, opt, base);
   print_summary(opt, r);
@@ -467,7 +489,17 @@ int main(int argc, char** argv)
     std::cerr << (refused ? "refused: " : "failed: ") << FQM::status_name(r.status) << ": " << r.message << "\n";
     return 2;
   }
-  if(!CGAL::IO::write_polygon_mesh(opt.output, quads, CGAL::parameters::stream_precision(17))) {
+  if(ext == "msh" || ext == "vtu") {
+    // r.method, not opt.plain: the corner entry point runs the plain method on an input without corners
+    const FQM::Quad_mesh_write_report w =
+      ext == "msh" ? FQM::write_gmsh(opt.output, quads, mesh, opt.msh22 ? FQM::Gmsh_format::ASCII_2_2 : FQM::Gmsh_format::ASCII_4_1,
+                                     r.method, CGAL::parameters::default_values(), FQMP::allow_concave_corners(opt.allow_concave))
+                   : FQM::write_vtu(opt.output, quads, mesh, maps);
+    if(!w.ok) {
+      std::cerr << "error: " << w.message << "\n";
+      return EXIT_FAILURE;
+    }
+  } else if(!CGAL::IO::write_polygon_mesh(opt.output, quads, CGAL::parameters::stream_precision(17))) {
     std::cerr << "error: cannot write " << opt.output << "\n";
     return EXIT_FAILURE;
   }

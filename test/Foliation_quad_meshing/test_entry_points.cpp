@@ -11,6 +11,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/corner_preserving_foliation_quad_mesh.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
@@ -687,4 +688,24 @@ BOOST_AUTO_TEST_CASE(quality_of_an_empty_mesh_ranks_last)
   BOOST_CHECK(!q.satisfies_output_contract());
   BOOST_CHECK(q.min_scaled_jacobian < 0);
   BOOST_CHECK(q.failed_checks().find("no quad") != std::string::npos);
+}
+
+// Kernel genericity: the entry point on a Surface_mesh with exact constructions gives the same
+// mesh structure as with EPICK (the stages compute in double from the kernel's points).
+BOOST_AUTO_TEST_CASE(exact_constructions_kernel)
+{
+  typedef CGAL::Exact_predicates_exact_constructions_kernel EK;
+  typedef CGAL::Surface_mesh<EK::Point_3> Exact_mesh;
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(one_hole());
+  Exact_mesh em;
+  CGAL::copy_face_graph(m, em);
+  Surface_mesh quads;
+  Exact_mesh equads;
+  const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, quads);
+  const auto er = CGAL::corner_preserving_foliation_quad_mesh(em, equads);
+  BOOST_REQUIRE_MESSAGE(er.ok(), FQM::status_name(er.status) << ": " << er.message);
+  BOOST_CHECK_EQUAL(er.number_of_quads, r.number_of_quads);
+  BOOST_CHECK_EQUAL(er.number_of_singularities, r.number_of_singularities);
+  BOOST_CHECK(er.quality.satisfies_output_contract());
+  BOOST_CHECK_CLOSE(er.min_scaled_jacobian, r.min_scaled_jacobian, 1e-6);
 }

@@ -292,7 +292,7 @@ Quad_mesh_quality evaluate_quad_mesh_quality_against(const QuadMesh& quads, cons
     for(auto v : vertices_around_face(halfedge(f, quads), quads)) p.push_back(point_q(v));
     const std::size_t k = p.size();
     double cx = 0, cy = 0, cz = 0;
-    for(const auto& x : p) { cx += x.x(); cy += x.y(); cz += x.z(); }
+    for(const auto& x : p) { cx += CGAL::to_double(x.x()); cy += CGAL::to_double(x.y()); cz += CGAL::to_double(x.z()); }
     const Point_3 centroid(cx / k, cy / k, cz / k);
     const auto closest = face_tree.closest_point_and_primitive(centroid);
     const auto tf = closest.second;

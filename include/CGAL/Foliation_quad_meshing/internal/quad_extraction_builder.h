@@ -211,7 +211,7 @@ private:
   }
   static double sqdist(const Point_3& a, const Point_3& b)
   {
-    const double x = a.x() - b.x(), y = a.y() - b.y(), z = a.z() - b.z();
+    const double x = CGAL::to_double(a.x() - b.x()), y = CGAL::to_double(a.y() - b.y()), z = CGAL::to_double(a.z() - b.z());
     return x * x + y * y + z * z;
   }
   std::size_t add_node(const Point_3& p, bool fixed, unsigned char kind)
@@ -250,7 +250,7 @@ private:
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     for(Vertex v : vertices(R)) {
       const Point_3& p = R.point(v);
-      const double c[3] = {p.x(), p.y(), p.z()};
+      const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
       for(int i = 0; i < 3; ++i) { lo[i] = (std::min)(lo[i], c[i]); hi[i] = (std::max)(hi[i], c[i]); }
     }
     diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
@@ -258,8 +258,8 @@ private:
     for(Face f : faces(R)) {
       const Halfedge h = halfedge(f, R);
       const Point_3 &a = R.point(source(h, R)), &b = R.point(target(h, R)), &c = R.point(target(next(h, R), R));
-      const double ux = b.x() - a.x(), uy = b.y() - a.y(), uz = b.z() - a.z();
-      const double vx = c.x() - a.x(), vy = c.y() - a.y(), vz = c.z() - a.z();
+      const double ux = CGAL::to_double(b.x() - a.x()), uy = CGAL::to_double(b.y() - a.y()), uz = CGAL::to_double(b.z() - a.z());
+      const double vx = CGAL::to_double(c.x() - a.x()), vy = CGAL::to_double(c.y() - a.y()), vz = CGAL::to_double(c.z() - a.z());
       const double x = uy * vz - uz * vy, y = uz * vx - ux * vz, z = ux * vy - uy * vx;
       area += 0.5 * std::sqrt(x * x + y * y + z * z);
     }
@@ -682,7 +682,11 @@ private:
         // candidates: the zeros and the middles of the merged edges; a fixed point if there is one,
         // else the candidate nearest to the centroid of the zeros
         double cx = 0, cy = 0, cz = 0;
-        for(std::size_t z : members[r]) { cx += fs.zeros[z].point.x(); cy += fs.zeros[z].point.y(); cz += fs.zeros[z].point.z(); }
+        for(std::size_t z : members[r]) {
+          cx += CGAL::to_double(fs.zeros[z].point.x());
+          cy += CGAL::to_double(fs.zeros[z].point.y());
+          cz += CGAL::to_double(fs.zeros[z].point.z());
+        }
         const double n = double(members[r].size());
         const Point_3 centroid(cx / n, cy / n, cz / n);
         std::vector<std::pair<Point_3, bool> > cand;
@@ -967,7 +971,9 @@ private:
     int k = 0;
     for(Halfedge h : halfedges_around_face(halfedge(fr, R), R)) {
       const Point_3& v = R.point(target(h, R));
-      x += b[std::size_t(k)] * v.x(); y += b[std::size_t(k)] * v.y(); z += b[std::size_t(k)] * v.z();
+      x += b[std::size_t(k)] * CGAL::to_double(v.x());
+      y += b[std::size_t(k)] * CGAL::to_double(v.y());
+      z += b[std::size_t(k)] * CGAL::to_double(v.z());
       ++k;
     }
     p = Point_3(x, y, z);
