@@ -1,0 +1,1009 @@
+// Copyright (c) 2026 The Foliation_quad_meshing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Step 5 beyond the star (issue 11): the harmonic map from the partial double cover to a
+// metric tree whose internal nodes carry the boundaries pinned by reflex corners, the
+// estimator of the singular coefficient c1 at a reflex corner, and the choice of the tree's
+// lengths by superposition so that c1 = 0 at every reflex corner.
+
+#ifndef CGAL_FOLIATION_QUAD_MESHING_TREE_VALUED_HARMONIC_MAP_H
+#define CGAL_FOLIATION_QUAD_MESHING_TREE_VALUED_HARMONIC_MAP_H
+
+#include <CGAL/Foliation_quad_meshing/feasibility.h>
+#include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
+#include <CGAL/Foliation_quad_meshing/metric_tree.h>
+#include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
+#include <CGAL/Foliation_quad_meshing/status.h>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <deque>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Foliation_quad_meshing {
+
+namespace fqm_np {
+enum reflex_fit_rings_t { reflex_fit_rings };
+enum level_tolerance_t { level_tolerance };
+} // namespace fqm_np
+
+namespace parameters {
+#ifndef DOXYGEN_RUNNING
+CGAL_FQM_ADD_NAMED_PARAMETER(reflex_fit_rings, reflex_fit_rings)
+CGAL_FQM_ADD_NAMED_PARAMETER(level_tolerance, level_tolerance)
+#endif
+} // namespace parameters
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief the local expansion of a function at a reflex corner, fitted by least squares.
+
+  In the polar coordinates `(r, theta)` of the corner `p` (`theta = 0` on the untagged
+  segment `s`, `theta = omega` on the tagged one, `omega` the corner's angle, `3 pi / 2` for a
+  right reflex corner) a solution of the mixed problem (Dirichlet on `s`, Neumann on the
+  tagged side) is `u - u(p) = sum_k c_k r^(lambda_k) sin(lambda_k theta)` with
+  `lambda_k = (2k - 1) pi / (2 omega)`, i.e. `1/3, 1, 5/3` for `omega = 3 pi / 2`. The
+  coefficients `c1, c2, c3` are fitted on the vertices within a few rings of `p`.
+*/
+struct Reflex_corner_fit
+{
+  /// the corner, a vertex of the cover's sheet `S`
+  std::size_t sheet_vertex = 0;
+  /// the boundary of the cover containing its untagged segment (the pinned boundary)
+  std::size_t boundary = 0;
+  /// the corner's angle `omega` (sum of the triangle angles at `p`)
+  double wedge_angle = 0;
+  /// the exponents `lambda_1, lambda_2, lambda_3`
+  std::array<double, 3> exponents = {{0, 0, 0}};
+  /// the fitted coefficients `c1, c2, c3`
+  std::array<double, 3> coefficients = {{0, 0, 0}};
+  /// the number of vertices used in the fit
+  std::size_t number_of_samples = 0;
+  /// the largest distance of a sample to `p`
+  double radius = 0;
+  /// the root mean square residual of the fit
+  double rms_residual = 0;
+  /// `c1` made dimensionless: `c1 * radius^(lambda_1) / max |u - u(p)|` over the samples
+  double relative_c1 = 0;
+};
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief what `compute_reflex_corner_foliation()` and the tree harmonic maps did.
+*/
+struct Tree_harmonic_map_report
+{
+  /// `Status::OK`; `Status::INVALID_PARAMETER` (input outside the supported class, see the message);
+  /// `Status::SOLVER_FAILED`; `Status::INVALID_FOLIATION` (the leaf space of the height is not the expected tree)
+  Status status = Status::INVALID_PARAMETER;
+  /// a sentence describing the result or the failure
+  std::string message;
+  /// the Dirichlet energy of the map (the one-sheet energy for the one-sheet problem, the cover's for the cover)
+  double energy = std::numeric_limits<double>::quiet_NaN();
+  /// the height of every boundary of the cover
+  std::vector<double> boundary_heights;
+  /// the fits at the reflex corners for the heights chosen
+  std::vector<Reflex_corner_fit> corners;
+  /// the largest `|c1|` at the reflex corners for equally spaced heights in the same order (the "before" value)
+  double initial_max_abs_c1 = std::numeric_limits<double>::quiet_NaN();
+  /// the largest `|c1|` at the reflex corners for the heights chosen
+  double max_abs_c1 = std::numeric_limits<double>::quiet_NaN();
+  /// the singular values of the reduced condition matrix (see the user manual), decreasing
+  std::vector<double> condition_singular_values;
+  /// the largest excess, over the Laplacian's edges, of the tree distance over the height difference
+  /// (zero when the map is exactly the lift of the height)
+  double lift_defect = 0;
+  /// the vertices whose value falls in a height interval without an incident triangle of it (placed by clamping)
+  std::size_t number_of_unresolved_vertices = 0;
+  /// the numeric factorisations
+  std::size_t factorizations = 0;
+  /// the back substitutions
+  std::size_t solves = 0;
+  /// seconds spent building and factorising the sheet Laplacian
+  double time_laplacian = 0;
+  /// seconds spent in the back substitutions
+  double time_solves = 0;
+  /// seconds spent in the fits at the reflex corners
+  double time_fits = 0;
+  /// seconds spent building the leaf-space tree
+  double time_tree = 0;
+  /// total seconds
+  double time_total = 0;
+  /// `true` iff `status == Status::OK`
+  bool ok() const { return status == Status::OK; }
+};
+
+namespace internal {
+
+// The scalar problem on the sheet S: Dirichlet on the boundaries of the cover (S vertices with
+// sheet_boundary_of >= 0), Neumann elsewhere (tagged segments). One factorisation; each
+// right-hand side is one back substitution.
+struct Sheet_height_problem
+{
+  std::size_t n = 0;
+  std::vector<int> fixed;              // boundary index or -1
+  std::vector<long> unknown;           // vertex -> unknown or -1
+  std::vector<Weighted_edge> edges;    // intrinsic Delaunay weights, negative ones clamped to 0
+  Eigen::SparseMatrix<double> A;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > solver;
+  std::size_t clamped = 0, flips = 0, factorizations = 0, solves = 0;
+  bool ok = false;
+
+  template <typename Cover, typename NamedParameters>
+  void build(const Cover& cover, const NamedParameters& np)
+  {
+    const auto& S = cover.sheet();
+    n = S.number_of_vertices();
+    fixed.assign(n, -1);
+    for(auto v : vertices(S)) fixed[std::size_t(v)] = cover.sheet_boundary_of(v);
+    edges = sheet_weights(cover, np, flips);
+    for(Weighted_edge& e : edges)
+      if(e.w < 0) { e.w = 0; ++clamped; }
+    unknown.assign(n, -1);
+    long m = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      if(fixed[i] < 0) unknown[i] = m++;
+    std::vector<Eigen::Triplet<double> > trip;
+    for(const Weighted_edge& e : edges) {
+      if(e.i == e.j) continue;
+      const long a = unknown[e.i], b = unknown[e.j];
+      if(a >= 0) trip.emplace_back(a, a, e.w);
+      if(b >= 0) trip.emplace_back(b, b, e.w);
+      if(a >= 0 && b >= 0) { trip.emplace_back(a, b, -e.w); trip.emplace_back(b, a, -e.w); }
+    }
+    A.resize(m, m);
+    A.setFromTriplets(trip.begin(), trip.end());
+    // a free vertex without any weight would make A singular: give it a unit diagonal
+    for(long c = 0; c < m; ++c)
+      if(!(A.coeff(c, c) > 0)) A.coeffRef(c, c) = 1;
+    solver.compute(A);
+    ++factorizations;
+    ok = solver.info() == Eigen::Success;
+  }
+
+  // u on every vertex, from the value of each boundary
+  bool solve(const std::vector<double>& boundary_value, std::vector<double>& u)
+  {
+    u.assign(n, 0.);
+    for(std::size_t i = 0; i < n; ++i)
+      if(fixed[i] >= 0) u[i] = boundary_value[std::size_t(fixed[i])];
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(A.rows());
+    for(const Weighted_edge& e : edges) {
+      const long a = unknown[e.i], c = unknown[e.j];
+      if(a >= 0 && c < 0) b[a] += e.w * u[e.j];
+      if(c >= 0 && a < 0) b[c] += e.w * u[e.i];
+    }
+    Eigen::VectorXd x = solver.solve(b);
+    ++solves;
+    if(solver.info() != Eigen::Success || !x.allFinite()) return false;
+    for(std::size_t i = 0; i < n; ++i)
+      if(unknown[i] >= 0) u[i] = x[unknown[i]];
+    return true;
+  }
+
+  double energy(const std::vector<double>& u) const
+  {
+    double E = 0;
+    for(const Weighted_edge& e : edges) E += e.w * (u[e.i] - u[e.j]) * (u[e.i] - u[e.j]);
+    return E;
+  }
+};
+
+// Local polar coordinates at a reflex corner of S, by unfolding the triangles within `rings`
+// rings of p into the plane (exact on developable surfaces), and the least-squares fit of the
+// three leading modes of the mixed wedge problem.
+struct Reflex_corner_chart
+{
+  Reflex_corner_fit fit;
+  std::vector<std::size_t> sample;      // vertices used
+  Eigen::MatrixXd A;                    // samples x 3 design matrix
+  Eigen::MatrixXd pinv;                 // 3 x samples
+  bool ok = false;
+
+  template <typename Mesh>
+  void build(const Mesh& S, typename Mesh::Vertex_index p, typename Mesh::Vertex_index q_untagged, std::size_t rings)
+  {
+    typedef typename Mesh::Vertex_index V;
+    typedef typename Mesh::Halfedge_index H;
+    typedef typename Mesh::Face_index F;
+    const std::size_t n = S.number_of_vertices();
+    auto len = [&S](V a, V b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(S.point(a), S.point(b)))); };
+    auto angle_at = [&](V a, V b, V c) { // angle at a in triangle abc
+      const double x = len(a, b), y = len(a, c), z = len(b, c);
+      const double cs = (x * x + y * y - z * z) / (2 * x * y);
+      return std::acos((std::max)(-1., (std::min)(1., cs)));
+    };
+    fit.sheet_vertex = std::size_t(p);
+    // ring distance from p
+    std::vector<int> ring(n, -1);
+    {
+      std::deque<V> queue(1, p);
+      ring[std::size_t(p)] = 0;
+      while(!queue.empty()) {
+        const V x = queue.front();
+        queue.pop_front();
+        if(ring[std::size_t(x)] >= int(rings)) continue;
+        for(H h : CGAL::halfedges_around_target(x, S)) {
+          const V y = source(h, S);
+          if(ring[std::size_t(y)] < 0) { ring[std::size_t(y)] = ring[std::size_t(x)] + 1; queue.push_back(y); }
+        }
+      }
+    }
+    // the fan of p, from the untagged edge p q_untagged across the faces to the other border edge
+    std::vector<std::array<double, 2> > pos(n, {{0, 0}});
+    std::vector<char> placed(n, 0);
+    std::vector<char> face_done(S.number_of_faces() + S.number_of_removed_faces(), 0);
+    placed[std::size_t(p)] = 1;
+    H h = halfedge(p, q_untagged, S).first; // p -> q
+    bool forward = !is_border(h, S);        // walk p->q, p->r, ... through face(h)
+    if(!forward) h = opposite(h, S);        // q -> p, interior
+    double theta = 0;
+    V cur = q_untagged;
+    {
+      const double r = len(p, cur);
+      pos[std::size_t(cur)] = {{r, 0}};
+      placed[std::size_t(cur)] = 1;
+    }
+    std::deque<F> queue;
+    for(std::size_t guard = 0; guard < 1000; ++guard) {
+      if(is_border(h, S)) break;
+      const F f = face(h, S);
+      V nxt;
+      H h_next;
+      if(forward) { // h = p -> cur, face (p, cur, nxt)
+        nxt = target(next(h, S), S);
+        h_next = opposite(prev(h, S), S); // p -> nxt
+      } else {      // h = cur -> p, face (cur, p, nxt)
+        nxt = target(next(h, S), S);
+        h_next = opposite(next(h, S), S); // nxt -> p
+      }
+      theta += angle_at(p, cur, nxt);
+      const double r = len(p, nxt);
+      if(!placed[std::size_t(nxt)]) { pos[std::size_t(nxt)] = {{r * std::cos(theta), r * std::sin(theta)}}; placed[std::size_t(nxt)] = 1; }
+      face_done[std::size_t(f)] = 1;
+      queue.push_back(f);
+      cur = nxt;
+      h = h_next;
+    }
+    fit.wedge_angle = theta;
+    // unfold outwards: a face with two placed vertices gets its third on the side away from
+    // the face it was reached from
+    while(!queue.empty()) {
+      const F f = queue.front();
+      queue.pop_front();
+      for(H g : CGAL::halfedges_around_face(halfedge(f, S), S)) {
+        const H o = opposite(g, S);
+        if(is_border(o, S)) continue;
+        const F f2 = face(o, S);
+        if(face_done[std::size_t(f2)]) continue;
+        const V a = source(g, S), b = target(g, S), c = target(next(o, S), S), c_old = target(next(g, S), S);
+        if(ring[std::size_t(c)] < 0 || !placed[std::size_t(a)] || !placed[std::size_t(b)]) continue;
+        face_done[std::size_t(f2)] = 1;
+        if(!placed[std::size_t(c)]) {
+          const double ab = len(a, b), ac = len(a, c), bc = len(b, c);
+          const double ex = (pos[std::size_t(b)][0] - pos[std::size_t(a)][0]) / ab,
+                       ey = (pos[std::size_t(b)][1] - pos[std::size_t(a)][1]) / ab;
+          const double x = (ac * ac - bc * bc + ab * ab) / (2 * ab);
+          const double y = std::sqrt((std::max)(0., ac * ac - x * x));
+          // side of the old third vertex
+          const double ox = pos[std::size_t(c_old)][0] - pos[std::size_t(a)][0],
+                       oy = pos[std::size_t(c_old)][1] - pos[std::size_t(a)][1];
+          const double side = ex * oy - ey * ox;
+          const double s = side > 0 ? -1. : 1.;
+          pos[std::size_t(c)] = {{pos[std::size_t(a)][0] + x * ex - s * y * ey, pos[std::size_t(a)][1] + x * ey + s * y * ex}};
+          placed[std::size_t(c)] = 1;
+        }
+        queue.push_back(f2);
+      }
+    }
+    const double omega = fit.wedge_angle;
+    const double pi = 3.14159265358979323846;
+    for(int k = 0; k < 3; ++k) fit.exponents[std::size_t(k)] = (2 * k + 1) * pi / (2 * omega);
+    for(std::size_t i = 0; i < n; ++i)
+      if(placed[i] && i != std::size_t(p)) sample.push_back(i);
+    fit.number_of_samples = sample.size();
+    A.resize(Eigen::Index(sample.size()), 3);
+    for(std::size_t k = 0; k < sample.size(); ++k) {
+      const double x = pos[sample[k]][0], y = pos[sample[k]][1];
+      const double r = std::sqrt(x * x + y * y);
+      double th = std::atan2(y, x);
+      if(th < 0) th += 2 * pi;
+      if(th > 0.5 * (omega + 2 * pi)) th -= 2 * pi; // just below the untagged side
+      fit.radius = (std::max)(fit.radius, r);
+      for(int c = 0; c < 3; ++c) {
+        const double l = fit.exponents[std::size_t(c)];
+        A(Eigen::Index(k), c) = std::pow(r, l) * std::sin(l * th);
+      }
+    }
+    ok = sample.size() >= 3;
+    if(ok) pinv = A.completeOrthogonalDecomposition().pseudoInverse();
+  }
+
+  // the coefficients of u - u(p)
+  std::array<double, 3> coefficients(const std::vector<double>& u) const
+  {
+    Eigen::VectorXd b(Eigen::Index(sample.size()));
+    for(std::size_t k = 0; k < sample.size(); ++k) b[Eigen::Index(k)] = u[sample[k]] - u[fit.sheet_vertex];
+    const Eigen::VectorXd c = pinv * b;
+    return {{c[0], c[1], c[2]}};
+  }
+
+  Reflex_corner_fit evaluate(const std::vector<double>& u) const
+  {
+    Reflex_corner_fit f = fit;
+    f.coefficients = coefficients(u);
+    Eigen::VectorXd b(Eigen::Index(sample.size()));
+    double umax = 0;
+    for(std::size_t k = 0; k < sample.size(); ++k) {
+      b[Eigen::Index(k)] = u[sample[k]] - u[fit.sheet_vertex];
+      umax = (std::max)(umax, std::abs(b[Eigen::Index(k)]));
+    }
+    const Eigen::Vector3d c(f.coefficients[0], f.coefficients[1], f.coefficients[2]);
+    f.rms_residual = sample.empty() ? 0. : std::sqrt((A * c - b).squaredNorm() / double(sample.size()));
+    f.relative_c1 = umax > 0 ? f.coefficients[0] * std::pow(f.radius, f.exponents[0]) / umax : 0.;
+    return f;
+  }
+};
+
+// The reflex corners of the cornered loop as vertices of S, with the neighbour of each along
+// its untagged segment. Returns "" or why the input is outside the supported class.
+template <typename TriangleMesh, typename Cover>
+std::string reflex_corners_of_cover(const Feasibility_report<TriangleMesh>& report, const Cover& cover,
+                                    std::vector<std::array<std::size_t, 3> >& corners) // (p, q, boundary)
+{
+  corners.clear();
+  const auto& S = cover.sheet();
+  const auto& loop = report.boundary_loops[cover.cornered_loop()];
+  for(std::size_t c : loop.corners) {
+    if(loop.targets[c] == -2) return "a corner has n = -2 (slit): not supported";
+    if(loop.targets[c] != -1) continue;
+    const auto p = cover.sheet_vertex_of_input(loop.vertices[c]);
+    bool found = false;
+    for(const auto& seg : cover.segments()) {
+      if(seg.tagged || seg.halfedges.empty()) continue;
+      std::size_t q;
+      if(seg.first_corner == c) q = std::size_t(target(seg.halfedges.front(), S));
+      else if(seg.last_corner == c) q = std::size_t(source(seg.halfedges.back(), S));
+      else continue;
+      const int b = cover.sheet_boundary_of(p);
+      if(b < 0) return "internal: a reflex corner is not on a boundary of the cover";
+      corners.push_back({{std::size_t(p), q, std::size_t(b)}});
+      found = true;
+      break;
+    }
+    if(!found) return "internal: no untagged segment found at a reflex corner";
+  }
+  return "";
+}
+
+// The leaf space of the height u on S: the metric tree whose nodes are the connected pieces of
+// the levels `levels` (sorted, distinct) and whose edges are the connected components of the
+// open slabs between consecutive levels, plus the Tree_point of every vertex of S.
+template <typename Mesh>
+void leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const std::vector<double>& u,
+                     const std::vector<double>& boundary_height, const std::vector<double>& levels,
+                     Metric_tree& tree, std::vector<Tree_point>& map, Tree_harmonic_map_report& r)
+{
+  typedef typename Mesh::Vertex_index V;
+  typedef typename Mesh::Face_index F;
+  const double range = levels.back() - levels.front();
+  const double eps = 1e-9 * (range > 0 ? range : 1.);
+  auto level_of = [&](double h) { // index of a level within eps, or -1
+    const auto it = std::lower_bound(levels.begin(), levels.end(), h - eps);
+    if(it != levels.end() && std::abs(*it - h) <= eps) return int(it - levels.begin());
+    return -1;
+  };
+  auto slab_of = [&](double h) { // the slab k: levels[k] < h < levels[k+1] (clamped)
+    long k = long(std::upper_bound(levels.begin(), levels.end(), h) - levels.begin()) - 1;
+    return std::size_t((std::max)(0L, (std::min)(k, long(levels.size()) - 2)));
+  };
+  const std::size_t nf = S.number_of_faces() + S.number_of_removed_faces();
+  std::vector<std::size_t> slab(nf, 0), comp(nf, std::size_t(-1));
+  for(F f : faces(S)) {
+    double c = 0;
+    for(V v : CGAL::vertices_around_face(halfedge(f, S), S)) c += u[std::size_t(v)];
+    slab[std::size_t(f)] = slab_of(c / 3);
+  }
+  // components of the slabs: flood across edges between faces of the same slab
+  std::size_t ncomp = 0;
+  std::vector<std::size_t> comp_slab;
+  for(F f0 : faces(S)) {
+    if(comp[std::size_t(f0)] != std::size_t(-1)) continue;
+    std::deque<F> queue(1, f0);
+    comp[std::size_t(f0)] = ncomp;
+    while(!queue.empty()) {
+      const F f = queue.front();
+      queue.pop_front();
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, S), S)) {
+        const auto o = opposite(h, S);
+        if(is_border(o, S)) continue;
+        const F g = face(o, S);
+        if(comp[std::size_t(g)] != std::size_t(-1) || slab[std::size_t(g)] != slab[std::size_t(f)]) continue;
+        comp[std::size_t(g)] = ncomp;
+        queue.push_back(g);
+      }
+    }
+    comp_slab.push_back(slab[std::size_t(f0)]);
+    ++ncomp;
+  }
+  // union-find on the component ends (2c bottom, 2c+1 top) and the boundaries (2 ncomp + i)
+  const std::size_t nb = boundary_height.size();
+  std::vector<std::size_t> parent(2 * ncomp + nb);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](std::size_t x) {
+    while(parent[x] != x) { parent[x] = parent[parent[x]]; x = parent[x]; }
+    return x;
+  };
+  auto unite = [&](std::size_t a, std::size_t b) { parent[find(a)] = find(b); };
+  for(F f : faces(S))
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, S), S)) {
+      const auto o = opposite(h, S);
+      if(is_border(o, S)) continue;
+      const F g = face(o, S);
+      const std::size_t a = slab[std::size_t(f)], b = slab[std::size_t(g)];
+      if(a < b) unite(2 * comp[std::size_t(f)] + 1, 2 * comp[std::size_t(g)]);
+    }
+  for(F f : faces(S))
+    for(V v : CGAL::vertices_around_face(halfedge(f, S), S)) {
+      const int b = fixed[std::size_t(v)];
+      if(b < 0) continue;
+      const int k = level_of(boundary_height[std::size_t(b)]);
+      const std::size_t s = slab[std::size_t(f)], c = comp[std::size_t(f)];
+      if(k == int(s)) unite(2 * ncomp + std::size_t(b), 2 * c);
+      else if(k == int(s) + 1) unite(2 * ncomp + std::size_t(b), 2 * c + 1);
+    }
+  // nodes
+  tree = Metric_tree();
+  std::vector<std::size_t> node_of_root(parent.size(), std::size_t(-1));
+  auto node = [&](std::size_t x, double h) {
+    const std::size_t root = find(x);
+    if(node_of_root[root] == std::size_t(-1)) node_of_root[root] = tree.add_node(h);
+    return node_of_root[root];
+  };
+  std::vector<std::size_t> comp_edge(ncomp);
+  for(std::size_t c = 0; c < ncomp; ++c) {
+    const std::size_t a = node(2 * c, levels[comp_slab[c]]), b = node(2 * c + 1, levels[comp_slab[c] + 1]);
+    comp_edge[c] = tree.add_edge(a, b);
+  }
+  tree.boundary_node.resize(nb);
+  for(std::size_t i = 0; i < nb; ++i) tree.boundary_node[i] = node(2 * ncomp + i, boundary_height[i]);
+  tree.partner.resize(nb);
+  std::iota(tree.partner.begin(), tree.partner.end(), 0);
+  // the map: a vertex inside a slab goes to the edge of an incident face of that slab; a
+  // vertex on a level to the corresponding end of an incident face's edge
+  map.assign(S.number_of_vertices(), Tree_point());
+  r.number_of_unresolved_vertices = 0;
+  for(V v : vertices(S)) {
+    const std::size_t i = std::size_t(v);
+    const int k = level_of(u[i]);
+    bool done = false;
+    F best_face;
+    double best_gap = std::numeric_limits<double>::infinity();
+    for(F f : CGAL::faces_around_target(halfedge(v, S), S)) {
+      if(f == Mesh::null_face()) continue;
+      const std::size_t s = slab[std::size_t(f)];
+      const std::size_t e = comp_edge[comp[std::size_t(f)]];
+      if(k >= 0 && (int(s) == k || int(s) + 1 == k)) {
+        map[i].edge = e;
+        map[i].t = int(s) == k ? 0. : tree.edge_length(e);
+        done = true;
+        break;
+      }
+      if(k < 0 && levels[s] < u[i] && u[i] < levels[s + 1]) {
+        map[i].edge = e;
+        map[i].t = u[i] - levels[s];
+        done = true;
+        break;
+      }
+      const double gap = (std::max)(levels[s] - u[i], u[i] - levels[s + 1]);
+      if(gap < best_gap) { best_gap = gap; best_face = f; }
+    }
+    if(!done) {
+      ++r.number_of_unresolved_vertices;
+      if(best_face != Mesh::null_face()) {
+        const std::size_t e = comp_edge[comp[std::size_t(best_face)]];
+        map[i].edge = e;
+        map[i].t = (std::max)(0., (std::min)(tree.edge_length(e), u[i] - tree.node_height[tree.edge_nodes[e][0]]));
+      }
+    }
+  }
+}
+
+// The sorted distinct heights of the boundaries.
+inline std::vector<double> distinct_levels(const std::vector<double>& h)
+{
+  std::vector<double> levels(h);
+  std::sort(levels.begin(), levels.end());
+  const double range = levels.empty() ? 0. : levels.back() - levels.front();
+  const double eps = 1e-12 * (range > 0 ? range : 1.);
+  levels.erase(std::unique(levels.begin(), levels.end(), [eps](double a, double b) { return std::abs(a - b) <= eps; }),
+               levels.end());
+  return levels;
+}
+
+inline double seconds_from(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Checks that the cover is in the class handled here: every boundary swap-invariant (no
+// corner-free loop), so the sheet swap acts trivially on the tree.
+template <typename Cover>
+std::string check_tree_cover(const Cover& cover)
+{
+  if(cover.status() != Status::OK) return "the partial double cover is not usable: " + cover.message();
+  for(const auto& b : cover.boundaries())
+    if(b.partner != std::size_t(&b - &cover.boundaries()[0]))
+      return "the cover has corner-free loops (holes): their two copies need partnered legs, not supported by the tree "
+             "map yet";
+  return "";
+}
+
+// u on S for the boundary heights of `target`, its leaf-space tree, and the map into `target`.
+template <typename Cover>
+Tree_harmonic_map_report one_sheet_tree_map(const Cover& cover, Sheet_height_problem& H,
+                                            const std::vector<double>& heights, std::vector<double>& u,
+                                            Metric_tree& tree, std::vector<Tree_point>& map)
+{
+  Tree_harmonic_map_report r;
+  r.boundary_heights = heights;
+  const auto t0 = std::chrono::steady_clock::now();
+  if(!H.solve(heights, u)) {
+    r.status = Status::SOLVER_FAILED;
+    r.message = "the back substitution failed";
+    return r;
+  }
+  r.time_solves += seconds_from(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  const std::vector<double> levels = distinct_levels(heights);
+  if(levels.size() < 2) {
+    r.status = Status::INVALID_PARAMETER;
+    r.message = "every boundary has the same height: the map is constant";
+    return r;
+  }
+  leaf_space_tree(cover.sheet(), H.fixed, u, heights, levels, tree, map, r);
+  r.time_tree = seconds_from(t1);
+  r.energy = H.energy(u);
+  for(const Weighted_edge& e : H.edges)
+    if(e.w > 0) r.lift_defect = (std::max)(r.lift_defect, tree.distance(map[e.i], map[e.j]) - std::abs(u[e.i] - u[e.j]));
+  if(!tree.is_tree()) {
+    r.status = Status::INVALID_FOLIATION;
+    r.message = "the leaf space of the height is not a tree: " + tree.describe();
+    return r;
+  }
+  r.status = Status::OK;
+  std::ostringstream msg;
+  msg << "tree map: " << tree.describe() << "; energy " << r.energy;
+  r.message = msg.str();
+  tree.message = r.message;
+  return r;
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief estimates the singular coefficients of a function `u` on the sheet `S = cover.sheet()`
+  at every reflex corner of the cornered loop (see `Reflex_corner_fit`).
+
+  The local polar coordinates are obtained by unfolding the triangles within
+  `reflex_fit_rings` rings of the corner into the plane, from the untagged segment (at angle
+  `0`) across the fan of the corner (angles accumulated from the triangle angles) and then face
+  by face from the edge lengths: exact on developable surfaces, a second-order approximation on
+  curved ones. The fit is unweighted least squares on the three modes.
+
+  \param report the feasibility analysis the cover was built from
+  \param cover the partial double cover
+  \param u the function, indexed by the vertices of `cover.sheet()`
+  \param np optional named parameters: `reflex_fit_rings` (`std::size_t`, default `3`)
+  \return one fit per reflex corner, in the order of the cornered loop; empty if the loop has a
+     slit corner (`n = -2`)
+*/
+template <typename TriangleMesh, typename GeomTraits, typename NamedParameters = parameters::Default_named_parameters>
+std::vector<Reflex_corner_fit> estimate_reflex_corner_coefficients(const Feasibility_report<TriangleMesh>& report,
+                                                                   const Partial_double_cover<TriangleMesh, GeomTraits>& cover,
+                                                                   const std::vector<double>& u,
+                                                                   const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex Vertex;
+  const std::size_t rings = choose_parameter(get_parameter(np, fqm_np::reflex_fit_rings), std::size_t(3));
+  std::vector<std::array<std::size_t, 3> > corners;
+  std::vector<Reflex_corner_fit> out;
+  if(!internal::reflex_corners_of_cover(report, cover, corners).empty()) return out;
+  for(const auto& c : corners) {
+    internal::Reflex_corner_chart chart;
+    chart.build(cover.sheet(), Vertex(typename Vertex::size_type(c[0])), Vertex(typename Vertex::size_type(c[1])), rings);
+    chart.fit.boundary = c[2];
+    out.push_back(chart.evaluate(u));
+  }
+  return out;
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief computes the harmonic map of the one-sheet problem of `cover` into the metric tree
+  `target`, whose boundary `i` sits at node `target.boundary_node[i]` of height `h_i`.
+
+  The sheet swap acts trivially on such a tree (the cover must have no corner-free loop: every
+  boundary is an untagged segment, swap-invariant), and the height function `h` of the tree is
+  `1`-Lipschitz, so for any map `psi` into the tree with the boundary data, `h o psi` is a
+  scalar function with the same Dirichlet data and at most the same energy. Hence if the scalar
+  harmonic function `u` (Dirichlet `h_i` on boundary `i`, Neumann on the tagged segments; the
+  intrinsic Delaunay Laplacian of `S`) lifts to the tree, i.e. the tree is the leaf space of `u`,
+  the lift is the harmonic map. This function solves for `u` (one factorisation, one back
+  substitution), builds the leaf space of `u` (the connected pieces of the boundary levels are
+  its nodes; the connected components of the open slabs between consecutive levels are its
+  edges) and checks that it is `target` (`same_metric_tree()`); the map then is the lift.
+
+  \param report the feasibility analysis the cover was built from
+  \param cover the partial double cover, without corner-free loops
+  \param target the tree
+  \param out receives the map: `out[s]` for the vertex `s` of `cover.sheet()`, a point of the leaf space
+     tree, which is `target` up to the numbering of nodes and edges (returned in `leaf_space`)
+  \param leaf_space receives the leaf-space tree of `u`
+  \return the report; `Status::INVALID_FOLIATION` if the leaf space is not `target`
+*/
+template <typename TriangleMesh, typename GeomTraits, typename NamedParameters = parameters::Default_named_parameters>
+Tree_harmonic_map_report compute_one_sheet_tree_harmonic_map(const Feasibility_report<TriangleMesh>& report,
+                                                             const Partial_double_cover<TriangleMesh, GeomTraits>& cover,
+                                                             const Metric_tree& target, std::vector<Tree_point>& out,
+                                                             Metric_tree& leaf_space,
+                                                             const NamedParameters& np = parameters::default_values())
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  Tree_harmonic_map_report r;
+  r.message = internal::check_tree_cover(cover);
+  if(!r.message.empty()) return r;
+  if(target.boundary_node.size() != cover.number_of_boundaries()) {
+    r.message = "the tree does not have one boundary node per boundary of the cover";
+    return r;
+  }
+  std::vector<double> heights(cover.number_of_boundaries());
+  for(std::size_t i = 0; i < heights.size(); ++i) heights[i] = target.node_height[target.boundary_node[i]];
+  internal::Sheet_height_problem H;
+  H.build(cover, np);
+  r.time_laplacian = internal::seconds_from(t0);
+  if(!H.ok) { r.status = Status::SOLVER_FAILED; r.message = "the factorisation of the sheet Laplacian failed"; return r; }
+  std::vector<double> u;
+  Tree_harmonic_map_report m = internal::one_sheet_tree_map(cover, H, heights, u, leaf_space, out);
+  m.time_laplacian = r.time_laplacian;
+  m.factorizations = H.factorizations;
+  m.solves = H.solves;
+  m.corners = estimate_reflex_corner_coefficients(report, cover, u, np);
+  m.max_abs_c1 = 0;
+  for(const auto& c : m.corners) m.max_abs_c1 = (std::max)(m.max_abs_c1, std::abs(c.coefficients[0]));
+  if(m.ok() && !same_metric_tree(leaf_space, target, 1e-6)) {
+    m.status = Status::INVALID_FOLIATION;
+    m.message = "the leaf space of the height is not the target tree (the map would need a fold): leaf space " +
+                leaf_space.describe() + "; target " + target.describe();
+  }
+  m.time_total = internal::seconds_from(t0);
+  return m;
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief chooses the metric tree of a surface with one cornered loop, reflex corners and no
+  corner-free loop, and computes the harmonic map of the one-sheet problem into it (step 4 and 5
+  beyond the star).
+
+  <b>Construction.</b> Let `phi_j` be the harmonic measure of boundary `j` of the cover on the
+  sheet (Dirichlet `1` on boundary `j`, `0` on the others, Neumann on the tagged segments): one
+  factorisation, one back substitution per boundary. For heights `h` of the boundaries the
+  height is `u = sum_j h_j phi_j`, linear in `h`, and so is its coefficient `c1(p)` at each
+  reflex corner `p` (`estimate_reflex_corner_coefficients()`): `c1(p) = sum_j C_pj h_j`. Constant
+  heights give `c1 = 0`, so the conditions `C h = 0` are solved on the complement of the
+  constants: `h` is the right singular vector of smallest singular value of `C` restricted to
+  that complement. Boundaries whose heights agree to `level_tolerance` times the height range
+  are then grouped (they share a node of the tree: the two reflex segments of a T, the tops of
+  the arms of a U are not grouped, their nodes differ by the leaf-space construction only if
+  their regions differ) and the conditions are solved again with one unknown per group, until
+  the grouping is stable. The sign of `h` is chosen so that boundary `0` lies at or below the
+  mean height, the heights are translated to start at `0`, and scaled so that the Dirichlet
+  energy of `u` equals the area of the surface (mean squared gradient `1`: on a flat rectilinear
+  domain the heights are the segments' coordinates). The tree is the leaf space of `u`
+  (`compute_one_sheet_tree_harmonic_map()`): its leaves are the boundaries without a reflex
+  corner, its internal nodes carry the pinned boundaries.
+
+  \param report the feasibility analysis (with `allow_concave_corners(true)`)
+  \param cover the partial double cover
+  \param tree receives the tree
+  \param out receives the map on the vertices of `cover.sheet()`
+  \param np optional named parameters: `reflex_fit_rings` (`std::size_t`, default `3`),
+    `level_tolerance` (`double`, default `1e-3`)
+  \return the report, with the heights, the fits before (equally spaced heights in the order of the
+    chosen ones) and after, and the singular values of the reduced conditions
+*/
+template <typename TriangleMesh, typename GeomTraits, typename NamedParameters = parameters::Default_named_parameters>
+Tree_harmonic_map_report compute_reflex_corner_foliation(const Feasibility_report<TriangleMesh>& report,
+                                                         const Partial_double_cover<TriangleMesh, GeomTraits>& cover,
+                                                         Metric_tree& tree, std::vector<Tree_point>& out,
+                                                         const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex Vertex;
+  const auto t0 = std::chrono::steady_clock::now();
+  Tree_harmonic_map_report r;
+  r.message = internal::check_tree_cover(cover);
+  if(!r.message.empty()) return r;
+  const std::size_t rings = choose_parameter(get_parameter(np, fqm_np::reflex_fit_rings), std::size_t(3));
+  const double level_tol = choose_parameter(get_parameter(np, fqm_np::level_tolerance), 1e-3);
+  std::vector<std::array<std::size_t, 3> > corners;
+  r.message = internal::reflex_corners_of_cover(report, cover, corners);
+  if(!r.message.empty()) return r;
+  const std::size_t N = cover.number_of_boundaries(), R = corners.size();
+  if(N < 2) { r.message = "the cover has fewer than two boundaries"; return r; }
+
+  internal::Sheet_height_problem H;
+  H.build(cover, np);
+  r.time_laplacian = internal::seconds_from(t0);
+  if(!H.ok) { r.status = Status::SOLVER_FAILED; r.message = "the factorisation of the sheet Laplacian failed"; return r; }
+
+  // basis solutions, one back substitution each
+  auto t1 = std::chrono::steady_clock::now();
+  std::vector<std::vector<double> > phi(N);
+  for(std::size_t j = 0; j < N; ++j) {
+    std::vector<double> e(N, 0.);
+    e[j] = 1;
+    if(!H.solve(e, phi[j])) { r.status = Status::SOLVER_FAILED; r.message = "a back substitution failed"; return r; }
+  }
+  r.time_solves = internal::seconds_from(t1);
+
+  // the condition matrix C (R x N)
+  t1 = std::chrono::steady_clock::now();
+  std::vector<internal::Reflex_corner_chart> charts(R);
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(Eigen::Index(R), Eigen::Index(N));
+  for(std::size_t p = 0; p < R; ++p) {
+    charts[p].build(cover.sheet(), Vertex(typename Vertex::size_type(corners[p][0])),
+                    Vertex(typename Vertex::size_type(corners[p][1])), rings);
+    charts[p].fit.boundary = corners[p][2];
+    if(!charts[p].ok) { r.status = Status::INVALID_PARAMETER; r.message = "too few vertices around a reflex corner for the fit"; return r; }
+    for(std::size_t j = 0; j < N; ++j) C(Eigen::Index(p), Eigen::Index(j)) = charts[p].coefficients(phi[j])[0];
+  }
+  r.time_fits = internal::seconds_from(t1);
+
+  // solve C G y = 0 on the complement of the constants, G the grouping (boundary -> group)
+  std::vector<std::size_t> group(N);
+  std::iota(group.begin(), group.end(), 0);
+  std::vector<double> h(N, 0.);
+  for(int pass = 0; pass < 8; ++pass) {
+    const std::size_t ng = *std::max_element(group.begin(), group.end()) + 1;
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(Eigen::Index(N), Eigen::Index(ng));
+    for(std::size_t j = 0; j < N; ++j) G(Eigen::Index(j), Eigen::Index(group[j])) = 1;
+    if(ng < 2) { r.status = Status::INVALID_PARAMETER; r.message = "all boundaries at one level"; return r; }
+    // orthonormal basis of the vectors y of R^ng with G y orthogonal to the constant vector of R^N
+    Eigen::VectorXd w = G.transpose() * Eigen::VectorXd::Ones(Eigen::Index(N)); // group sizes
+    Eigen::MatrixXd M = Eigen::MatrixXd::Identity(Eigen::Index(ng), Eigen::Index(ng));
+    M.col(0) = w;
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(M);
+    Eigen::MatrixXd Qfull = qr.householderQ();
+    Eigen::MatrixXd Q = Qfull.rightCols(Eigen::Index(ng - 1)); // orthogonal to w
+    Eigen::VectorXd y;
+    if(R == 0) y = Q.col(0);
+    else {
+      Eigen::MatrixXd CQ = C * G * Q;
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(CQ, Eigen::ComputeFullV);
+      y = Q * svd.matrixV().col(svd.matrixV().cols() - 1);
+      r.condition_singular_values.assign(svd.singularValues().data(),
+                                         svd.singularValues().data() + svd.singularValues().size());
+    }
+    Eigen::VectorXd hv = G * y;
+    for(std::size_t j = 0; j < N; ++j) h[j] = hv[Eigen::Index(j)];
+    // regroup
+    const double hmin = *std::min_element(h.begin(), h.end()), hmax = *std::max_element(h.begin(), h.end());
+    const double tol = level_tol * (hmax - hmin);
+    std::vector<std::size_t> order(N);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&h](std::size_t a, std::size_t b) { return h[a] < h[b]; });
+    std::vector<std::size_t> new_group(N);
+    std::size_t g = 0;
+    for(std::size_t k = 0; k < N; ++k) {
+      if(k > 0 && h[order[k]] - h[order[k - 1]] > tol) ++g;
+      new_group[order[k]] = g;
+    }
+    // canonical numbering: by first boundary
+    std::vector<std::size_t> renum(N, std::size_t(-1));
+    std::size_t next = 0;
+    for(std::size_t j = 0; j < N; ++j) {
+      if(renum[new_group[j]] == std::size_t(-1)) renum[new_group[j]] = next++;
+      new_group[j] = renum[new_group[j]];
+    }
+    // grouped heights must be exactly equal in the end: repeat if the grouping changed
+    bool same = true;
+    for(std::size_t a = 0; a < N && same; ++a)
+      for(std::size_t b = 0; b < N && same; ++b) same = (group[a] == group[b]) == (new_group[a] == new_group[b]);
+    group = new_group;
+    if(same) break;
+  }
+  // sign, translation, scale
+  const double mean = std::accumulate(h.begin(), h.end(), 0.) / double(N);
+  if(h[0] > mean) for(double& x : h) x = -x;
+  const double hmin = *std::min_element(h.begin(), h.end());
+  for(double& x : h) x -= hmin;
+  std::vector<double> u(H.n, 0.);
+  for(std::size_t j = 0; j < N; ++j)
+    for(std::size_t i = 0; i < H.n; ++i) u[i] += h[j] * phi[j][i];
+  double area = 0;
+  {
+    const auto& S = cover.sheet();
+    for(auto f : faces(S)) {
+      const auto hf = halfedge(f, S);
+      area += std::sqrt(CGAL::to_double(CGAL::squared_area(S.point(source(hf, S)), S.point(target(hf, S)),
+                                                           S.point(target(next(hf, S), S)))));
+    }
+  }
+  const double E = H.energy(u);
+  if(!(E > 0)) { r.status = Status::INVALID_PARAMETER; r.message = "the chosen height is constant"; return r; }
+  const double scale = std::sqrt(area / E);
+  for(double& x : h) x *= scale;
+  // snap the groups to one height
+  {
+    std::vector<double> sum(N, 0.), cnt(N, 0.);
+    for(std::size_t j = 0; j < N; ++j) { sum[group[j]] += h[j]; cnt[group[j]] += 1; }
+    for(std::size_t j = 0; j < N; ++j) h[j] = sum[group[j]] / cnt[group[j]];
+  }
+
+  // "before": equally spaced heights in the order of the chosen ones, same range
+  {
+    const std::vector<double> levels = internal::distinct_levels(h);
+    std::vector<double> h0(N);
+    for(std::size_t j = 0; j < N; ++j) {
+      const std::size_t k = std::size_t(std::lower_bound(levels.begin(), levels.end(), h[j] - 1e-12 * levels.back()) - levels.begin());
+      h0[j] = levels.size() > 1 ? levels.back() * double(k) / double(levels.size() - 1) : 0.;
+    }
+    r.initial_max_abs_c1 = 0;
+    for(std::size_t p = 0; p < R; ++p) {
+      double c = 0;
+      for(std::size_t j = 0; j < N; ++j) c += C(Eigen::Index(p), Eigen::Index(j)) * h0[j];
+      r.initial_max_abs_c1 = (std::max)(r.initial_max_abs_c1, std::abs(c));
+    }
+  }
+
+  Tree_harmonic_map_report m = internal::one_sheet_tree_map(cover, H, h, u, tree, out);
+  m.time_laplacian = r.time_laplacian;
+  m.time_solves += r.time_solves;
+  m.time_fits = r.time_fits;
+  m.factorizations = H.factorizations;
+  m.solves = H.solves;
+  m.initial_max_abs_c1 = r.initial_max_abs_c1;
+  m.condition_singular_values = r.condition_singular_values;
+  m.max_abs_c1 = 0;
+  for(std::size_t p = 0; p < R; ++p) {
+    m.corners.push_back(charts[p].evaluate(u));
+    m.max_abs_c1 = (std::max)(m.max_abs_c1, std::abs(m.corners.back().coefficients[0]));
+  }
+  if(m.ok()) {
+    for(std::size_t p = 0; p < R; ++p)
+      if(!tree.is_pinned(corners[p][2])) {
+        m.status = Status::INVALID_FOLIATION;
+        m.message = "the boundary of a reflex corner is not at an internal node of the tree: " + tree.describe();
+        break;
+      }
+  }
+  if(m.ok()) {
+    std::ostringstream msg;
+    msg << "reflex-corner tree: " << tree.describe() << "; max |c1| " << m.max_abs_c1 << " (equally spaced heights: "
+        << m.initial_max_abs_c1 << "); energy " << m.energy;
+    m.message = msg.str();
+    tree.message = m.message;
+  }
+  m.time_total = internal::seconds_from(t0);
+  return m;
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief the harmonic map on the partial double cover `D = cover.mesh()` into the tree of the
+  one-sheet problem: the sheet swap acts trivially on the tree, so the map of a vertex `d` of
+  `D` is the one-sheet map of `cover.sheet_vertex(d)`.
+
+  With `solve_on_one_sheet(false)` the height is solved on `D` itself (Dirichlet `h_i` on
+  boundary `i` of `D`, the Laplacian of `D` being the mirror of the sheet's), as an independent
+  check: the result is then swap-symmetric and its energy twice the one-sheet energy.
+
+  \param cover the partial double cover
+  \param tree a tree returned by `compute_reflex_corner_foliation()` or `compute_one_sheet_tree_harmonic_map()`
+  \param sheet_map the one-sheet map returned with it
+  \param out receives the map, indexed by the vertices of `D`
+  \param heights receives the height on `D`
+  \param np optional named parameter `solve_on_one_sheet` (default `true`)
+  \return the report; its energy is the energy on `D`
+*/
+template <typename TriangleMesh, typename GeomTraits, typename NamedParameters = parameters::Default_named_parameters>
+Tree_harmonic_map_report compute_cover_tree_harmonic_map(const Partial_double_cover<TriangleMesh, GeomTraits>& cover,
+                                                         const Metric_tree& tree, const std::vector<Tree_point>& sheet_map,
+                                                         std::vector<Tree_point>& out, std::vector<double>& heights,
+                                                         const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex Vertex;
+  const auto t0 = std::chrono::steady_clock::now();
+  Tree_harmonic_map_report r;
+  r.message = internal::check_tree_cover(cover);
+  if(!r.message.empty()) return r;
+  const auto& D = cover.mesh();
+  const std::size_t n = D.number_of_vertices();
+  const bool one_sheet = choose_parameter(get_parameter(np, fqm_np::solve_on_one_sheet), true);
+  std::vector<double> bh(cover.number_of_boundaries());
+  for(std::size_t i = 0; i < bh.size(); ++i) bh[i] = tree.node_height[tree.boundary_node[i]];
+  r.boundary_heights = bh;
+  out.assign(n, Tree_point());
+  heights.assign(n, 0.);
+  // the mirrored Laplacian of D (used for the energy either way)
+  std::size_t flips = 0;
+  std::vector<internal::Weighted_edge> sedges = internal::sheet_weights(cover, np, flips);
+  std::vector<internal::Weighted_edge> dedges;
+  for(const internal::Weighted_edge& e : sedges)
+    for(int k = 0; k < 2; ++k)
+      dedges.push_back(internal::Weighted_edge{std::size_t(cover.cover_vertex(Vertex(typename Vertex::size_type(e.i)), k)),
+                                               std::size_t(cover.cover_vertex(Vertex(typename Vertex::size_type(e.j)), k)),
+                                               (std::max)(0., e.w), false});
+  if(one_sheet) {
+    for(Vertex d : vertices(D)) {
+      out[std::size_t(d)] = sheet_map[std::size_t(cover.sheet_vertex(d))];
+      heights[std::size_t(d)] = tree.height(out[std::size_t(d)]);
+    }
+  } else {
+    std::vector<long> unknown(n, -1);
+    long m = 0;
+    for(Vertex d : vertices(D))
+      if(cover.boundary_of(d) < 0) unknown[std::size_t(d)] = m++;
+      else heights[std::size_t(d)] = bh[std::size_t(cover.boundary_of(d))];
+    std::vector<Eigen::Triplet<double> > trip;
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(m);
+    for(const internal::Weighted_edge& e : dedges) {
+      const long a = unknown[e.i], c = unknown[e.j];
+      if(a >= 0) trip.emplace_back(a, a, e.w);
+      if(c >= 0) trip.emplace_back(c, c, e.w);
+      if(a >= 0 && c >= 0) { trip.emplace_back(a, c, -e.w); trip.emplace_back(c, a, -e.w); }
+      if(a >= 0 && c < 0) b[a] += e.w * heights[e.j];
+      if(c >= 0 && a < 0) b[c] += e.w * heights[e.i];
+    }
+    Eigen::SparseMatrix<double> A(m, m);
+    A.setFromTriplets(trip.begin(), trip.end());
+    for(long c = 0; c < m; ++c)
+      if(!(A.coeff(c, c) > 0)) A.coeffRef(c, c) = 1;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > solver(A);
+    r.factorizations = 1;
+    r.solves = 1;
+    if(solver.info() != Eigen::Success) { r.status = Status::SOLVER_FAILED; r.message = "the factorisation on D failed"; return r; }
+    const Eigen::VectorXd x = solver.solve(b);
+    for(Vertex d : vertices(D))
+      if(unknown[std::size_t(d)] >= 0) heights[std::size_t(d)] = x[unknown[std::size_t(d)]];
+    // the tree point: the one-sheet point's edge, at the height found on D
+    for(Vertex d : vertices(D)) {
+      Tree_point p = sheet_map[std::size_t(cover.sheet_vertex(d))];
+      p.t = (std::max)(0., (std::min)(tree.edge_length(p.edge), heights[std::size_t(d)] - tree.node_height[tree.edge_nodes[p.edge][0]]));
+      out[std::size_t(d)] = p;
+    }
+  }
+  r.energy = 0;
+  for(const internal::Weighted_edge& e : dedges) {
+    const double dd = tree.distance(out[e.i], out[e.j]);
+    r.energy += e.w * dd * dd;
+  }
+  r.status = Status::OK;
+  r.message = one_sheet ? "cover map copied from the one-sheet map" : "cover map solved on D";
+  r.time_total = internal::seconds_from(t0);
+  return r;
+}
+
+} // namespace Foliation_quad_meshing
+} // namespace CGAL
+
+#endif // CGAL_FOLIATION_QUAD_MESHING_TREE_VALUED_HARMONIC_MAP_H

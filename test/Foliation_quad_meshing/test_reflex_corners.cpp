@@ -1,0 +1,346 @@
+// Copyright (c) 2026 The Foliation_quad_meshing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of reflex corners (issue 11): the metric tree target, the estimator of the singular
+// coefficient c1 at a reflex corner, the choice of the tree's lengths by superposition, and the
+// harmonic map into the tree, checked against mathematics on rectilinear domains (L, T, U,
+// staircase), flat and bent isometrically onto a cylinder, on both mesh types.
+
+#define BOOST_TEST_MODULE test_reflex_corners
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL/Foliation_quad_meshing/tree_valued_harmonic_map.h>
+
+#include "fqm_test_meshes.h"
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace FQM = CGAL::Foliation_quad_meshing;
+namespace FQMP = CGAL::Foliation_quad_meshing::parameters;
+
+namespace {
+
+// A rectilinear domain: the union of the unit cells (i, j) of `cells`, each split into k x k
+// squares of two right triangles (alternating diagonals).
+fqm_test::Soup cell_domain(const std::vector<std::pair<int, int> >& cells, int k)
+{
+  fqm_test::Soup s;
+  std::map<std::pair<int, int>, std::size_t> id;
+  auto vertex = [&](int x, int y) {
+    const auto key = std::make_pair(x, y);
+    auto it = id.find(key);
+    if(it != id.end()) return it->second;
+    s.points.emplace_back(double(x) / k, double(y) / k, 0.);
+    id[key] = s.points.size() - 1;
+    return s.points.size() - 1;
+  };
+  for(const auto& c : cells)
+    for(int j = 0; j < k; ++j)
+      for(int i = 0; i < k; ++i) {
+        const int x = c.first * k + i, y = c.second * k + j;
+        const std::size_t a = vertex(x, y), b = vertex(x + 1, y), cc = vertex(x + 1, y + 1), d = vertex(x, y + 1);
+        if((x + y) % 2 == 0) { s.faces.push_back({a, b, cc}); s.faces.push_back({a, cc, d}); }
+        else { s.faces.push_back({a, b, d}); s.faces.push_back({b, cc, d}); }
+      }
+  return s;
+}
+
+struct Shape
+{
+  std::string name;
+  std::vector<std::pair<int, int> > cells;
+  std::size_t nodes, edges;          // of the expected tree
+  std::size_t reflex;                // reflex corners
+  std::vector<double> edge_lengths;  // sorted
+};
+
+std::vector<Shape> shapes()
+{
+  return {
+    {"L", {{0, 0}, {1, 0}, {0, 1}}, 3, 2, 1, {1, 1}},
+    {"T", {{1, 0}, {1, 1}, {0, 2}, {1, 2}, {2, 2}}, 3, 2, 2, {1, 2}},
+    {"T with an off-centre stem", {{1, 0}, {1, 1}, {0, 2}, {1, 2}, {2, 2}, {3, 2}}, 3, 2, 2, {1, 2}},
+    {"U", {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {2, 1}}, 4, 3, 2, {1, 1, 1}},
+    {"staircase", {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {0, 2}}, 4, 3, 2, {1, 1, 1}},
+  };
+}
+
+template <typename Mesh>
+struct Setup
+{
+  Mesh mesh;
+  FQM::Feasibility_report<Mesh> report;
+  FQM::Partial_double_cover<Mesh> cover;
+};
+
+// Builds the cover whose untagged segments are horizontal (the tagging whose first untagged
+// segment has endpoints of equal y in the unbent domain, read through `flat_y`).
+template <typename Mesh>
+void build(const fqm_test::Soup& soup, Setup<Mesh>& s, bool horizontal_untagged = true)
+{
+  s.mesh = fqm_test::to_mesh<Mesh>(soup);
+  s.report = FQM::analyze_corner_preserving_feasibility(s.mesh, FQMP::allow_concave_corners(true));
+  BOOST_REQUIRE_MESSAGE(s.report.ok(), s.report.message);
+  for(int tagging = 0; tagging < 2; ++tagging) {
+    const FQM::Status st = FQM::make_partial_double_cover(s.mesh, s.report, s.cover, FQMP::tagging(tagging));
+    BOOST_REQUIRE_MESSAGE(st == FQM::Status::OK, s.cover.message());
+    const auto& S = s.cover.sheet();
+    for(const auto& seg : s.cover.segments()) {
+      if(seg.tagged) continue;
+      const auto h = seg.halfedges.front();
+      const bool horizontal = std::abs(S.point(source(h, S)).y() - S.point(target(h, S)).y()) < 1e-12;
+      if(horizontal == horizontal_untagged) return;
+      break;
+    }
+  }
+  BOOST_FAIL("no tagging with the requested untagged direction");
+}
+
+// the unbent y of a sheet vertex: y is kept by the bending used here
+template <typename Cover>
+double y_of(const Cover& c, std::size_t i)
+{
+  typedef typename Cover::Vertex V;
+  return c.sheet().point(V(typename V::size_type(i))).y();
+}
+
+// A bending of the plane onto a cylinder of radius R around the y axis direction: isometric,
+// keeps y, and keeps every grid triangle a right triangle.
+fqm_test::Soup bent(const fqm_test::Soup& s, double R)
+{
+  return fqm_test::mapped(s, [R](const fqm_test::Point_3& p) { return fqm_test::on_cylinder(p, R); });
+}
+
+} // namespace
+
+// The estimator, on the flat L (0,0) (2,0) (2,1) (1,1) (1,2) (0,2), vertical sides tagged:
+// u = 1 - y (values 1, 0, -1 on the bottom, reflex and top segments) has c1 = 0 and c2 = 1;
+// end values (a, -b) give c1 = kappa (a - b) with kappa > 0 (u = phi_bottom >= 0 near the
+// corner for b = 0), and c1 is linear in (a, b).
+BOOST_AUTO_TEST_CASE(c1_estimator_on_the_flat_L)
+{
+  typedef fqm_test::Surface_mesh Mesh;
+  for(int k : {4, 8, 16}) {
+    Setup<Mesh> s;
+    build(cell_domain({{0, 0}, {1, 0}, {0, 1}}, k), s);
+    const auto& cover = s.cover;
+    BOOST_REQUIRE_EQUAL(cover.number_of_boundaries(), 3u);
+    // boundary index of bottom, reflex, top
+    std::vector<double> level(3);
+    for(std::size_t i = 0; i < cover.sheet().number_of_vertices(); ++i) {
+      const int b = cover.sheet_boundary_of(typename FQM::Partial_double_cover<Mesh>::Vertex(i));
+      if(b >= 0) level[std::size_t(b)] = y_of(cover, i);
+    }
+    auto solve = [&](double a, double b) {
+      std::vector<double> h(3);
+      for(std::size_t i = 0; i < 3; ++i) h[i] = level[i] == 0 ? a : (level[i] == 1 ? 0. : -b);
+      FQM::internal::Sheet_height_problem H;
+      H.build(cover, CGAL::parameters::default_values());
+      std::vector<double> u;
+      BOOST_REQUIRE(H.solve(h, u));
+      const auto fits = FQM::estimate_reflex_corner_coefficients(s.report, cover, u);
+      BOOST_REQUIRE_EQUAL(fits.size(), 1u);
+      return fits[0];
+    };
+    const FQM::Reflex_corner_fit exact = solve(1, 1);
+    BOOST_TEST_MESSAGE("k " << k << ": u = 1 - y: wedge " << exact.wedge_angle << ", c1 " << exact.coefficients[0] << ", c2 "
+                            << exact.coefficients[1] << ", c3 " << exact.coefficients[2] << ", " << exact.number_of_samples
+                            << " samples, radius " << exact.radius);
+    BOOST_CHECK_CLOSE(exact.wedge_angle, 1.5 * fqm_test::pi, 1e-9);
+    BOOST_CHECK_CLOSE(exact.exponents[0], 1. / 3, 1e-9);
+    BOOST_CHECK_SMALL(exact.coefficients[0], 1e-10);
+    BOOST_CHECK_CLOSE(exact.coefficients[1], 1., 1e-8);
+    BOOST_CHECK_SMALL(exact.coefficients[2], 1e-10);
+    const FQM::Reflex_corner_fit f12 = solve(1, 2), f21 = solve(2, 1), f10 = solve(1, 0);
+    BOOST_TEST_MESSAGE("k " << k << ": c1(1,2) " << f12.coefficients[0] << " (relative " << f12.relative_c1 << "), c1(2,1) "
+                            << f21.coefficients[0] << ", c1(1,0) " << f10.coefficients[0] << " (relative " << f10.relative_c1
+                            << "), fit rms " << f12.rms_residual);
+    BOOST_CHECK_LT(f12.coefficients[0], 0.);
+    BOOST_CHECK_GT(f21.coefficients[0], 0.);
+    BOOST_CHECK_GT(f10.coefficients[0], 0.);
+    BOOST_CHECK_GT(std::abs(f12.relative_c1), 0.05);
+    // linearity: c1(2,1) = -c1(1,2), c1(1,0) = c1(2,1) - c1(1,1)
+    BOOST_CHECK_CLOSE(f21.coefficients[0], -f12.coefficients[0], 1e-6);
+    BOOST_CHECK_CLOSE(f10.coefficients[0], f21.coefficients[0], 1e-6);
+  }
+}
+
+// The tree, its lengths, the map and the reflex conditions on every shape, flat and bent, on
+// both mesh types.
+BOOST_AUTO_TEST_CASE_TEMPLATE(rectilinear_domains, Mesh, fqm_test::Mesh_types)
+{
+  const int k = 8;
+  for(const Shape& shape : shapes()) {
+    FQM::Metric_tree flat_tree;
+    for(double R : {0., 1.5}) {
+      const fqm_test::Soup soup = R > 0 ? bent(cell_domain(shape.cells, k), R) : cell_domain(shape.cells, k);
+      Setup<Mesh> s;
+      build(soup, s);
+      const auto& cover = s.cover;
+      FQM::Metric_tree tree;
+      std::vector<FQM::Tree_point> map;
+      const auto t0 = std::chrono::steady_clock::now();
+      const FQM::Tree_harmonic_map_report r = FQM::compute_reflex_corner_foliation(s.report, cover, tree, map);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      BOOST_REQUIRE_MESSAGE(r.ok(), shape.name << ": " << r.message);
+      const std::string label = shape.name + (R > 0 ? " on a cylinder" : " flat");
+      BOOST_TEST_MESSAGE(label << ": " << r.message << "; " << cover.sheet().number_of_vertices() << " vertices, "
+                               << r.factorizations << " factorisation, " << r.solves << " solves, " << seconds << " s");
+      BOOST_CHECK_EQUAL(tree.number_of_nodes(), shape.nodes);
+      BOOST_CHECK_EQUAL(tree.number_of_edges(), shape.edges);
+      BOOST_CHECK_EQUAL(r.corners.size(), shape.reflex);
+      BOOST_CHECK_EQUAL(r.number_of_unresolved_vertices, 0u);
+      BOOST_CHECK_SMALL(r.lift_defect, 1e-12);
+      std::vector<double> lengths;
+      for(std::size_t e = 0; e < tree.number_of_edges(); ++e) lengths.push_back(tree.edge_length(e));
+      std::sort(lengths.begin(), lengths.end());
+      BOOST_REQUIRE_EQUAL(lengths.size(), shape.edge_lengths.size());
+      for(std::size_t e = 0; e < lengths.size(); ++e) BOOST_CHECK_SMALL(lengths[e] - shape.edge_lengths[e], 1e-9);
+      // every reflex corner's boundary is pinned at an internal node, and c1 vanishes there
+      for(const auto& c : r.corners) {
+        BOOST_CHECK(tree.is_pinned(c.boundary));
+        BOOST_CHECK_SMALL(c.coefficients[0], 1e-9);
+        BOOST_CHECK_CLOSE(std::abs(c.coefficients[1]), 1., 1e-6);
+      }
+      BOOST_TEST_MESSAGE(label << ": max |c1| after " << r.max_abs_c1 << ", equally spaced heights " << r.initial_max_abs_c1);
+      // the map is the linear function of y: u = y - y_min or y_max - y
+      double ymin = 1e300, ymax = -1e300;
+      for(std::size_t i = 0; i < map.size(); ++i) { ymin = std::min(ymin, y_of(cover, i)); ymax = std::max(ymax, y_of(cover, i)); }
+      double dev_up = 0, dev_down = 0;
+      for(std::size_t i = 0; i < map.size(); ++i) {
+        const double u = tree.height(map[i]);
+        dev_up = std::max(dev_up, std::abs(u - (y_of(cover, i) - ymin)));
+        dev_down = std::max(dev_down, std::abs(u - (ymax - y_of(cover, i))));
+      }
+      const double dev = std::min(dev_up, dev_down);
+      BOOST_TEST_MESSAGE(label << ": max |u - linear(y)| " << dev << ", energy " << r.energy);
+      BOOST_CHECK_SMALL(dev, 1e-9);
+      // energy = area (|grad u| = 1): the cell count flat, the area of the chord triangles bent
+      const double area = CGAL::Polygon_mesh_processing::area(cover.sheet());
+      BOOST_CHECK_CLOSE(r.energy, area, 1e-9);
+      if(R == 0) BOOST_CHECK_CLOSE(area, double(shape.cells.size()), 1e-9);
+      // the one-sheet map into the returned tree gives the same tree and map
+      {
+        std::vector<FQM::Tree_point> map2;
+        FQM::Metric_tree leaf;
+        const auto r2 = FQM::compute_one_sheet_tree_harmonic_map(s.report, cover, tree, map2, leaf);
+        BOOST_CHECK_MESSAGE(r2.ok(), r2.message);
+        BOOST_CHECK(FQM::same_metric_tree(leaf, tree));
+        BOOST_CHECK_CLOSE(r2.energy, r.energy, 1e-10);
+      }
+      // the cover: copied from the sheet, and solved on D
+      std::vector<FQM::Tree_point> cmap, cmap_d;
+      std::vector<double> ch, ch_d;
+      const auto rc = FQM::compute_cover_tree_harmonic_map(cover, tree, map, cmap, ch);
+      const auto rd = FQM::compute_cover_tree_harmonic_map(cover, tree, map, cmap_d, ch_d, FQMP::solve_on_one_sheet(false));
+      BOOST_REQUIRE(rc.ok() && rd.ok());
+      BOOST_CHECK_CLOSE(rc.energy, 2 * r.energy, 1e-10);
+      BOOST_CHECK_CLOSE(rd.energy, 2 * r.energy, 1e-8);
+      double sym = 0, agree = 0;
+      const auto& D = cover.mesh();
+      for(auto d : vertices(D)) {
+        sym = std::max(sym, std::abs(ch_d[std::size_t(d)] - ch_d[std::size_t(cover.swap(d))]));
+        agree = std::max(agree, std::abs(ch_d[std::size_t(d)] - ch[std::size_t(d)]));
+        BOOST_CHECK_EQUAL(cmap[std::size_t(d)].edge, cmap[std::size_t(cover.swap(d))].edge);
+      }
+      BOOST_TEST_MESSAGE(label << ": cover energy " << rd.energy << " = 2 x " << r.energy << "; swap asymmetry " << sym
+                               << ", |u_D - u_S| " << agree);
+      BOOST_CHECK_SMALL(sym, 1e-9);
+      BOOST_CHECK_SMALL(agree, 1e-9);
+      // isometric bending: the same tree
+      if(R == 0) flat_tree = tree;
+      else BOOST_CHECK_MESSAGE(FQM::same_metric_tree(flat_tree, tree, 1e-8), flat_tree.describe() << " vs " << tree.describe());
+    }
+  }
+}
+
+// The U's tree is a star whose centre carries the pinned boundary; the staircase's a path
+// with one internal node per reflex height.
+BOOST_AUTO_TEST_CASE(tree_topologies)
+{
+  typedef fqm_test::Surface_mesh Mesh;
+  for(const Shape& shape : shapes()) {
+    Setup<Mesh> s;
+    build(cell_domain(shape.cells, 6), s);
+    FQM::Metric_tree tree;
+    std::vector<FQM::Tree_point> map;
+    const auto r = FQM::compute_reflex_corner_foliation(s.report, s.cover, tree, map);
+    BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+    std::vector<std::size_t> degrees;
+    for(std::size_t a = 0; a < tree.number_of_nodes(); ++a) degrees.push_back(tree.degree(a));
+    std::sort(degrees.begin(), degrees.end());
+    BOOST_TEST_MESSAGE(shape.name << ": " << tree.describe());
+    if(shape.name == "U") BOOST_CHECK((degrees == std::vector<std::size_t>{1, 1, 1, 3}));
+    else if(shape.name == "staircase") BOOST_CHECK((degrees == std::vector<std::size_t>{1, 1, 2, 2}));
+    else BOOST_CHECK((degrees == std::vector<std::size_t>{1, 1, 2}));
+    std::size_t pinned = 0;
+    for(std::size_t i = 0; i < s.cover.number_of_boundaries(); ++i) pinned += tree.is_pinned(i) ? 1 : 0;
+    BOOST_CHECK_EQUAL(pinned, shape.reflex == 2 && shape.name == "U" ? 1u : shape.reflex);
+  }
+}
+
+// The other tagging of the L (horizontal sides glued): the map is the linear function of x.
+BOOST_AUTO_TEST_CASE(l_shape_other_tagging)
+{
+  typedef fqm_test::Surface_mesh Mesh;
+  Setup<Mesh> s;
+  build(cell_domain({{0, 0}, {1, 0}, {0, 1}}, 8), s, false);
+  FQM::Metric_tree tree;
+  std::vector<FQM::Tree_point> map;
+  const auto r = FQM::compute_reflex_corner_foliation(s.report, s.cover, tree, map);
+  BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+  double dev_up = 0, dev_down = 0;
+  typedef typename FQM::Partial_double_cover<Mesh>::Vertex V;
+  for(std::size_t i = 0; i < map.size(); ++i) {
+    const double x = s.cover.sheet().point(V(typename V::size_type(i))).x();
+    dev_up = std::max(dev_up, std::abs(tree.height(map[i]) - x));
+    dev_down = std::max(dev_down, std::abs(tree.height(map[i]) - (2 - x)));
+  }
+  BOOST_CHECK_SMALL(std::min(dev_up, dev_down), 1e-9);
+  BOOST_CHECK_SMALL(r.max_abs_c1, 1e-9);
+}
+
+// An L with unequal arm heights (bottom arm 1, upper arm 1.7, triangles of aspect 1.7 above):
+// the chosen lengths are 1 and 1.7, not the equally spaced ones.
+BOOST_AUTO_TEST_CASE(l_with_unequal_arms)
+{
+  typedef fqm_test::Surface_mesh Mesh;
+  fqm_test::Soup soup = cell_domain({{0, 0}, {1, 0}, {2, 0}, {0, 1}}, 8);
+  for(auto& p : soup.points)
+    if(p.y() > 1) p = fqm_test::Point_3(p.x(), 1 + 1.7 * (p.y() - 1), 0);
+  Setup<Mesh> s;
+  build(soup, s);
+  FQM::Metric_tree tree;
+  std::vector<FQM::Tree_point> map;
+  const auto r = FQM::compute_reflex_corner_foliation(s.report, s.cover, tree, map);
+  BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+  BOOST_TEST_MESSAGE("L with arms 1 and 1.7: " << r.message);
+  BOOST_CHECK_EQUAL(tree.number_of_edges(), 2u);
+  BOOST_CHECK_SMALL(r.max_abs_c1, 1e-9);
+  std::vector<double> lengths{tree.edge_length(0), tree.edge_length(1)};
+  std::sort(lengths.begin(), lengths.end());
+  BOOST_CHECK_SMALL(lengths[0] - 1., 1e-8);
+  BOOST_CHECK_SMALL(lengths[1] - 1.7, 1e-8);
+}
+
+// Inputs outside the supported class are refused with a message.
+BOOST_AUTO_TEST_CASE(holes_are_refused)
+{
+  typedef fqm_test::Surface_mesh Mesh;
+  Setup<Mesh> s;
+  s.mesh = fqm_test::to_mesh<Mesh>(fqm_test::rectangle_with_holes(4, 2, {{2.0, 1.0, 0.4}}, 0.2));
+  s.report = FQM::analyze_corner_preserving_feasibility(s.mesh, FQMP::allow_concave_corners(true));
+  BOOST_REQUIRE(s.report.ok());
+  BOOST_REQUIRE(FQM::make_partial_double_cover(s.mesh, s.report, s.cover, FQMP::tagging(0)) == FQM::Status::OK);
+  FQM::Metric_tree tree;
+  std::vector<FQM::Tree_point> map;
+  const auto r = FQM::compute_reflex_corner_foliation(s.report, s.cover, tree, map);
+  BOOST_CHECK(r.status == FQM::Status::INVALID_PARAMETER);
+  BOOST_TEST_MESSAGE(r.message);
+}
