@@ -9,6 +9,7 @@
 #define BOOST_TEST_MODULE test_reflex_corners
 #include <boost/test/unit_test.hpp>
 
+#include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
 #include <CGAL/Foliation_quad_meshing/tree_valued_harmonic_map.h>
 
 #include "fqm_test_meshes.h"
@@ -343,4 +344,94 @@ BOOST_AUTO_TEST_CASE(holes_are_refused)
   const auto r = FQM::compute_reflex_corner_foliation(s.report, s.cover, tree, map);
   BOOST_CHECK(r.status == FQM::Status::INVALID_PARAMETER);
   BOOST_TEST_MESSAGE(r.message);
+}
+// Step 6 on a tree with a pinned node: the pinned boundary is a critical leaf, the reflex corner
+// a boundary zero of order 4 (two critical leaves besides the boundary edges), the cylinders the
+// regions between critical levels. On the L: two cylinders of height 1 (below and above y = 1),
+// circumferences 4 and 2 on D, the critical leaf from (1,1) to (0,1).
+BOOST_AUTO_TEST_CASE(foliation_structure_with_pinned_boundaries)
+{
+  typedef fqm_test::Surface_mesh Mesh;
+  struct Case { std::string name; std::vector<std::pair<int, int> > cells; std::vector<double> heights; std::size_t zeros; };
+  const std::vector<Case> cases = {
+    {"L", {{0, 0}, {1, 0}, {0, 1}}, {1, 1}, 1},
+    {"T", {{1, 0}, {1, 1}, {0, 2}, {1, 2}, {2, 2}}, {1, 2}, 2},
+    {"T with an off-centre stem", {{1, 0}, {1, 1}, {0, 2}, {1, 2}, {2, 2}, {3, 2}}, {1, 2}, 2},
+    {"U", {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {2, 1}}, {1, 1, 1}, 2},
+  };
+  for(const Case& c : cases)
+    for(double R : {0., 1.5}) {
+      const std::string label = c.name + (R > 0 ? " on a cylinder" : " flat");
+      Setup<Mesh> s;
+      build(R > 0 ? bent(cell_domain(c.cells, 8), R) : cell_domain(c.cells, 8), s);
+      FQM::Metric_tree tree;
+      std::vector<FQM::Tree_point> map, cmap;
+      std::vector<double> ch;
+      BOOST_REQUIRE(FQM::compute_reflex_corner_foliation(s.report, s.cover, tree, map).ok());
+      BOOST_REQUIRE(FQM::compute_cover_tree_harmonic_map(s.cover, tree, map, cmap, ch).ok());
+      const auto F = FQM::compute_cover_tree_foliation_structure(s.cover, tree, cmap);
+      BOOST_REQUIRE_MESSAGE(F.ok(), label << ": " << F.message);
+      BOOST_TEST_MESSAGE(label << ": " << F.message);
+      BOOST_CHECK_EQUAL(F.cylinders.size(), c.heights.size());
+      std::vector<double> heights;
+      for(const auto& C : F.cylinders) {
+        heights.push_back(C.height());
+        BOOST_TEST_MESSAGE(label << ": cylinder on leg " << C.leg << ", height " << C.height() << ", circumference "
+                                 << C.circumference << ", conjugate residual " << C.conjugate_residual);
+        BOOST_CHECK_SMALL(C.conjugate_residual, 1e-6);
+      }
+      std::sort(heights.begin(), heights.end());
+      for(std::size_t k = 0; k < heights.size() && k < c.heights.size(); ++k) BOOST_CHECK_SMALL(heights[k] - c.heights[k], 1e-9);
+      // zeros: the reflex corners, on the boundary, order 4; total order -2 chi(D)
+      BOOST_CHECK_EQUAL(F.zeros.size(), c.zeros);
+      for(const auto& z : F.zeros) {
+        BOOST_CHECK(z.on_boundary);
+        BOOST_CHECK_EQUAL(z.order, 4);
+      }
+      const auto& D = s.cover.mesh();
+      const int chi = int(D.number_of_vertices()) - int(D.number_of_edges()) + int(D.number_of_faces());
+      BOOST_CHECK_EQUAL(F.total_order(), -2 * chi);
+      BOOST_CHECK_EQUAL(F.number_of_poles, 0u);
+      if(c.name == "L") {
+        // the critical leaf through (0,1): every point at y = 1 with x in [0, 1], ending at the reflex corner (1,1)
+        const double x01 = R > 0 ? fqm_test::on_cylinder(fqm_test::Point_3(0, 1, 0), R).x() : 0.;
+        const fqm_test::Point_3 p11 = R > 0 ? fqm_test::on_cylinder(fqm_test::Point_3(1, 1, 0), R) : fqm_test::Point_3(1, 1, 0);
+        std::size_t found = 0;
+        for(const auto& E : F.critical_edges) {
+          bool through = false, level = true;
+          for(const auto& q : E.points) {
+            level = level && std::abs(q.y() - 1) < 1e-12;
+            through = through || (std::abs(q.x() - x01) < 1e-12 && std::abs(q.y() - 1) < 1e-12 && std::abs(q.z()) < 1e-12);
+          }
+          if(!through) continue;
+          ++found;
+          BOOST_CHECK(level);
+          BOOST_CHECK(!E.closed);
+          BOOST_CHECK_LT(CGAL::squared_distance(E.points.front(), p11), 1e-24);
+          BOOST_CHECK_LT(CGAL::squared_distance(E.points.back(), p11), 1e-24);
+          // its flat length, in the cylinders on both sides: the top cylinder's circumference, 2 (flat)
+          BOOST_TEST_MESSAGE(label << ": critical leaf through (0,1): " << E.points.size() << " points, flat lengths "
+                                   << E.lengths[0] << ", " << E.lengths[1]);
+          if(R == 0) { BOOST_CHECK_CLOSE(E.lengths[0], 2., 1e-6); BOOST_CHECK_CLOSE(E.lengths[1], 2., 1e-6); }
+        }
+        BOOST_CHECK_EQUAL(found, 1u);
+        if(R == 0) {
+          std::vector<double> circ;
+          for(const auto& C : F.cylinders) circ.push_back(C.circumference);
+          std::sort(circ.begin(), circ.end());
+          BOOST_CHECK_CLOSE(circ[0], 2., 1e-6);
+          BOOST_CHECK_CLOSE(circ[1], 4., 1e-6);
+        }
+      }
+    }
+  // the staircase (two internal nodes) is refused with a message
+  Setup<Mesh> s;
+  build(cell_domain({{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {0, 2}}, 4), s);
+  FQM::Metric_tree tree;
+  std::vector<FQM::Tree_point> map, cmap;
+  std::vector<double> ch;
+  BOOST_REQUIRE(FQM::compute_reflex_corner_foliation(s.report, s.cover, tree, map).ok());
+  BOOST_REQUIRE(FQM::compute_cover_tree_harmonic_map(s.cover, tree, map, cmap, ch).ok());
+  const auto F = FQM::compute_cover_tree_foliation_structure(s.cover, tree, cmap);
+  BOOST_CHECK(F.status == FQM::Status::INVALID_PARAMETER);
 }

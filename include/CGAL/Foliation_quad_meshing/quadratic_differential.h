@@ -9,6 +9,7 @@
 
 #include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
 #include <CGAL/Foliation_quad_meshing/metric_star_graph.h>
+#include <CGAL/Foliation_quad_meshing/metric_tree.h>
 #include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
@@ -117,6 +118,12 @@ struct Foliation_structure
     /// `true` iff it lies on the fixed-point set of the involution (a glued segment of the
     /// partial double cover); such a zero counts one half on the input's sheet
     bool on_fixed_point_set;
+    /// `true` iff it lies on the boundary of `T`: a reflex corner on a boundary pinned at an
+    /// internal node of a tree (`compute_cover_tree_foliation_structure()`). Its order is
+    /// `2d - 4` for `d` critical leaves at it, the two boundary edges included (`4` at a
+    /// right reflex corner: boundary angle `3 pi` in the natural coordinate), and it counts one
+    /// half in `total_order()`
+    bool on_boundary = false;
   };
 
   /// a critical edge: a chain of refined-mesh edges between two zeros, or a closed loop
@@ -225,11 +232,12 @@ struct Foliation_structure
 
   /// `true` iff `status == Status::OK`
   bool ok() const { return status == Status::OK; }
-  /// the sum of the orders of the zeros (`2 beta - 4` on a genus-0 surface with `beta` boundaries)
+  /// the sum of the orders of the zeros, a boundary zero counting one half (`2 beta - 4` on a
+  /// genus-0 surface with `beta` boundaries)
   int total_order() const
   {
     int s = 0;
-    for(const Zero& z : zeros) s += z.order;
+    for(const Zero& z : zeros) s += z.on_boundary ? z.order / 2 : z.order;
     return s;
   }
 };
@@ -242,9 +250,12 @@ inline double qd_seconds(std::chrono::steady_clock::time_point t0)
 }
 
 // Steps (1)-(5) on W (already holding R = T with values), filling `out`.
+// `pinned`, if given, marks the base vertices on boundaries pinned at the centre (a tree's
+// internal node): they may be at the centre, and their border edges are critical.
 template <typename Point_3>
 void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_graph& star, double level_tol,
-                               bool verbose, Foliation_structure<Point_3>& out)
+                               bool verbose, Foliation_structure<Point_3>& out,
+                               const std::vector<char>* pinned = nullptr)
 {
   typedef Foliation_structure<Point_3> Result;
   typedef typename Refined_foliation<Point_3>::Mesh Mesh;
@@ -273,7 +284,7 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
     }
     if(W.leg[i] >= 0 && !(W.t[i] > 0)) W.leg[i] = -1; // (e, 0) is the centre
     if(W.leg[i] < 0) W.t[i] = 0;
-    if(W.leg[i] < 0 && is_border(v, R)) {
+    if(W.leg[i] < 0 && is_border(v, R) && !(pinned != nullptr && i < pinned->size() && (*pinned)[i])) {
       msg << "boundary vertex " << i << " is mapped to the centre; every boundary must be a leaf (t > 0)";
       return fail(Status::INVALID_PARAMETER, msg.str());
     }
@@ -339,6 +350,14 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
         critical[e] = 1;
     out.saddle_levels.push_back(Star_point{std::size_t(a), s});
   }
+  if(pinned != nullptr) // the pinned boundaries are critical leaves
+    for(auto e : edges(R)) {
+      if(!is_border(e, R)) continue;
+      const Halfedge h = halfedge(e, R);
+      const std::size_t u = std::size_t(source(h, R)), v = std::size_t(target(h, R));
+      if(u < pinned->size() && v < pinned->size() && (*pinned)[u] && (*pinned)[v] && W.leg[u] < 0 && W.leg[v] < 0)
+        critical[std::size_t(e)] = 1;
+    }
   auto is_critical = [&](Halfedge h) { return critical[std::size_t(edge(h, R))] != 0; };
   std::vector<int> degree(nv, 0);
   for(auto e : edges(R))
@@ -402,7 +421,7 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
           C.t_max = (std::max)(C.t_max, f.back());
         }
         lv[std::size_t(k++)] = it->second;
-        if(is_border(opposite(h, R), R)) C.boundary = W.leg[std::size_t(target(h, R))];
+        if(is_border(opposite(h, R), R) && W.leg[std::size_t(target(h, R))] >= 0) C.boundary = W.leg[std::size_t(target(h, R))];
       }
       if(L.add_face(lv[0], lv[1], lv[2]) == Mesh::null_face()) {
         cylinder_error = "a cylinder is not a manifold surface";
@@ -490,12 +509,18 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
     for(Vertex v : E.vertices)
       if(W.leg[std::size_t(v)] >= 0) E.level = Star_point{std::size_t(W.leg[std::size_t(v)]), W.t[std::size_t(v)]};
     double len[2] = {0., 0.};
+    // a critical edge on the boundary (a pinned boundary) has one side: both entries are that side
+    const bool left_open = !is_border(h0, R), right_open = !is_border(opposite(h0, R), R);
     for(Halfedge g : E.halfedges) {
-      len[0] += corner_g(g) - corner_g(prev(g, R));                               // left: face(g)
       const Halfedge o = opposite(g, R);
-      len[1] += corner_g(prev(o, R)) - corner_g(o);                               // right: face(o), from source(g) to target(g)
+      if(left_open) len[0] += corner_g(g) - corner_g(prev(g, R));                 // left: face(g)
+      if(right_open) len[1] += corner_g(prev(o, R)) - corner_g(o);                // right: face(o), from source(g) to target(g)
     }
-    E.cylinders = {{out.face_cylinder[std::size_t(face(h0, R))], out.face_cylinder[std::size_t(face(opposite(h0, R), R))]}};
+    if(!left_open) len[0] = len[1];
+    if(!right_open) len[1] = len[0];
+    const std::size_t c_left = left_open ? out.face_cylinder[std::size_t(face(h0, R))] : out.face_cylinder[std::size_t(face(opposite(h0, R), R))];
+    const std::size_t c_right = right_open ? out.face_cylinder[std::size_t(face(opposite(h0, R), R))] : c_left;
+    E.cylinders = {{c_left, c_right}};
     E.lengths = {{std::abs(len[0]), std::abs(len[1])}};
     out.critical_edges.push_back(E);
   };
@@ -530,7 +555,9 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
     typename Result::Zero z;
     z.point = R.point(v);
     z.vertex = v;
-    z.order = degree[i] - 2;
+    z.on_boundary = static_cast<bool>(is_border(v, R));
+    if(z.on_boundary && degree[i] <= 2) continue; // a pinned boundary's regular vertex (or a convex corner)
+    z.order = z.on_boundary ? 2 * degree[i] - 4 : degree[i] - 2;
     z.kind = W.leg[i] < 0 ? Zero_kind::BRANCH_POINT : Zero_kind::SADDLE;
     z.on_fixed_point_set = W.fixed[i] != 0;
     out.zeros.push_back(z);
@@ -793,6 +820,107 @@ compute_cover_foliation_structure(const Partial_double_cover<TriangleMesh, GeomT
   }
   internal::finish_base(W);
   internal::build_foliation_structure(W, star, tol, verbose, out);
+  out.time_total = internal::qd_seconds(t0);
+  return out;
+}
+
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief computes the foliation structure of a map from a partial double cover into a metric
+  tree with one internal node (a path with one internal node, or a star), the boundaries at
+  that node being pinned (reflex corners: `compute_reflex_corner_foliation()` and
+  `compute_cover_tree_harmonic_map()`).
+
+  The tree is read as a star centred at its internal node `c`: edge `e` is a leg, a point at
+  height `h` on it is at `|h - h_c|` from the centre. The structure is then that of
+  `compute_cover_foliation_structure()`, with these differences: the vertices of the pinned
+  boundaries of `D` lie at the centre (they are part of the critical level), their border edges
+  are critical edges (with one cylinder, on their only side), and a reflex corner is a zero on
+  the boundary (`Foliation_structure::Zero::on_boundary`) with two critical leaves into the
+  surface besides its two boundary edges: order `4`, counting `2` in
+  `Foliation_structure::total_order()`, so that the total is `-2 chi(D)`. The cylinders are
+  the regions between the critical levels: on an L, the two cylinders below and above the
+  reflex level.
+
+  \param cover the partial double cover, without corner-free loops
+  \param tree the tree, with exactly one internal node
+  \param phi the map on the vertices of `cover.mesh()` (indexed by the vertex index)
+  \param np the named parameters `level_tolerance` and `verbose` of `compute_foliation_structure()`
+  \return the foliation structure; `Status::INVALID_PARAMETER` if the tree has more than one
+    internal node (not supported yet) or the map does not fit the tree
+*/
+template <typename TriangleMesh, typename GeomTraits, typename NamedParameters = parameters::Default_named_parameters>
+Foliation_structure<typename GeomTraits::Point_3>
+compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, GeomTraits>& cover,
+                                       const Metric_tree& tree, const std::vector<Tree_point>& phi,
+                                       const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename GeomTraits::Point_3 Point_3;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double tol = choose_parameter(get_parameter(np, fqm_np::level_tolerance), 1e-9);
+  const bool verbose = choose_parameter(get_parameter(np, internal_np::verbose), false);
+  Foliation_structure<Point_3> out;
+  if(cover.status() != Status::OK) {
+    out.message = "the partial double cover is not usable: " + cover.message();
+    return out;
+  }
+  const auto& D = cover.mesh();
+  if(tree.status != Status::OK || !tree.is_tree() || tree.boundary_node.size() != cover.number_of_boundaries() ||
+     phi.size() != D.number_of_vertices()) {
+    out.message = "the tree does not fit the cover (one boundary node per boundary of the cover, one point per vertex of D)";
+    return out;
+  }
+  std::size_t centre = tree.number_of_nodes();
+  for(std::size_t a = 0; a < tree.number_of_nodes(); ++a)
+    if(tree.degree(a) >= 2) {
+      if(centre != tree.number_of_nodes()) {
+        out.message = "the tree has more than one internal node (a staircase): not supported by step 6 yet";
+        return out;
+      }
+      centre = a;
+    }
+  if(centre == tree.number_of_nodes()) {
+    out.message = "the tree has no internal node";
+    return out;
+  }
+  const double hc = tree.node_height[centre];
+  // the star of the legs at the centre
+  std::vector<double> weights;
+  for(std::size_t e = 0; e < tree.number_of_edges(); ++e) weights.push_back(tree.edge_length(e));
+  std::vector<std::size_t> partner(weights.size());
+  for(std::size_t e = 0; e < partner.size(); ++e) partner[e] = e;
+  const Metric_star_graph star = make_metric_star_graph(partner, parameters::boundary_weights(weights));
+  if(star.status != Status::OK) {
+    out.message = "the tree's edge lengths are unusable: " + star.message;
+    return out;
+  }
+  double range = 0;
+  for(double w : weights) range = (std::max)(range, w);
+  internal::Refined_foliation<Point_3> W;
+  internal::setup_base(W, D.number_of_vertices(),
+                       [&](std::size_t i) { return D.point(typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex(
+                                              typename CGAL::Surface_mesh<Point_3>::size_type(i))); });
+  W.R = D;
+  std::vector<char> pinned(D.number_of_vertices(), 0);
+  for(auto d : vertices(D)) {
+    const Tree_point& p = phi[std::size_t(d)];
+    if(p.edge >= tree.number_of_edges()) {
+      out.message = "a vertex is mapped to an edge outside the tree";
+      return out;
+    }
+    const double dist = std::abs(tree.height(p) - hc);
+    const bool at_centre = dist <= 1e-12 * range;
+    W.leg.push_back(at_centre ? -1 : int(p.edge));
+    W.t.push_back(at_centre ? 0. : dist);
+    W.base_fixed[std::size_t(d)] = cover.is_glued(d) ? 1 : 0;
+    const int b = cover.boundary_of(d);
+    pinned[std::size_t(d)] = (b >= 0 && tree.boundary_node[std::size_t(b)] == centre) ? 1 : 0;
+  }
+  internal::finish_base(W);
+  internal::build_foliation_structure(W, star, tol, verbose, out, &pinned);
   out.time_total = internal::qd_seconds(t0);
   return out;
 }

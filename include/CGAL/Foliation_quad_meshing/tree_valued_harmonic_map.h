@@ -35,13 +35,13 @@ namespace Foliation_quad_meshing {
 
 namespace fqm_np {
 enum reflex_fit_rings_t { reflex_fit_rings };
-enum level_tolerance_t { level_tolerance };
+enum reflex_level_tolerance_t { reflex_level_tolerance };
 } // namespace fqm_np
 
 namespace parameters {
 #ifndef DOXYGEN_RUNNING
 CGAL_FQM_ADD_NAMED_PARAMETER(reflex_fit_rings, reflex_fit_rings)
-CGAL_FQM_ADD_NAMED_PARAMETER(level_tolerance, level_tolerance)
+CGAL_FQM_ADD_NAMED_PARAMETER(reflex_level_tolerance, reflex_level_tolerance)
 #endif
 } // namespace parameters
 
@@ -707,7 +707,7 @@ Tree_harmonic_map_report compute_one_sheet_tree_harmonic_map(const Feasibility_r
   reflex corner `p` (`estimate_reflex_corner_coefficients()`): `c1(p) = sum_j C_pj h_j`. Constant
   heights give `c1 = 0`, so the conditions `C h = 0` are solved on the complement of the
   constants: `h` is the right singular vector of smallest singular value of `C` restricted to
-  that complement. Boundaries whose heights agree to `level_tolerance` times the height range
+  that complement. Boundaries whose heights agree to `reflex_level_tolerance` times the height range
   are then grouped (they share a node of the tree: the two reflex segments of a T, the tops of
   the arms of a U are not grouped, their nodes differ by the leaf-space construction only if
   their regions differ) and the conditions are solved again with one unknown per group, until
@@ -723,7 +723,7 @@ Tree_harmonic_map_report compute_one_sheet_tree_harmonic_map(const Feasibility_r
   \param tree receives the tree
   \param out receives the map on the vertices of `cover.sheet()`
   \param np optional named parameters: `reflex_fit_rings` (`std::size_t`, default `3`),
-    `level_tolerance` (`double`, default `1e-3`)
+    `reflex_level_tolerance` (`double`, default `1e-3`)
   \return the report, with the heights, the fits before (equally spaced heights in the order of the
     chosen ones) and after, and the singular values of the reduced conditions
 */
@@ -741,7 +741,7 @@ Tree_harmonic_map_report compute_reflex_corner_foliation(const Feasibility_repor
   r.message = internal::check_tree_cover(cover);
   if(!r.message.empty()) return r;
   const std::size_t rings = choose_parameter(get_parameter(np, fqm_np::reflex_fit_rings), std::size_t(3));
-  const double level_tol = choose_parameter(get_parameter(np, fqm_np::level_tolerance), 1e-3);
+  const double level_tol = choose_parameter(get_parameter(np, fqm_np::reflex_level_tolerance), 1e-3);
   std::vector<std::array<std::size_t, 3> > corners;
   r.message = internal::reflex_corners_of_cover(report, cover, corners);
   if(!r.message.empty()) return r;
