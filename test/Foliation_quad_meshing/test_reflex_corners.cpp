@@ -358,6 +358,7 @@ BOOST_AUTO_TEST_CASE(foliation_structure_with_pinned_boundaries)
     {"T", {{1, 0}, {1, 1}, {0, 2}, {1, 2}, {2, 2}}, {1, 2}, 2},
     {"T with an off-centre stem", {{1, 0}, {1, 1}, {0, 2}, {1, 2}, {2, 2}, {3, 2}}, {1, 2}, 2},
     {"U", {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {2, 1}}, {1, 1, 1}, 2},
+    {"staircase", {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {0, 2}}, {1, 1, 1}, 2},
   };
   for(const Case& c : cases)
     for(double R : {0., 1.5}) {
@@ -424,14 +425,4 @@ BOOST_AUTO_TEST_CASE(foliation_structure_with_pinned_boundaries)
         }
       }
     }
-  // the staircase (two internal nodes) is refused with a message
-  Setup<Mesh> s;
-  build(cell_domain({{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {0, 2}}, 4), s);
-  FQM::Metric_tree tree;
-  std::vector<FQM::Tree_point> map, cmap;
-  std::vector<double> ch;
-  BOOST_REQUIRE(FQM::compute_reflex_corner_foliation(s.report, s.cover, tree, map).ok());
-  BOOST_REQUIRE(FQM::compute_cover_tree_harmonic_map(s.cover, tree, map, cmap, ch).ok());
-  const auto F = FQM::compute_cover_tree_foliation_structure(s.cover, tree, cmap);
-  BOOST_CHECK(F.status == FQM::Status::INVALID_PARAMETER);
 }

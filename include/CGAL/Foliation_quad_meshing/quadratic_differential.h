@@ -250,12 +250,15 @@ inline double qd_seconds(std::chrono::steady_clock::time_point t0)
 }
 
 // Steps (1)-(5) on W (already holding R = T with values), filling `out`.
-// `pinned`, if given, marks the base vertices on boundaries pinned at the centre (a tree's
-// internal node): they may be at the centre, and their border edges are critical.
+// `pinned`, if given, marks the base vertices on pinned boundaries (at a tree's internal
+// node): they may be at the centre, and their border edges are critical. `pinned_levels`
+// are the levels (leg, t) of the pinned boundaries off the centre: inserted like a saddle's
+// level, the critical part being the level's component through the pinned vertices.
 template <typename Point_3>
 void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_graph& star, double level_tol,
                                bool verbose, Foliation_structure<Point_3>& out,
-                               const std::vector<char>* pinned = nullptr)
+                               const std::vector<char>* pinned = nullptr,
+                               const std::vector<std::pair<int, double> >& pinned_levels = {})
 {
   typedef Foliation_structure<Point_3> Result;
   typedef typename Refined_foliation<Point_3>::Mesh Mesh;
@@ -306,6 +309,11 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
     saddle_level[k] = j;
   }
   for(std::size_t k = 0; k < saddles.size(); ++k) W.t[saddles[k].first] = levels[saddle_level[k]].second;
+  for(const auto& l : pinned_levels) {
+    bool known = false;
+    for(const auto& x : levels) known = known || (x.first == l.first && x.second == l.second);
+    if(!known) levels.push_back(l);
+  }
   for(const auto& l : levels) W.insert_level(l.first, l.second, tol);
   if(!W.compute_regions()) return fail(Status::INVALID_FOLIATION, "a refined face has vertices on two legs");
   out.time_refinement = qd_seconds(t0);
@@ -345,6 +353,9 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
     std::set<std::size_t> roots;
     for(std::size_t k = 0; k < saddles.size(); ++k)
       if(saddle_level[k] == j) roots.insert(uf.find(saddles[k].first));
+    if(pinned != nullptr)
+      for(std::size_t i = 0; i < pinned->size() && i < nv; ++i)
+        if((*pinned)[i] && W.leg[i] == a && W.t[i] == s) roots.insert(uf.find(i));
     for(std::size_t e : cand)
       if(roots.count(uf.find(std::size_t(source(halfedge(typename Mesh::Edge_index(typename Mesh::size_type(e)), R), R)))))
         critical[e] = 1;
@@ -355,7 +366,8 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
       if(!is_border(e, R)) continue;
       const Halfedge h = halfedge(e, R);
       const std::size_t u = std::size_t(source(h, R)), v = std::size_t(target(h, R));
-      if(u < pinned->size() && v < pinned->size() && (*pinned)[u] && (*pinned)[v] && W.leg[u] < 0 && W.leg[v] < 0)
+      if(u < pinned->size() && v < pinned->size() && (*pinned)[u] && (*pinned)[v] && W.leg[u] == W.leg[v] &&
+         W.t[u] == W.t[v])
         critical[std::size_t(e)] = 1;
     }
   auto is_critical = [&](Halfedge h) { return critical[std::size_t(edge(h, R))] != 0; };
@@ -828,12 +840,14 @@ compute_cover_foliation_structure(const Partial_double_cover<TriangleMesh, GeomT
 /*!
   \ingroup PkgFoliationQuadMeshingRef
   \brief computes the foliation structure of a map from a partial double cover into a metric
-  tree with one internal node (a path with one internal node, or a star), the boundaries at
-  that node being pinned (reflex corners: `compute_reflex_corner_foliation()` and
-  `compute_cover_tree_harmonic_map()`).
+  tree whose internal nodes carry pinned boundaries (reflex corners:
+  `compute_reflex_corner_foliation()` and `compute_cover_tree_harmonic_map()`), for trees
+  whose branches from one internal node are paths (L, T, U, staircases).
 
-  The tree is read as a star centred at its internal node `c`: edge `e` is a leg, a point at
-  height `h` on it is at `|h - h_c|` from the centre. The structure is then that of
+  The tree is read as a star centred at its internal node `c` of largest degree: each branch
+  from `c` is a leg, a point on it is at its tree distance from `c`; the level of every other
+  internal node is inserted like the critical level of a saddle, its critical part being the
+  level's component through the pinned boundary. The structure is then that of
   `compute_cover_foliation_structure()`, with these differences: the vertices of the pinned
   boundaries of `D` lie at the centre (they are part of the critical level), their border edges
   are critical edges (with one cylinder, on their only side), and a reflex corner is a zero on
@@ -847,8 +861,8 @@ compute_cover_foliation_structure(const Partial_double_cover<TriangleMesh, GeomT
   \param tree the tree, with exactly one internal node
   \param phi the map on the vertices of `cover.mesh()` (indexed by the vertex index)
   \param np the named parameters `level_tolerance` and `verbose` of `compute_foliation_structure()`
-  \return the foliation structure; `Status::INVALID_PARAMETER` if the tree has more than one
-    internal node (not supported yet) or the map does not fit the tree
+  \return the foliation structure; `Status::INVALID_PARAMETER` if a branch from the centre
+    forks (not supported yet) or the map does not fit the tree
 */
 template <typename TriangleMesh, typename GeomTraits, typename NamedParameters = parameters::Default_named_parameters>
 Foliation_structure<typename GeomTraits::Point_3>
@@ -873,32 +887,55 @@ compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, 
     out.message = "the tree does not fit the cover (one boundary node per boundary of the cover, one point per vertex of D)";
     return out;
   }
+  // the centre: the internal node of largest degree (first one); every branch from it must be a path
   std::size_t centre = tree.number_of_nodes();
   for(std::size_t a = 0; a < tree.number_of_nodes(); ++a)
-    if(tree.degree(a) >= 2) {
-      if(centre != tree.number_of_nodes()) {
-        out.message = "the tree has more than one internal node (a staircase): not supported by step 6 yet";
-        return out;
-      }
-      centre = a;
-    }
+    if(tree.degree(a) >= 2 && (centre == tree.number_of_nodes() || tree.degree(a) > tree.degree(centre))) centre = a;
   if(centre == tree.number_of_nodes()) {
     out.message = "the tree has no internal node";
     return out;
   }
-  const double hc = tree.node_height[centre];
-  // the star of the legs at the centre
-  std::vector<double> weights;
-  for(std::size_t e = 0; e < tree.number_of_edges(); ++e) weights.push_back(tree.edge_length(e));
-  std::vector<std::size_t> partner(weights.size());
+  for(std::size_t a = 0; a < tree.number_of_nodes(); ++a)
+    if(a != centre && tree.degree(a) > 2) {
+      out.message = "the tree has a fork away from its centre: not supported by step 6 yet";
+      return out;
+    }
+  // branch of each edge (breadth-first from the centre), and the distance of each node to the centre
+  const std::size_t ne_tree = tree.number_of_edges();
+  std::vector<long> branch(ne_tree, -1);
+  std::vector<double> branch_length;
+  {
+    std::vector<std::size_t> stack;
+    for(std::size_t e = 0; e < ne_tree; ++e)
+      if(tree.edge_nodes[e][0] == centre || tree.edge_nodes[e][1] == centre) {
+        branch[e] = long(branch_length.size());
+        branch_length.push_back(0);
+        stack.push_back(e);
+      }
+    while(!stack.empty()) {
+      const std::size_t e = stack.back();
+      stack.pop_back();
+      for(int k = 0; k < 2; ++k) {
+        const std::size_t a = tree.edge_nodes[e][std::size_t(k)];
+        branch_length[std::size_t(branch[e])] = (std::max)(branch_length[std::size_t(branch[e])], tree.node_distance(centre, a));
+        for(std::size_t f = 0; f < ne_tree; ++f)
+          if(branch[f] < 0 && (tree.edge_nodes[f][0] == a || tree.edge_nodes[f][1] == a) && a != centre) {
+            branch[f] = branch[e];
+            stack.push_back(f);
+          }
+      }
+    }
+  }
+  const Tree_point centre_point = tree.point_at_node(centre);
+  std::vector<std::size_t> partner(branch_length.size());
   for(std::size_t e = 0; e < partner.size(); ++e) partner[e] = e;
-  const Metric_star_graph star = make_metric_star_graph(partner, parameters::boundary_weights(weights));
+  const Metric_star_graph star = make_metric_star_graph(partner, parameters::boundary_weights(branch_length));
   if(star.status != Status::OK) {
     out.message = "the tree's edge lengths are unusable: " + star.message;
     return out;
   }
   double range = 0;
-  for(double w : weights) range = (std::max)(range, w);
+  for(double w : branch_length) range = (std::max)(range, w);
   internal::Refined_foliation<Point_3> W;
   internal::setup_base(W, D.number_of_vertices(),
                        [&](std::size_t i) { return D.point(typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex(
@@ -907,20 +944,29 @@ compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, 
   std::vector<char> pinned(D.number_of_vertices(), 0);
   for(auto d : vertices(D)) {
     const Tree_point& p = phi[std::size_t(d)];
-    if(p.edge >= tree.number_of_edges()) {
+    if(p.edge >= ne_tree) {
       out.message = "a vertex is mapped to an edge outside the tree";
       return out;
     }
-    const double dist = std::abs(tree.height(p) - hc);
+    const int b = cover.boundary_of(d);
+    const bool on_pinned = b >= 0 && tree.is_pinned(std::size_t(b));
+    // a pinned boundary's vertices are exactly at their node
+    const double dist = on_pinned ? tree.node_distance(centre, tree.boundary_node[std::size_t(b)]) : tree.distance(p, centre_point);
     const bool at_centre = dist <= 1e-12 * range;
-    W.leg.push_back(at_centre ? -1 : int(p.edge));
+    W.leg.push_back(at_centre ? -1 : int(branch[p.edge]));
     W.t.push_back(at_centre ? 0. : dist);
     W.base_fixed[std::size_t(d)] = cover.is_glued(d) ? 1 : 0;
-    const int b = cover.boundary_of(d);
-    pinned[std::size_t(d)] = (b >= 0 && tree.boundary_node[std::size_t(b)] == centre) ? 1 : 0;
+    pinned[std::size_t(d)] = on_pinned ? 1 : 0;
+  }
+  // the levels of the other internal nodes
+  std::vector<std::pair<int, double> > pinned_levels;
+  for(std::size_t a = 0; a < tree.number_of_nodes(); ++a) {
+    if(a == centre || tree.degree(a) < 2) continue;
+    const Tree_point q = tree.point_at_node(a);
+    pinned_levels.emplace_back(int(branch[q.edge]), tree.node_distance(centre, a));
   }
   internal::finish_base(W);
-  internal::build_foliation_structure(W, star, tol, verbose, out, &pinned);
+  internal::build_foliation_structure(W, star, tol, verbose, out, &pinned, pinned_levels);
   out.time_total = internal::qd_seconds(t0);
   return out;
 }
