@@ -426,3 +426,61 @@ BOOST_AUTO_TEST_CASE(foliation_structure_with_pinned_boundaries)
       }
     }
 }
+
+// Curved, non-developable inputs (the shapes projected onto a sphere and a saddle, not
+// symmetric about the projection centre): the conditions still have a solution (one per reflex
+// corner, as many unknowns), the height is no longer linear, and its leaf space is the tree of
+// the flat shape with lengths near the flat ones, except the T: its two reflex corners now lie
+// at different heights (1-2% of the range apart), so its tree is a path with two internal nodes
+// joined by a short edge (a thin cylinder in step 6). The map is exactly the lift of the height.
+BOOST_AUTO_TEST_CASE(curved_inputs)
+{
+  typedef fqm_test::Surface_mesh Mesh;
+  for(const Shape& shape : shapes())
+    for(int surface = 0; surface < 2; ++surface) {
+      const fqm_test::Soup flat = cell_domain(shape.cells, 8);
+      const fqm_test::Soup soup = fqm_test::mapped(flat, [surface](const fqm_test::Point_3& p) {
+        return surface == 0 ? fqm_test::on_sphere(p, 4., 1., 1.) : fqm_test::on_saddle(p, 0.15, 1., 1.);
+      });
+      const std::string label = shape.name + (surface == 0 ? " on a sphere" : " on a saddle");
+      Setup<Mesh> s;
+      build(soup, s);
+      FQM::Metric_tree tree;
+      std::vector<FQM::Tree_point> map;
+      const auto r = FQM::compute_reflex_corner_foliation(s.report, s.cover, tree, map);
+      BOOST_REQUIRE_MESSAGE(r.ok(), label << ": " << r.message);
+      double smallest_sv = r.condition_singular_values.empty() ? 0. : r.condition_singular_values.back();
+      BOOST_TEST_MESSAGE(label << ": " << tree.describe() << "; max |c1| " << r.max_abs_c1 << " (equally spaced "
+                               << r.initial_max_abs_c1 << "), smallest singular value " << smallest_sv << ", energy "
+                               << r.energy);
+      const bool split_t = shape.name[0] == 'T';
+      BOOST_CHECK_EQUAL(tree.number_of_nodes(), shape.nodes + (split_t ? 1 : 0));
+      BOOST_CHECK_EQUAL(tree.number_of_edges(), shape.edges + (split_t ? 1 : 0));
+      BOOST_CHECK_SMALL(r.max_abs_c1, 1e-9);
+      BOOST_CHECK_EQUAL(r.number_of_unresolved_vertices, 0u);
+      BOOST_CHECK_SMALL(r.lift_defect, 1e-12);
+      std::vector<double> lengths;
+      for(std::size_t e = 0; e < tree.number_of_edges(); ++e) lengths.push_back(tree.edge_length(e));
+      std::sort(lengths.begin(), lengths.end());
+      if(split_t) {
+        BOOST_CHECK_LT(lengths[0], 0.05);
+        lengths.erase(lengths.begin());
+      }
+      for(std::size_t e = 0; e < lengths.size(); ++e) BOOST_CHECK_SMALL(lengths[e] - shape.edge_lengths[e], 0.15 * shape.edge_lengths[e]);
+      for(const auto& c : r.corners) BOOST_CHECK(tree.is_pinned(c.boundary));
+      // step 6 on it
+      std::vector<FQM::Tree_point> cmap;
+      std::vector<double> ch;
+      BOOST_REQUIRE(FQM::compute_cover_tree_harmonic_map(s.cover, tree, map, cmap, ch).ok());
+      const auto F = FQM::compute_cover_tree_foliation_structure(s.cover, tree, cmap);
+      BOOST_CHECK_MESSAGE(F.ok(), label << ": " << F.message);
+      if(!F.ok()) continue;
+      BOOST_TEST_MESSAGE(label << ": " << F.message);
+      BOOST_CHECK_EQUAL(F.cylinders.size(), tree.number_of_edges());
+      BOOST_CHECK_EQUAL(F.zeros.size(), shape.reflex);
+      const auto& D = s.cover.mesh();
+      const int chi = int(D.number_of_vertices()) - int(D.number_of_edges()) + int(D.number_of_faces());
+      BOOST_CHECK_EQUAL(F.total_order(), -2 * chi);
+      BOOST_CHECK_EQUAL(F.number_of_poles, 0u);
+    }
+}

@@ -26,6 +26,7 @@
 #include <deque>
 #include <limits>
 #include <numeric>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -104,7 +105,7 @@ struct Tree_harmonic_map_report
   /// the largest excess, over the Laplacian's edges, of the tree distance over the height difference
   /// (zero when the map is exactly the lift of the height)
   double lift_defect = 0;
-  /// the vertices whose value falls in a height interval without an incident triangle of it (placed by clamping)
+  /// the vertices whose value lies outside the height range of their region's edge (placed by clamping)
   std::size_t number_of_unresolved_vertices = 0;
   /// the numeric factorisations
   std::size_t factorizations = 0;
@@ -387,136 +388,167 @@ std::string reflex_corners_of_cover(const Feasibility_report<TriangleMesh>& repo
   return "";
 }
 
-// The leaf space of the height u on S: the metric tree whose nodes are the connected pieces of
-// the levels `levels` (sorted, distinct) and whose edges are the connected components of the
-// open slabs between consecutive levels, plus the Tree_point of every vertex of S.
+// The leaf space of the height u on S, for a height whose critical levels are the boundary
+// levels only (no interior critical point). For every boundary b, the component of the level
+// set {u = h_b} through b is followed across the triangles it passes through (a flood over
+// the triangles straddling h_b, from those incident to b): the vertices on it join b's node,
+// boundaries it reaches (same height) join b's node too, and the mesh edges crossing it are
+// cut. The components of the remaining vertices over the uncut edges are the regions; each
+// must touch exactly two nodes (through a neighbour on a node, or a cut edge), and is the
+// edge of the tree between them. A level crossing not connected to a boundary of that
+// height is a regular level and cuts nothing.
 template <typename Mesh>
 void leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const std::vector<double>& u,
-                     const std::vector<double>& boundary_height, const std::vector<double>& levels,
-                     Metric_tree& tree, std::vector<Tree_point>& map, Tree_harmonic_map_report& r)
+                     const std::vector<double>& boundary_height, Metric_tree& tree, std::vector<Tree_point>& map,
+                     Tree_harmonic_map_report& r, std::string& error)
 {
   typedef typename Mesh::Vertex_index V;
   typedef typename Mesh::Face_index F;
-  const double range = levels.back() - levels.front();
-  const double eps = 1e-9 * (range > 0 ? range : 1.);
-  auto level_of = [&](double h) { // index of a level within eps, or -1
-    const auto it = std::lower_bound(levels.begin(), levels.end(), h - eps);
-    if(it != levels.end() && std::abs(*it - h) <= eps) return int(it - levels.begin());
-    return -1;
-  };
-  auto slab_of = [&](double h) { // the slab k: levels[k] < h < levels[k+1] (clamped)
-    long k = long(std::upper_bound(levels.begin(), levels.end(), h) - levels.begin()) - 1;
-    return std::size_t((std::max)(0L, (std::min)(k, long(levels.size()) - 2)));
-  };
+  typedef typename Mesh::Halfedge_index H;
+  const std::size_t nv = S.number_of_vertices(), nb = boundary_height.size();
   const std::size_t nf = S.number_of_faces() + S.number_of_removed_faces();
-  std::vector<std::size_t> slab(nf, 0), comp(nf, std::size_t(-1));
-  for(F f : faces(S)) {
-    double c = 0;
-    for(V v : CGAL::vertices_around_face(halfedge(f, S), S)) c += u[std::size_t(v)];
-    slab[std::size_t(f)] = slab_of(c / 3);
-  }
-  // components of the slabs: flood across edges between faces of the same slab
-  std::size_t ncomp = 0;
-  std::vector<std::size_t> comp_slab;
-  for(F f0 : faces(S)) {
-    if(comp[std::size_t(f0)] != std::size_t(-1)) continue;
-    std::deque<F> queue(1, f0);
-    comp[std::size_t(f0)] = ncomp;
-    while(!queue.empty()) {
-      const F f = queue.front();
-      queue.pop_front();
-      for(auto h : CGAL::halfedges_around_face(halfedge(f, S), S)) {
-        const auto o = opposite(h, S);
-        if(is_border(o, S)) continue;
-        const F g = face(o, S);
-        if(comp[std::size_t(g)] != std::size_t(-1) || slab[std::size_t(g)] != slab[std::size_t(f)]) continue;
-        comp[std::size_t(g)] = ncomp;
-        queue.push_back(g);
-      }
-    }
-    comp_slab.push_back(slab[std::size_t(f0)]);
-    ++ncomp;
-  }
-  // union-find on the component ends (2c bottom, 2c+1 top) and the boundaries (2 ncomp + i)
-  const std::size_t nb = boundary_height.size();
-  std::vector<std::size_t> parent(2 * ncomp + nb);
+  const std::size_t ne = S.number_of_edges() + S.number_of_removed_edges();
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for(double h : boundary_height) { lo = (std::min)(lo, h); hi = (std::max)(hi, h); }
+  const double eps = 1e-9 * (hi > lo ? hi - lo : 1.);
+  std::vector<std::size_t> parent(nb);
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&parent](std::size_t x) {
     while(parent[x] != x) { parent[x] = parent[parent[x]]; x = parent[x]; }
     return x;
   };
-  auto unite = [&](std::size_t a, std::size_t b) { parent[find(a)] = find(b); };
-  for(F f : faces(S))
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, S), S)) {
-      const auto o = opposite(h, S);
-      if(is_border(o, S)) continue;
-      const F g = face(o, S);
-      const std::size_t a = slab[std::size_t(f)], b = slab[std::size_t(g)];
-      if(a < b) unite(2 * comp[std::size_t(f)] + 1, 2 * comp[std::size_t(g)]);
+  std::vector<long> on_node(nv, -1); // the boundary whose node a vertex sits on
+  for(std::size_t i = 0; i < nv; ++i)
+    if(fixed[i] >= 0) on_node[i] = fixed[i];
+  std::vector<std::vector<std::size_t> > cut_by(ne); // the boundaries whose critical level crosses the edge
+  auto straddles = [&](double a, double b, double h) { return (std::min)(a, b) - eps <= h && h <= (std::max)(a, b) + eps; };
+  std::vector<char> seen(nf, 0);
+  for(std::size_t b = 0; b < nb; ++b) {
+    const double h = boundary_height[b];
+    std::fill(seen.begin(), seen.end(), 0);
+    std::deque<F> queue;
+    for(V v : vertices(S)) {
+      if(fixed[std::size_t(v)] != int(b)) continue;
+      for(F f : CGAL::faces_around_target(halfedge(v, S), S))
+        if(f != Mesh::null_face() && !seen[std::size_t(f)]) { seen[std::size_t(f)] = 1; queue.push_back(f); }
     }
-  for(F f : faces(S))
-    for(V v : CGAL::vertices_around_face(halfedge(f, S), S)) {
-      const int b = fixed[std::size_t(v)];
-      if(b < 0) continue;
-      const int k = level_of(boundary_height[std::size_t(b)]);
-      const std::size_t s = slab[std::size_t(f)], c = comp[std::size_t(f)];
-      if(k == int(s)) unite(2 * ncomp + std::size_t(b), 2 * c);
-      else if(k == int(s) + 1) unite(2 * ncomp + std::size_t(b), 2 * c + 1);
+    while(!queue.empty()) {
+      const F f = queue.front();
+      queue.pop_front();
+      for(H g : CGAL::halfedges_around_face(halfedge(f, S), S)) {
+        const std::size_t a = std::size_t(source(g, S)), c = std::size_t(target(g, S));
+        if(std::abs(u[c] - h) <= eps) {
+          if(fixed[c] >= 0) { if(std::abs(boundary_height[std::size_t(fixed[c])] - h) <= eps) parent[find(std::size_t(fixed[c]))] = find(b); }
+          else if(on_node[c] < 0) on_node[c] = long(b);
+          else parent[find(std::size_t(on_node[c]))] = find(b);
+        }
+        if(!straddles(u[a], u[c], h)) continue;
+        {
+          std::vector<std::size_t>& cb = cut_by[std::size_t(edge(g, S))];
+          if(std::find(cb.begin(), cb.end(), b) == cb.end()) cb.push_back(b);
+        }
+        const H o = opposite(g, S);
+        if(is_border(o, S)) continue;
+        const F f2 = face(o, S);
+        if(seen[std::size_t(f2)]) continue;
+        double mn = std::numeric_limits<double>::infinity(), mx = -mn;
+        for(V w : CGAL::vertices_around_face(halfedge(f2, S), S)) { mn = (std::min)(mn, u[std::size_t(w)]); mx = (std::max)(mx, u[std::size_t(w)]); }
+        if(mn - eps <= h && h <= mx + eps) { seen[std::size_t(f2)] = 1; queue.push_back(f2); }
+      }
     }
-  // nodes
+  }
+  // regions
+  std::vector<long> region(nv, -1);
+  std::vector<std::vector<std::size_t> > region_nodes;
+  for(V v0 : vertices(S)) {
+    if(on_node[std::size_t(v0)] >= 0 || region[std::size_t(v0)] >= 0) continue;
+    const long id = long(region_nodes.size());
+    region_nodes.emplace_back();
+    std::deque<V> queue(1, v0);
+    region[std::size_t(v0)] = id;
+    while(!queue.empty()) {
+      const V v = queue.front();
+      queue.pop_front();
+      for(H g : CGAL::halfedges_around_target(halfedge(v, S), S)) {
+        const std::size_t j = std::size_t(source(g, S));
+        // the critical levels met along the edge from v: the nearest one bounds the region
+        long nearest = -1;
+        double best = std::numeric_limits<double>::infinity();
+        auto consider = [&](std::size_t b) {
+          const double d = std::abs(boundary_height[b] - u[std::size_t(v)]);
+          if(d < best) { best = d; nearest = long(b); }
+        };
+        for(std::size_t b : cut_by[std::size_t(edge(g, S))]) consider(b);
+        if(on_node[j] >= 0) consider(std::size_t(on_node[j]));
+        if(nearest >= 0) region_nodes[std::size_t(id)].push_back(std::size_t(nearest));
+        else if(region[j] < 0) { region[j] = id; queue.push_back(V(typename V::size_type(j))); }
+      }
+    }
+  }
+  // the tree: one node per class of boundaries, one edge per region
   tree = Metric_tree();
-  std::vector<std::size_t> node_of_root(parent.size(), std::size_t(-1));
-  auto node = [&](std::size_t x, double h) {
-    const std::size_t root = find(x);
-    if(node_of_root[root] == std::size_t(-1)) node_of_root[root] = tree.add_node(h);
-    return node_of_root[root];
+  std::vector<std::size_t> node_of(nb, std::size_t(-1));
+  auto node = [&](std::size_t b) {
+    const std::size_t root = find(b);
+    if(node_of[root] == std::size_t(-1)) node_of[root] = tree.add_node(boundary_height[root]);
+    return node_of[root];
   };
-  std::vector<std::size_t> comp_edge(ncomp);
-  for(std::size_t c = 0; c < ncomp; ++c) {
-    const std::size_t a = node(2 * c, levels[comp_slab[c]]), b = node(2 * c + 1, levels[comp_slab[c] + 1]);
-    comp_edge[c] = tree.add_edge(a, b);
+  std::vector<std::size_t> region_edge(region_nodes.size());
+  for(std::size_t k = 0; k < region_nodes.size(); ++k) {
+    std::vector<std::size_t> ends;
+    for(std::size_t b : region_nodes[k]) ends.push_back(node(b));
+    std::sort(ends.begin(), ends.end());
+    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+    if(ends.size() != 2 || !(std::abs(tree.node_height[ends[0]] - tree.node_height[ends[1]]) > eps)) {
+      std::ostringstream msg;
+      msg << "a region of the height touches " << ends.size()
+          << " node(s) of distinct heights instead of two (an interior critical point, or a level crossing a single edge):";
+      for(std::size_t a : ends) msg << " height " << tree.node_height[a];
+      msg << " (boundary heights";
+      for(double h : boundary_height) msg << ' ' << h;
+      msg << ")";
+      error = msg.str();
+      return;
+    }
+    region_edge[k] = tree.add_edge(ends[0], ends[1]);
+  }
+  // regions too thin to hold a vertex: two critical levels crossed one after the other by a
+  // mesh edge, with no region between their nodes yet
+  {
+    std::set<std::pair<std::size_t, std::size_t> > linked;
+    for(std::size_t e = 0; e < tree.number_of_edges(); ++e)
+      linked.insert(std::make_pair(tree.edge_nodes[e][0], tree.edge_nodes[e][1]));
+    for(auto ed : edges(S)) {
+      const H g = halfedge(ed, S);
+      const std::size_t a = std::size_t(source(g, S)), c = std::size_t(target(g, S));
+      std::vector<std::pair<double, std::size_t> > crossings; // (height, node) along the edge
+      for(std::size_t b : cut_by[std::size_t(ed)]) crossings.emplace_back(boundary_height[b], node(b));
+      if(on_node[a] >= 0) crossings.emplace_back(boundary_height[std::size_t(on_node[a])], node(std::size_t(on_node[a])));
+      if(on_node[c] >= 0) crossings.emplace_back(boundary_height[std::size_t(on_node[c])], node(std::size_t(on_node[c])));
+      std::sort(crossings.begin(), crossings.end());
+      crossings.erase(std::unique(crossings.begin(), crossings.end()), crossings.end());
+      for(std::size_t k = 0; k + 1 < crossings.size(); ++k) {
+        const std::size_t x = crossings[k].second, y = crossings[k + 1].second;
+        if(x == y || !(crossings[k + 1].first - crossings[k].first > eps)) continue;
+        const std::pair<std::size_t, std::size_t> key = tree.node_height[x] < tree.node_height[y] ? std::make_pair(x, y) : std::make_pair(y, x);
+        if(linked.insert(key).second) tree.add_edge(key.first, key.second);
+      }
+    }
   }
   tree.boundary_node.resize(nb);
-  for(std::size_t i = 0; i < nb; ++i) tree.boundary_node[i] = node(2 * ncomp + i, boundary_height[i]);
+  for(std::size_t b = 0; b < nb; ++b) tree.boundary_node[b] = node(b);
   tree.partner.resize(nb);
   std::iota(tree.partner.begin(), tree.partner.end(), 0);
-  // the map: a vertex inside a slab goes to the edge of an incident face of that slab; a
-  // vertex on a level to the corresponding end of an incident face's edge
-  map.assign(S.number_of_vertices(), Tree_point());
+  // the map
+  map.assign(nv, Tree_point());
   r.number_of_unresolved_vertices = 0;
-  for(V v : vertices(S)) {
-    const std::size_t i = std::size_t(v);
-    const int k = level_of(u[i]);
-    bool done = false;
-    F best_face;
-    double best_gap = std::numeric_limits<double>::infinity();
-    for(F f : CGAL::faces_around_target(halfedge(v, S), S)) {
-      if(f == Mesh::null_face()) continue;
-      const std::size_t s = slab[std::size_t(f)];
-      const std::size_t e = comp_edge[comp[std::size_t(f)]];
-      if(k >= 0 && (int(s) == k || int(s) + 1 == k)) {
-        map[i].edge = e;
-        map[i].t = int(s) == k ? 0. : tree.edge_length(e);
-        done = true;
-        break;
-      }
-      if(k < 0 && levels[s] < u[i] && u[i] < levels[s + 1]) {
-        map[i].edge = e;
-        map[i].t = u[i] - levels[s];
-        done = true;
-        break;
-      }
-      const double gap = (std::max)(levels[s] - u[i], u[i] - levels[s + 1]);
-      if(gap < best_gap) { best_gap = gap; best_face = f; }
-    }
-    if(!done) {
-      ++r.number_of_unresolved_vertices;
-      if(best_face != Mesh::null_face()) {
-        const std::size_t e = comp_edge[comp[std::size_t(best_face)]];
-        map[i].edge = e;
-        map[i].t = (std::max)(0., (std::min)(tree.edge_length(e), u[i] - tree.node_height[tree.edge_nodes[e][0]]));
-      }
-    }
+  for(std::size_t i = 0; i < nv; ++i) {
+    if(on_node[i] >= 0) { map[i] = tree.point_at_node(node(std::size_t(on_node[i]))); continue; }
+    const std::size_t e = region_edge[std::size_t(region[i])];
+    const double h0 = tree.node_height[tree.edge_nodes[e][0]], len = tree.edge_length(e);
+    if(u[i] < h0 - eps || u[i] > h0 + len + eps) ++r.number_of_unresolved_vertices;
+    map[i].edge = e;
+    map[i].t = (std::max)(0., (std::min)(len, u[i] - h0));
   }
 }
 
@@ -572,8 +604,14 @@ Tree_harmonic_map_report one_sheet_tree_map(const Cover& cover, Sheet_height_pro
     r.message = "every boundary has the same height: the map is constant";
     return r;
   }
-  leaf_space_tree(cover.sheet(), H.fixed, u, heights, levels, tree, map, r);
+  std::string error;
+  leaf_space_tree(cover.sheet(), H.fixed, u, heights, tree, map, r, error);
   r.time_tree = seconds_from(t1);
+  if(!error.empty()) {
+    r.status = Status::INVALID_FOLIATION;
+    r.message = "the leaf space of the height could not be built: " + error;
+    return r;
+  }
   r.energy = H.energy(u);
   for(const Weighted_edge& e : H.edges)
     if(e.w > 0) r.lift_defect = (std::max)(r.lift_defect, tree.distance(map[e.i], map[e.j]) - std::abs(u[e.i] - u[e.j]));
@@ -644,9 +682,16 @@ std::vector<Reflex_corner_fit> estimate_reflex_corner_coefficients(const Feasibi
   harmonic function `u` (Dirichlet `h_i` on boundary `i`, Neumann on the tagged segments; the
   intrinsic Delaunay Laplacian of `S`) lifts to the tree, i.e. the tree is the leaf space of `u`,
   the lift is the harmonic map. This function solves for `u` (one factorisation, one back
-  substitution), builds the leaf space of `u` (the connected pieces of the boundary levels are
-  its nodes; the connected components of the open slabs between consecutive levels are its
-  edges) and checks that it is `target` (`same_metric_tree()`); the map then is the lift.
+  substitution), builds the leaf space of `u` and checks that it is `target`
+  (`same_metric_tree()`); the map then is the lift. The leaf space assumes that the critical
+  levels of `u` are the boundary levels (no interior critical point, true without interior
+  zeros): for each boundary `b` the component of the level set `u = h_b` through `b` is
+  followed across the triangles it passes through; it forms `b`'s node with the vertices on it
+  and the boundaries of the same height it reaches, and cuts the mesh edges it crosses. The
+  components of the other vertices over the uncut edges are the edges of the tree, each
+  between the two nodes it touches (through an edge, the nearest critical level crossed);
+  two critical levels crossed one after the other by a mesh edge with no region between them
+  are joined by an edge without vertices (a cylinder thinner than the mesh).
 
   \param report the feasibility analysis the cover was built from
   \param cover the partial double cover, without corner-free loops
