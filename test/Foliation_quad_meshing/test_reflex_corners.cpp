@@ -9,6 +9,8 @@
 #define BOOST_TEST_MODULE test_reflex_corners
 #include <boost/test/unit_test.hpp>
 
+#include <CGAL/Foliation_quad_meshing/quad_extraction.h>
+#include <CGAL/Foliation_quad_meshing/quad_mesh_quality.h>
 #include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
 #include <CGAL/Foliation_quad_meshing/tree_valued_harmonic_map.h>
 
@@ -483,4 +485,36 @@ BOOST_AUTO_TEST_CASE(curved_inputs)
       BOOST_CHECK_EQUAL(F.total_order(), -2 * chi);
       BOOST_CHECK_EQUAL(F.number_of_poles, 0u);
     }
+}
+
+// Step 7 does not read pinned boundaries yet (their critical edges have one side): the
+// extraction refuses the tree's foliation structure with a status instead of building quads
+// that fail their own check.
+BOOST_AUTO_TEST_CASE(quad_extraction_refuses_pinned_boundaries)
+{
+  typedef fqm_test::Surface_mesh Mesh;
+  Setup<Mesh> s;
+  build(cell_domain({{0, 0}, {1, 0}, {0, 1}}, 8), s);
+  FQM::Metric_tree tree;
+  std::vector<FQM::Tree_point> map, cmap;
+  std::vector<double> ch;
+  BOOST_REQUIRE(FQM::compute_reflex_corner_foliation(s.report, s.cover, tree, map).ok());
+  BOOST_REQUIRE(FQM::compute_cover_tree_harmonic_map(s.cover, tree, map, cmap, ch).ok());
+  const auto F = FQM::compute_cover_tree_foliation_structure(s.cover, tree, cmap);
+  BOOST_REQUIRE(F.ok());
+  // the one-sided critical edges are stored with the surface on their left (interior halfedges)
+  std::size_t one_sided = 0;
+  for(const auto& E : F.critical_edges)
+    if(E.cylinders[0] == E.cylinders[1]) {
+      ++one_sided;
+      for(auto h : E.halfedges) {
+        BOOST_CHECK(!is_border(h, F.refined_mesh));
+        BOOST_CHECK(is_border(opposite(h, F.refined_mesh), F.refined_mesh));
+      }
+    }
+  BOOST_CHECK_EQUAL(one_sided, 1u);
+  Mesh quads;
+  const auto r = FQM::extract_corner_preserving_quad_mesh(s.cover, F, quads, FQMP::target_edge_length(0.5));
+  BOOST_CHECK(r.status != FQM::Status::OK);
+  BOOST_TEST_MESSAGE("step 7 on the L's tree structure: " << FQM::status_name(r.status) << ": " << r.message);
 }

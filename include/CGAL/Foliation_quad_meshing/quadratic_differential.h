@@ -502,6 +502,22 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
     typename Result::Critical_edge E;
     E.closed = false;
     Halfedge h = h0;
+    if(is_border(h0, R)) {
+      // a chain on the boundary (a pinned boundary): walk it from its other end, with the
+      // surface on its left, so that `halfedges` are interior halfedges
+      Halfedge g = h0;
+      for(std::size_t guard = 0; guard < ne; ++guard) {
+        const Vertex v = target(g, R);
+        if(degree[std::size_t(v)] != 2) break;
+        Halfedge next_g = Mesh::null_halfedge();
+        for(Halfedge x : halfedges_around_source(v, R))
+          if(is_critical(x) && edge(x, R) != edge(g, R)) next_g = x;
+        if(next_g == h0 || next_g == Mesh::null_halfedge()) break;
+        g = next_g;
+      }
+      h0 = opposite(g, R);
+      h = h0;
+    }
     for(;;) {
       visited[std::size_t(edge(h, R))] = 1;
       E.halfedges.push_back(h);
