@@ -312,7 +312,11 @@ private:
       const auto& E = fs.critical_edges[e];
       Edge_profile& P = prof[e];
       if(E.halfedges.empty()) return "a critical edge has no halfedge";
-      if(E.cylinders[0] == E.cylinders[1]) return "a critical edge has the same cylinder on both sides";
+      // a critical edge on the boundary of T (a pinned boundary, at a reflex corner) has one
+      // side: its halfedges are interior, the cylinder on their left, read for both sides
+      const bool one_sided = is_border(opposite(E.halfedges.front(), R), R);
+      if(E.cylinders[0] == E.cylinders[1] && !one_sided) return "a critical edge has the same cylinder on both sides";
+      if(one_sided && is_border(E.halfedges.front(), R)) return "a boundary critical edge is not oriented with its cylinder on the left";
       P.nh = E.halfedges.size();
       for(Halfedge g : E.halfedges) P.vs.push_back(source(g, R));
       P.vs.push_back(target(E.halfedges.back(), R));
@@ -323,7 +327,7 @@ private:
         for(std::size_t i = 0; i < P.nh; ++i) {
           const Halfedge g = E.halfedges[i];
           double gs, gt; // g at source(g) and target(g), in the side's face
-          if(s == 0) { gs = zeta_at(prev(g, R)).real(); gt = zeta_at(g).real(); }
+          if(s == 0 || one_sided) { gs = zeta_at(prev(g, R)).real(); gt = zeta_at(g).real(); }
           else { const Halfedge o = opposite(g, R); gs = zeta_at(o).real(); gt = zeta_at(prev(o, R)).real(); }
           if(i == 0) G[0] = gs;
           G[i + 1] = G[i] + (gt - gs);
@@ -897,6 +901,16 @@ private:
     }
   }
 
+  // `true` iff a glued polyline of cylinder c passes through p (a reflex corner is a fixed point
+  // of the swap, but its columns run along a glued segment only in the cylinder above it)
+  bool touches_glued(std::size_t c, const Point_3& p) const
+  {
+    const double tol2 = 1e-18 * diag * diag;
+    for(const Glued_piece& q : glued_pieces[c])
+      if(sqdist(q.a, p) <= tol2 || sqdist(q.b, p) <= tol2) return true;
+    return false;
+  }
+
   // The point of the glued polyline of cylinder c at height f nearest (in g) to g0.
   bool glued_point(std::size_t c, double g0, double f, Point_3& p) const
   {
@@ -922,6 +936,8 @@ private:
     boundary_pieces.assign(fs.cylinders.size(), std::vector<Glued_piece>());
     for(Halfedge h : halfedges(R)) {
       if(is_border(h, R) || !is_border(opposite(h, R), R)) continue;
+      // a pinned boundary is a critical side of its cylinder, not its boundary side
+      if(std::size_t(edge(h, R)) < fs.edge_is_critical.size() && fs.edge_is_critical[std::size_t(edge(h, R))]) continue;
       Glued_piece p;
       p.a = R.point(source(h, R));
       p.b = R.point(target(h, R));
@@ -1067,7 +1083,8 @@ private:
       std::vector<char> glued_column(M, 0);
       if(invariant)
         for(std::size_t j = 0; j < M; ++j)
-          glued_column[j] = nodes[low.nodes[j]].fixed && (!bridge || nodes[upnodes[j]].fixed);
+          glued_column[j] = nodes[low.nodes[j]].fixed && (!bridge || nodes[upnodes[j]].fixed) &&
+                            (nodes[low.nodes[j]].kind != QX_CORNER || touches_glued(c, nodes[low.nodes[j]].p));
       if(!bridge) {
         // the columns end on the boundary, where they are spread evenly (in g) between the glued
         // columns, or all around with the phase closest to the lower side
