@@ -601,3 +601,29 @@ BOOST_AUTO_TEST_CASE(quads_on_curved_inputs)
     }
 }
 
+
+// Timing and accuracy on finer L grids (16 and 32 squares per unit cell).
+BOOST_AUTO_TEST_CASE(fine_l_timing)
+{
+  typedef fqm_test::Surface_mesh Mesh;
+  for(int k : {16, 32}) {
+    Setup<Mesh> s;
+    build(cell_domain({{0, 0}, {1, 0}, {0, 1}}, k), s);
+    FQM::Metric_tree tree;
+    std::vector<FQM::Tree_point> map;
+    const auto r = FQM::compute_reflex_corner_foliation(s.report, s.cover, tree, map);
+    BOOST_REQUIRE(r.ok());
+    double up = 0, down = 0;
+    for(std::size_t i = 0; i < map.size(); ++i) {
+      up = std::max(up, std::abs(tree.height(map[i]) - y_of(s.cover, i)));
+      down = std::max(down, std::abs(tree.height(map[i]) - (2 - y_of(s.cover, i))));
+    }
+    const double dev = std::min(up, down);
+    BOOST_TEST_MESSAGE("L, " << k << " x " << k << " squares per cell: " << s.cover.sheet().number_of_vertices()
+                             << " vertices; max |c1| " << r.max_abs_c1 << ", max |u - linear(y)| " << dev << "; seconds: Laplacian "
+                             << r.time_laplacian << ", solves " << r.time_solves << ", fits " << r.time_fits << ", tree "
+                             << r.time_tree << ", total " << r.time_total);
+    BOOST_CHECK_SMALL(dev, 1e-9);
+    BOOST_CHECK_SMALL(r.max_abs_c1, 1e-9);
+  }
+}
