@@ -9,6 +9,7 @@
 
 #include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
 #include <CGAL/Foliation_quad_meshing/metric_star_graph.h>
+#include <CGAL/Foliation_quad_meshing/metric_tree.h>
 #include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
@@ -117,6 +118,12 @@ struct Foliation_structure
     /// `true` iff it lies on the fixed-point set of the involution (a glued segment of the
     /// partial double cover); such a zero counts one half on the input's sheet
     bool on_fixed_point_set;
+    /// `true` iff it lies on the boundary of `T`: a reflex corner on a boundary pinned at an
+    /// internal node of a tree (`compute_cover_tree_foliation_structure()`). Its order is
+    /// `2d - 4` for `d` critical leaves at it, the two boundary edges included (`4` at a
+    /// right reflex corner: boundary angle `3 pi` in the natural coordinate), and it counts one
+    /// half in `total_order()`
+    bool on_boundary = false;
   };
 
   /// a critical edge: a chain of refined-mesh edges between two zeros, or a closed loop
@@ -225,11 +232,12 @@ struct Foliation_structure
 
   /// `true` iff `status == Status::OK`
   bool ok() const { return status == Status::OK; }
-  /// the sum of the orders of the zeros (`2 beta - 4` on a genus-0 surface with `beta` boundaries)
+  /// the sum of the orders of the zeros, a boundary zero counting one half (`2 beta - 4` on a
+  /// genus-0 surface with `beta` boundaries)
   int total_order() const
   {
     int s = 0;
-    for(const Zero& z : zeros) s += z.order;
+    for(const Zero& z : zeros) s += z.on_boundary ? z.order / 2 : z.order;
     return s;
   }
 };
@@ -242,9 +250,15 @@ inline double qd_seconds(std::chrono::steady_clock::time_point t0)
 }
 
 // Steps (1)-(5) on W (already holding R = T with values), filling `out`.
+// `pinned`, if given, marks the base vertices on pinned boundaries (at a tree's internal
+// node): they may be at the centre, and their border edges are critical. `pinned_levels`
+// are the levels (leg, t) of the pinned boundaries off the centre: inserted like a saddle's
+// level, the critical part being the level's component through the pinned vertices.
 template <typename Point_3>
 void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_graph& star, double level_tol,
-                               bool verbose, Foliation_structure<Point_3>& out)
+                               bool verbose, Foliation_structure<Point_3>& out,
+                               const std::vector<char>* pinned = nullptr,
+                               const std::vector<std::pair<int, double> >& pinned_levels = {})
 {
   typedef Foliation_structure<Point_3> Result;
   typedef typename Refined_foliation<Point_3>::Mesh Mesh;
@@ -273,7 +287,7 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
     }
     if(W.leg[i] >= 0 && !(W.t[i] > 0)) W.leg[i] = -1; // (e, 0) is the centre
     if(W.leg[i] < 0) W.t[i] = 0;
-    if(W.leg[i] < 0 && is_border(v, R)) {
+    if(W.leg[i] < 0 && is_border(v, R) && !(pinned != nullptr && i < pinned->size() && (*pinned)[i])) {
       msg << "boundary vertex " << i << " is mapped to the centre; every boundary must be a leaf (t > 0)";
       return fail(Status::INVALID_PARAMETER, msg.str());
     }
@@ -295,6 +309,11 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
     saddle_level[k] = j;
   }
   for(std::size_t k = 0; k < saddles.size(); ++k) W.t[saddles[k].first] = levels[saddle_level[k]].second;
+  for(const auto& l : pinned_levels) {
+    bool known = false;
+    for(const auto& x : levels) known = known || (x.first == l.first && x.second == l.second);
+    if(!known) levels.push_back(l);
+  }
   for(const auto& l : levels) W.insert_level(l.first, l.second, tol);
   if(!W.compute_regions()) return fail(Status::INVALID_FOLIATION, "a refined face has vertices on two legs");
   out.time_refinement = qd_seconds(t0);
@@ -334,11 +353,23 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
     std::set<std::size_t> roots;
     for(std::size_t k = 0; k < saddles.size(); ++k)
       if(saddle_level[k] == j) roots.insert(uf.find(saddles[k].first));
+    if(pinned != nullptr)
+      for(std::size_t i = 0; i < pinned->size() && i < nv; ++i)
+        if((*pinned)[i] && W.leg[i] == a && W.t[i] == s) roots.insert(uf.find(i));
     for(std::size_t e : cand)
       if(roots.count(uf.find(std::size_t(source(halfedge(typename Mesh::Edge_index(typename Mesh::size_type(e)), R), R)))))
         critical[e] = 1;
     out.saddle_levels.push_back(Star_point{std::size_t(a), s});
   }
+  if(pinned != nullptr) // the pinned boundaries are critical leaves
+    for(auto e : edges(R)) {
+      if(!is_border(e, R)) continue;
+      const Halfedge h = halfedge(e, R);
+      const std::size_t u = std::size_t(source(h, R)), v = std::size_t(target(h, R));
+      if(u < pinned->size() && v < pinned->size() && (*pinned)[u] && (*pinned)[v] && W.leg[u] == W.leg[v] &&
+         W.t[u] == W.t[v])
+        critical[std::size_t(e)] = 1;
+    }
   auto is_critical = [&](Halfedge h) { return critical[std::size_t(edge(h, R))] != 0; };
   std::vector<int> degree(nv, 0);
   for(auto e : edges(R))
@@ -402,7 +433,7 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
           C.t_max = (std::max)(C.t_max, f.back());
         }
         lv[std::size_t(k++)] = it->second;
-        if(is_border(opposite(h, R), R)) C.boundary = W.leg[std::size_t(target(h, R))];
+        if(is_border(opposite(h, R), R) && W.leg[std::size_t(target(h, R))] >= 0) C.boundary = W.leg[std::size_t(target(h, R))];
       }
       if(L.add_face(lv[0], lv[1], lv[2]) == Mesh::null_face()) {
         cylinder_error = "a cylinder is not a manifold surface";
@@ -471,6 +502,22 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
     typename Result::Critical_edge E;
     E.closed = false;
     Halfedge h = h0;
+    if(is_border(h0, R)) {
+      // a chain on the boundary (a pinned boundary): walk it from its other end, with the
+      // surface on its left, so that `halfedges` are interior halfedges
+      Halfedge g = h0;
+      for(std::size_t guard = 0; guard < ne; ++guard) {
+        const Vertex v = target(g, R);
+        if(degree[std::size_t(v)] != 2) break;
+        Halfedge next_g = Mesh::null_halfedge();
+        for(Halfedge x : halfedges_around_source(v, R))
+          if(is_critical(x) && edge(x, R) != edge(g, R)) next_g = x;
+        if(next_g == h0 || next_g == Mesh::null_halfedge()) break;
+        g = next_g;
+      }
+      h0 = opposite(g, R);
+      h = h0;
+    }
     for(;;) {
       visited[std::size_t(edge(h, R))] = 1;
       E.halfedges.push_back(h);
@@ -490,12 +537,18 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
     for(Vertex v : E.vertices)
       if(W.leg[std::size_t(v)] >= 0) E.level = Star_point{std::size_t(W.leg[std::size_t(v)]), W.t[std::size_t(v)]};
     double len[2] = {0., 0.};
+    // a critical edge on the boundary (a pinned boundary) has one side: both entries are that side
+    const bool left_open = !is_border(h0, R), right_open = !is_border(opposite(h0, R), R);
     for(Halfedge g : E.halfedges) {
-      len[0] += corner_g(g) - corner_g(prev(g, R));                               // left: face(g)
       const Halfedge o = opposite(g, R);
-      len[1] += corner_g(prev(o, R)) - corner_g(o);                               // right: face(o), from source(g) to target(g)
+      if(left_open) len[0] += corner_g(g) - corner_g(prev(g, R));                 // left: face(g)
+      if(right_open) len[1] += corner_g(prev(o, R)) - corner_g(o);                // right: face(o), from source(g) to target(g)
     }
-    E.cylinders = {{out.face_cylinder[std::size_t(face(h0, R))], out.face_cylinder[std::size_t(face(opposite(h0, R), R))]}};
+    if(!left_open) len[0] = len[1];
+    if(!right_open) len[1] = len[0];
+    const std::size_t c_left = left_open ? out.face_cylinder[std::size_t(face(h0, R))] : out.face_cylinder[std::size_t(face(opposite(h0, R), R))];
+    const std::size_t c_right = right_open ? out.face_cylinder[std::size_t(face(opposite(h0, R), R))] : c_left;
+    E.cylinders = {{c_left, c_right}};
     E.lengths = {{std::abs(len[0]), std::abs(len[1])}};
     out.critical_edges.push_back(E);
   };
@@ -530,7 +583,9 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
     typename Result::Zero z;
     z.point = R.point(v);
     z.vertex = v;
-    z.order = degree[i] - 2;
+    z.on_boundary = static_cast<bool>(is_border(v, R));
+    if(z.on_boundary && degree[i] <= 2) continue; // a pinned boundary's regular vertex (or a convex corner)
+    z.order = z.on_boundary ? 2 * degree[i] - 4 : degree[i] - 2;
     z.kind = W.leg[i] < 0 ? Zero_kind::BRANCH_POINT : Zero_kind::SADDLE;
     z.on_fixed_point_set = W.fixed[i] != 0;
     out.zeros.push_back(z);
@@ -793,6 +848,141 @@ compute_cover_foliation_structure(const Partial_double_cover<TriangleMesh, GeomT
   }
   internal::finish_base(W);
   internal::build_foliation_structure(W, star, tol, verbose, out);
+  out.time_total = internal::qd_seconds(t0);
+  return out;
+}
+
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief computes the foliation structure of a map from a partial double cover into a metric
+  tree whose internal nodes carry pinned boundaries (reflex corners:
+  `compute_reflex_corner_foliation()` and `compute_cover_tree_harmonic_map()`), for trees
+  whose branches from one internal node are paths (L, T, U, staircases).
+
+  The tree is read as a star centred at its internal node `c` of largest degree: each branch
+  from `c` is a leg, a point on it is at its tree distance from `c`; the level of every other
+  internal node is inserted like the critical level of a saddle, its critical part being the
+  level's component through the pinned boundary. The structure is then that of
+  `compute_cover_foliation_structure()`, with these differences: the vertices of the pinned
+  boundaries of `D` lie at the centre (they are part of the critical level), their border edges
+  are critical edges (with one cylinder, on their only side), and a reflex corner is a zero on
+  the boundary (`Foliation_structure::Zero::on_boundary`) with two critical leaves into the
+  surface besides its two boundary edges: order `4`, counting `2` in
+  `Foliation_structure::total_order()`, so that the total is `-2 chi(D)`. The cylinders are
+  the regions between the critical levels: on an L, the two cylinders below and above the
+  reflex level.
+
+  \param cover the partial double cover, without corner-free loops
+  \param tree the tree, with exactly one internal node
+  \param phi the map on the vertices of `cover.mesh()` (indexed by the vertex index)
+  \param np the named parameters `level_tolerance` and `verbose` of `compute_foliation_structure()`
+  \return the foliation structure; `Status::INVALID_PARAMETER` if a branch from the centre
+    forks (not supported yet) or the map does not fit the tree
+*/
+template <typename TriangleMesh, typename GeomTraits, typename NamedParameters = parameters::Default_named_parameters>
+Foliation_structure<typename GeomTraits::Point_3>
+compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, GeomTraits>& cover,
+                                       const Metric_tree& tree, const std::vector<Tree_point>& phi,
+                                       const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename GeomTraits::Point_3 Point_3;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double tol = choose_parameter(get_parameter(np, fqm_np::level_tolerance), 1e-9);
+  const bool verbose = choose_parameter(get_parameter(np, internal_np::verbose), false);
+  Foliation_structure<Point_3> out;
+  if(cover.status() != Status::OK) {
+    out.message = "the partial double cover is not usable: " + cover.message();
+    return out;
+  }
+  const auto& D = cover.mesh();
+  if(tree.status != Status::OK || !tree.is_tree() || tree.boundary_node.size() != cover.number_of_boundaries() ||
+     phi.size() != D.number_of_vertices()) {
+    out.message = "the tree does not fit the cover (one boundary node per boundary of the cover, one point per vertex of D)";
+    return out;
+  }
+  // the centre: the internal node of largest degree (first one); every branch from it must be a path
+  std::size_t centre = tree.number_of_nodes();
+  for(std::size_t a = 0; a < tree.number_of_nodes(); ++a)
+    if(tree.degree(a) >= 2 && (centre == tree.number_of_nodes() || tree.degree(a) > tree.degree(centre))) centre = a;
+  if(centre == tree.number_of_nodes()) {
+    out.message = "the tree has no internal node";
+    return out;
+  }
+  for(std::size_t a = 0; a < tree.number_of_nodes(); ++a)
+    if(a != centre && tree.degree(a) > 2) {
+      out.message = "the tree has a fork away from its centre: not supported by step 6 yet";
+      return out;
+    }
+  // branch of each edge (breadth-first from the centre), and the distance of each node to the centre
+  const std::size_t ne_tree = tree.number_of_edges();
+  std::vector<long> branch(ne_tree, -1);
+  std::vector<double> branch_length;
+  {
+    std::vector<std::size_t> stack;
+    for(std::size_t e = 0; e < ne_tree; ++e)
+      if(tree.edge_nodes[e][0] == centre || tree.edge_nodes[e][1] == centre) {
+        branch[e] = long(branch_length.size());
+        branch_length.push_back(0);
+        stack.push_back(e);
+      }
+    while(!stack.empty()) {
+      const std::size_t e = stack.back();
+      stack.pop_back();
+      for(int k = 0; k < 2; ++k) {
+        const std::size_t a = tree.edge_nodes[e][std::size_t(k)];
+        branch_length[std::size_t(branch[e])] = (std::max)(branch_length[std::size_t(branch[e])], tree.node_distance(centre, a));
+        for(std::size_t f = 0; f < ne_tree; ++f)
+          if(branch[f] < 0 && (tree.edge_nodes[f][0] == a || tree.edge_nodes[f][1] == a) && a != centre) {
+            branch[f] = branch[e];
+            stack.push_back(f);
+          }
+      }
+    }
+  }
+  const Tree_point centre_point = tree.point_at_node(centre);
+  std::vector<std::size_t> partner(branch_length.size());
+  for(std::size_t e = 0; e < partner.size(); ++e) partner[e] = e;
+  const Metric_star_graph star = make_metric_star_graph(partner, parameters::boundary_weights(branch_length));
+  if(star.status != Status::OK) {
+    out.message = "the tree's edge lengths are unusable: " + star.message;
+    return out;
+  }
+  double range = 0;
+  for(double w : branch_length) range = (std::max)(range, w);
+  internal::Refined_foliation<Point_3> W;
+  internal::setup_base(W, D.number_of_vertices(),
+                       [&](std::size_t i) { return D.point(typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex(
+                                              typename CGAL::Surface_mesh<Point_3>::size_type(i))); });
+  W.R = D;
+  std::vector<char> pinned(D.number_of_vertices(), 0);
+  for(auto d : vertices(D)) {
+    const Tree_point& p = phi[std::size_t(d)];
+    if(p.edge >= ne_tree) {
+      out.message = "a vertex is mapped to an edge outside the tree";
+      return out;
+    }
+    const int b = cover.boundary_of(d);
+    const bool on_pinned = b >= 0 && tree.is_pinned(std::size_t(b));
+    // a pinned boundary's vertices are exactly at their node
+    const double dist = on_pinned ? tree.node_distance(centre, tree.boundary_node[std::size_t(b)]) : tree.distance(p, centre_point);
+    const bool at_centre = dist <= 1e-12 * range;
+    W.leg.push_back(at_centre ? -1 : int(branch[p.edge]));
+    W.t.push_back(at_centre ? 0. : dist);
+    W.base_fixed[std::size_t(d)] = cover.is_glued(d) ? 1 : 0;
+    pinned[std::size_t(d)] = on_pinned ? 1 : 0;
+  }
+  // the levels of the other internal nodes
+  std::vector<std::pair<int, double> > pinned_levels;
+  for(std::size_t a = 0; a < tree.number_of_nodes(); ++a) {
+    if(a == centre || tree.degree(a) < 2) continue;
+    const Tree_point q = tree.point_at_node(a);
+    pinned_levels.emplace_back(int(branch[q.edge]), tree.node_distance(centre, a));
+  }
+  internal::finish_base(W);
+  internal::build_foliation_structure(W, star, tol, verbose, out, &pinned, pinned_levels);
   out.time_total = internal::qd_seconds(t0);
   return out;
 }
