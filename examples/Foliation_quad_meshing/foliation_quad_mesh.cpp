@@ -237,6 +237,9 @@ bool write_json(const std::string& file, const Options& opt, const Result& r)
       << ", \"target_quads\": " << jn(c.target_number_of_quads) << ", \"quality\": " << jquality(c.quality) << "}";
   }
   o << "]},\n";
+  o << "  \"reflex_corners\": " << (r.reflex_corners ? "true" : "false") << ",\n  \"target_graph\": " << js(r.target_graph)
+    << ",\n  \"max_abs_c1\": " << jn(r.tree_harmonic_map.max_abs_c1) << ",\n  \"initial_max_abs_c1\": "
+    << jn(r.tree_harmonic_map.initial_max_abs_c1) << ",\n";
   o << "  \"cover_boundaries\": " << r.number_of_cover_boundaries << ",\n  \"star_weights\": " << jarray(r.star_weights)
     << ",\n  \"automatic_star_weights\": " << (r.automatic_star_weights ? "true" : "false")
     << ",\n  \"star_weight_objective\": " << jn(r.star_weight_objective)
@@ -329,6 +332,9 @@ void print_summary(const Options& opt, const Result& r)
   }
   std::cout << "quads:          " << r.number_of_quads << " (output contract: "
             << (r.quality.satisfies_output_contract() ? "passed" : "FAILED: " + r.quality.failed_checks()) << ")\n";
+  if(r.reflex_corners)
+    std::cout << "target graph:   metric tree of the reflex corners, |c1| " << r.tree_harmonic_map.initial_max_abs_c1
+              << " (equal spacing) -> " << r.tree_harmonic_map.max_abs_c1 << "; " << r.target_graph << "\n";
   std::cout << "singularities:  " << r.number_of_singularities << " (" << r.number_of_zeros() << " zero(s) of the differential)\n";
   std::cout << "scaled Jacobian: min " << r.min_scaled_jacobian << ", mean " << r.mean_scaled_jacobian << "\n";
   std::cout << "max aspect:     " << r.max_aspect_ratio << "\n";

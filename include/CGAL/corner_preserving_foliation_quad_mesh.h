@@ -17,6 +17,7 @@
 #include <CGAL/Foliation_quad_meshing/quad_mesh_quality.h>
 #include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
 #include <CGAL/Foliation_quad_meshing/star_weights.h>
+#include <CGAL/Foliation_quad_meshing/tree_valued_harmonic_map.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
 #include <CGAL/Foliation_quad_meshing/internal/scale_normalisation.h>
 
@@ -94,6 +95,9 @@ struct Tagging_candidate
 {
   /// the tagging, `0` or `1` (`-1` for the plain method)
   int tagging = 0;
+  /// `true` iff the target graph is the metric tree of the reflex corners (`star_weights` then
+  /// holds the heights of the cover's boundaries in the tree)
+  bool metric_tree = false;
   /// the star weights used, one per boundary of the surface foliated
   std::vector<double> star_weights;
   /// `true` iff the weights were chosen by `Foliation_quad_meshing::choose_star_weights()`
@@ -217,6 +221,15 @@ struct Foliation_quad_mesh_result
 
   /// step 5: the report of the harmonic map (energy, iterations, factorisations, ...)
   Harmonic_map_report harmonic_map;
+  /// `true` iff the input has reflex corners and the target graph is a metric tree
+  /// (`Foliation_quad_meshing::compute_reflex_corner_foliation()`) instead of the star
+  bool reflex_corners = false;
+  /// for reflex corners: the metric tree (`Foliation_quad_meshing::Metric_tree::describe()`: nodes,
+  /// edges, lengths, pinned boundaries)
+  std::string target_graph;
+  /// for reflex corners: the report of the tree-valued map (heights, the fits at the corners,
+  /// `|c1|` before and after the lengths were solved for)
+  Tree_harmonic_map_report tree_harmonic_map;
 
   /// step 6: the height of each cylinder
   std::vector<double> cylinder_heights;
@@ -273,7 +286,8 @@ inline bool ep_all_weights_one(const std::vector<double>& w)
 inline std::string ep_candidate_name(const Tagging_candidate& c)
 {
   std::string weights = "its weights";
-  if(c.automatic_weights) weights = "automatic weights";
+  if(c.metric_tree) weights = "the metric tree of its reflex corners";
+  else if(c.automatic_weights) weights = "automatic weights";
   else if(ep_all_weights_one(c.star_weights))
     weights = "equal weights";
   return (c.tagging >= 0 ? "tagging " + std::to_string(c.tagging) + " with " : std::string()) + weights;
@@ -409,6 +423,8 @@ struct Ep_run
   std::size_t zeros_on_glued = 0, critical_edges = 0;
   std::string foliation_message;
   Quad_extraction_report quad_extraction;
+  std::string target_graph;
+  Tree_harmonic_map_report tree_harmonic_map;
 };
 
 template <typename Point_3, typename QuadMesh>
@@ -683,6 +699,85 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
                           run);
 }
 
+// Steps 3 to 7 of the corner-preserving method on an input with reflex corners (n = -1) on
+// its one cornered loop (user manual, "Target graphs beyond the star"): the target is the metric
+// tree whose lengths make every reflex corner's singular coefficient c1 vanish, so there are no
+// weights to search; steps 6 and 7 are those of the star, on the tree's foliation.
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
+void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, int tagging,
+                         const Ep_input& input, const NamedParameters& np, Ep_run<QuadMesh>& run)
+{
+  typedef typename Get_traits<TriangleMesh, NamedParameters>::type GT;
+  typedef Partial_double_cover<TriangleMesh, GT> Cover;
+  run.candidate.tagging = tagging;
+  auto t = std::chrono::steady_clock::now();
+  Cover cover;
+  const Status cs = make_partial_double_cover(tm, report, cover, parameters::tagging(np, tagging));
+  run.candidate.timings.cover = ep_seconds(t);
+  if(cs != Status::OK) return ep_fail(run, cs, "partial double cover", cover.message());
+  run.number_of_cover_boundaries = cover.number_of_boundaries();
+  const auto cnp = np.vertex_point_map(get(CGAL::vertex_point, cover.sheet()))
+                     .vertex_index_map(get(boost::vertex_index, cover.sheet()));
+
+  // Steps 4 and 5: the tree and its lengths (the reflex-corner conditions), then the map on the cover.
+  t = std::chrono::steady_clock::now();
+  Metric_tree tree;
+  std::vector<Tree_point> sheet_map, cover_map;
+  std::vector<double> heights;
+  run.tree_harmonic_map = compute_reflex_corner_foliation(report, cover, tree, sheet_map, np);
+  if(!run.tree_harmonic_map.ok())
+    return ep_fail(run, run.tree_harmonic_map.status, "reflex-corner foliation", run.tree_harmonic_map.message);
+  const Tree_harmonic_map_report cover_report = compute_cover_tree_harmonic_map(cover, tree, sheet_map, cover_map, heights, np);
+  run.candidate.timings.harmonic_map = ep_seconds(t);
+  if(!cover_report.ok()) return ep_fail(run, cover_report.status, "tree harmonic map", cover_report.message);
+  run.target_graph = tree.describe();
+  run.candidate.metric_tree = true;
+  run.candidate.star_weights = run.tree_harmonic_map.boundary_heights;
+  run.harmonic_map.status = Status::OK;
+  run.harmonic_map.energy = cover_report.energy;
+  run.harmonic_map.factorizations = run.tree_harmonic_map.factorizations;
+  run.harmonic_map.solves = run.tree_harmonic_map.solves;
+  run.harmonic_map.message = run.tree_harmonic_map.message;
+
+  // Step 6 on the tree, step 7 unchanged.
+  t = std::chrono::steady_clock::now();
+  const auto fs = compute_cover_tree_foliation_structure(cover, tree, cover_map, cnp);
+  run.candidate.timings.foliation = ep_seconds(t);
+  ep_record_foliation(fs, run);
+  if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
+  ep_extract_and_evaluate(tm, report, input, 0, np,
+                          [&](QuadMesh& out, double h) {
+                            const auto onp = run.output_maps(cnp.vertex_point_map(get(CGAL::vertex_point, out)));
+                            return h > 0 ? extract_corner_preserving_quad_mesh(cover, fs, out,
+                                                                               parameters::target_edge_length(onp, h))
+                                         : extract_corner_preserving_quad_mesh(cover, fs, out, onp);
+                          },
+                          run);
+}
+
+// The inputs the tree pipeline serves: concave corners and no failed condition but
+// CONCAVE_CORNERS, every concave corner reflex (n = -1), and the cornered loop the only loop
+// (no hole). `why` says what is missing when only the configuration is at fault.
+template <typename TriangleMesh>
+bool ep_reflex_corners_supported(const Feasibility_report<TriangleMesh>& f, std::string& why)
+{
+  if(f.number_of_concave_corners == 0) return false;
+  for(Status c : f.failed_conditions)
+    if(c != Status::CONCAVE_CORNERS) return false;
+  for(const auto& loop : f.boundary_loops)
+    for(std::size_t c : loop.corners)
+      if(loop.targets[c] < -1) {
+        why = "a corner has n = -2 (a slit): not supported yet";
+        return false;
+      }
+  if(f.boundary_loops.size() > 1) {
+    why = "reflex corners together with a hole (a loop without corners) are not supported yet: the target graph "
+          "would need partnered legs for the hole's two copies";
+    return false;
+  }
+  return true;
+}
+
 // Steps 4 to 7 of the plain method (there is no step 3), with the weights of `mode`
 // (`automatic`, for Ep_weights::AUTOMATIC, is the choice already made).
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
@@ -746,6 +841,8 @@ void ep_finish(Ep_run<QuadMesh>& run, const Ep_input& input, Foliation_quad_mesh
   r.star_weight_objective = run.candidate.objective;
   r.edge_length_variation = run.candidate.edge_length_variation;
   r.harmonic_map = run.harmonic_map;
+  r.target_graph = run.target_graph;
+  r.tree_harmonic_map = run.tree_harmonic_map;
   r.cylinder_heights = run.heights;
   r.cylinder_circumferences = run.circumferences;
   r.zero_orders = run.zero_orders;
@@ -1030,11 +1127,20 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   in floating point, so an input and its copy scaled by any power of two give the same statuses
   and the same mesh, scaled, from about `1e-300` to `1e300`.
 
-  <b>Concave corners.</b> By default an input with a concave corner (`n < 0`) is refused with
-  `Status::CONCAVE_CORNERS`. With `allow_concave_corners(true)` the paper's mesh is built anyway,
-  for inspection: a concave corner then gets one quad instead of `2 - n`, so the mesh fails the
-  output contract and the status is `Status::QUAD_MESH_CHECK_FAILED`;
-  `Foliation_quad_mesh_result::corners` says, per corner, whether it got its `2 - n` quads.
+  <b>Reflex corners.</b> When every concave corner is reflex (`n = -1`) and the cornered loop is
+  the input's only boundary loop (L, T, U, staircase shapes), steps 4 and 5 map the cover to the
+  metric tree whose edge lengths make the singular coefficient of every reflex corner vanish
+  (`Foliation_quad_meshing::compute_reflex_corner_foliation()`, the user manual's section on target
+  graphs beyond the star); each reflex corner then gets its three quads, and
+  `Foliation_quad_mesh_result::reflex_corners`, `target_graph` and `tree_harmonic_map` say what was
+  done. There are no star weights to search in that case.
+
+  <b>Other concave corners.</b> An input with a slit corner (`n = -2`), or with reflex corners and a
+  hole, is refused with `Status::CONCAVE_CORNERS` and a message naming what is not supported. With
+  `allow_concave_corners(true)` the paper's star mesh is built anyway, for inspection: a concave
+  corner then gets one quad instead of `2 - n`, so the mesh fails the output contract and the
+  status is `Status::QUAD_MESH_CHECK_FAILED`; `Foliation_quad_mesh_result::corners` says, per
+  corner, whether it got its `2 - n` quads.
 
   \tparam TriangleMesh a model of `FaceListGraph` (e.g. `CGAL::Surface_mesh`, `CGAL::Polyhedron_3`)
   \tparam QuadMesh a model of `MutableFaceGraph`, default constructible, whose points are
@@ -1186,13 +1292,21 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     p.timings.total = ep_seconds(t0);
     return p;
   }
+  // Reflex corners (n = -1) on the only loop: the target graph is a metric tree (the paper's
+  // star cannot give them their three quads); other concave configurations stay refused.
+  std::string unsupported;
+  if(FQM::internal::ep_reflex_corners_supported(r.feasibility, unsupported)) {
+    r.feasibility = FQM::analyze_corner_preserving_feasibility(tm, FQM::parameters::allow_concave_corners(snp, true));
+    r.reflex_corners = r.feasibility.ok();
+  } else if(r.feasibility.status == FQM::Status::CONCAVE_CORNERS && !unsupported.empty()) {
+    r.feasibility.message += "; " + unsupported;
+  }
   if(!r.feasibility.ok()) {
     r.status = r.feasibility.status;
     r.message = r.feasibility.message;
     r.timings.total = ep_seconds(t0);
     return r;
   }
-
   const FQM::internal::Ep_input input = FQM::internal::ep_input(tm, scale, snp);
   if(!FQM::internal::ep_check_size(tm, input, snp, r)) {
     r.timings.total = ep_seconds(t0);
@@ -1212,9 +1326,10 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   std::deque<FQM::internal::Ep_run<QuadMesh> > runs;
   for(int t : taggings) {
     runs.emplace_back();
-    FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, mode, input, snp, runs.back());
+    if(r.reflex_corners) FQM::internal::ep_run_reflex_steps(tm, r.feasibility, t, input, snp, runs.back());
+    else FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, mode, input, snp, runs.back());
   }
-  if(mode == FQM::internal::Ep_weights::AUTOMATIC &&
+  if(!r.reflex_corners && mode == FQM::internal::Ep_weights::AUTOMATIC &&
      std::none_of(runs.begin(), runs.end(), [](const auto& run) { return run.candidate.meets_quality_bar(); }))
     for(std::size_t i = 0; i < taggings.size(); ++i) {
       if(runs[i].candidate.ok() && FQM::internal::ep_all_weights_one(runs[i].candidate.star_weights)) continue; // already equal
@@ -1234,6 +1349,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     std::ostringstream msg;
     msg << "corner-preserving foliation quad mesh (tagging " << r.tagging << "): " << r.number_of_quads << " quads, "
         << r.number_of_singularities << " singularities, " << r.corners.size() << " corner(s)";
+    if(r.reflex_corners) msg << " of which " << r.feasibility.number_of_concave_corners << " reflex (target: a metric tree)";
     if(!r.all_corners_preserved) {
       std::size_t lost = 0;
       for(const auto& c : r.corners)

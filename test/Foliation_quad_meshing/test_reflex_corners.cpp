@@ -9,8 +9,7 @@
 #define BOOST_TEST_MODULE test_reflex_corners
 #include <boost/test/unit_test.hpp>
 
-#include <CGAL/Foliation_quad_meshing/quad_extraction.h>
-#include <CGAL/Foliation_quad_meshing/quad_mesh_quality.h>
+#include <CGAL/corner_preserving_foliation_quad_mesh.h>
 #include <CGAL/Foliation_quad_meshing/quad_extraction.h>
 #include <CGAL/Foliation_quad_meshing/quad_mesh_quality.h>
 #include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
@@ -626,4 +625,75 @@ BOOST_AUTO_TEST_CASE(fine_l_timing)
     BOOST_CHECK_SMALL(dev, 1e-9);
     BOOST_CHECK_SMALL(r.max_abs_c1, 1e-9);
   }
+}
+
+// The entry point on the rectilinear shapes (L, T centred and off-centre, U, staircase), flat and
+// bent onto a cylinder of radius 1.5 (isometric: the same grid), on both mesh types: status OK
+// with the metric-tree target, and the exact grid of size h = 1/4 (the independent checker's
+// view): cells x 16 quads, no irregular vertex, every corner with its 2 - n quads (3 at each
+// reflex corner), every quad a square to 1e-3.
+BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_gives_exact_grids, Mesh, fqm_test::Mesh_types)
+{
+  for(const Shape& shape : shapes())
+    for(double R : {0., 1.5}) {
+      const std::string label = shape.name + (R > 0 ? " on a cylinder" : " flat");
+      const Mesh m = fqm_test::to_mesh<Mesh>(R > 0 ? bent(cell_domain(shape.cells, 8), R) : cell_domain(shape.cells, 8));
+      Mesh quads;
+      const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, quads, FQMP::target_edge_length(0.25));
+      BOOST_REQUIRE_MESSAGE(r.ok(), label << ": " << FQM::status_name(r.status) << ": " << r.message);
+      BOOST_TEST_MESSAGE("ROW | " << label << " | tagging " << r.tagging << " | " << r.number_of_quads << " quads | "
+                         << r.number_of_singularities << " singular | min SJ " << r.min_scaled_jacobian << " | mean SJ "
+                         << r.mean_scaled_jacobian << " | edge CV " << FQM::edge_length_variation(quads) << " | max aspect "
+                         << r.max_aspect_ratio << " | |c1| " << r.tree_harmonic_map.initial_max_abs_c1 << " -> "
+                         << r.tree_harmonic_map.max_abs_c1 << " | " << r.timings.total << " s | " << r.target_graph);
+      BOOST_CHECK(r.reflex_corners);
+      BOOST_CHECK_EQUAL(r.number_of_quads, shape.cells.size() * 16);
+      BOOST_CHECK_EQUAL(r.number_of_singularities, 0u);
+      BOOST_CHECK(r.all_corners_preserved);
+      std::size_t reflex = 0;
+      for(const auto& c : r.corners)
+        if(c.target == -1) {
+          ++reflex;
+          BOOST_CHECK_EQUAL(c.quads, 3);
+        }
+      BOOST_CHECK_EQUAL(reflex, shape.reflex);
+      BOOST_CHECK_LE(r.tree_harmonic_map.max_abs_c1, 1e-9);
+      BOOST_CHECK_GT(r.min_scaled_jacobian, 0.999);
+      BOOST_CHECK_LT(r.max_aspect_ratio, R > 0 ? 1.002 : 1.001); // bent: chords of arcs across, straight along
+      const auto q = FQM::evaluate_quad_mesh_quality(quads, m, FQM::Method::CORNER_PRESERVING, CGAL::parameters::default_values(),
+                                                     FQMP::allow_concave_corners(true));
+      BOOST_CHECK_MESSAGE(q.satisfies_output_contract(), label << ": " << q.failed_checks());
+      // every edge has the grid size (flat: exactly; on the cylinder: the chord of an arc of 1/4)
+      for(auto e : edges(quads)) {
+        const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(get(CGAL::vertex_point, quads, source(e, quads)),
+                                                                          get(CGAL::vertex_point, quads, target(e, quads)))));
+        BOOST_CHECK_CLOSE(l, 0.25, R > 0 ? 0.2 : 1e-6);
+      }
+    }
+}
+
+// The default size on a flat L, and the configurations not served yet: an L with a round hole
+// (reflex corners and a corner-free loop) is refused with CONCAVE_CORNERS and says why; with
+// allow_concave_corners(true) the star mesh is built for inspection and fails the output contract.
+BOOST_AUTO_TEST_CASE(entry_point_default_size_and_unsupported_configurations)
+{
+  typedef fqm_test::Surface_mesh Mesh;
+  const Mesh l = fqm_test::to_mesh<Mesh>(cell_domain({{0, 0}, {1, 0}, {0, 1}}, 8));
+  Mesh quads;
+  const auto r = CGAL::corner_preserving_foliation_quad_mesh(l, quads);
+  BOOST_REQUIRE_MESSAGE(r.ok(), FQM::status_name(r.status) << ": " << r.message);
+  BOOST_CHECK(r.all_corners_preserved);
+  BOOST_CHECK_EQUAL(r.number_of_singularities, 0u);
+  const Mesh holed = fqm_test::to_mesh<Mesh>(fqm_test::planar_domain(
+    {fqm_test::Point_2(0, 0), fqm_test::Point_2(2, 0), fqm_test::Point_2(2, 1), fqm_test::Point_2(1, 1), fqm_test::Point_2(1, 2),
+     fqm_test::Point_2(0, 2)},
+    {fqm_test::circle(0.5, 0.5, 0.2, 16)}, 0.1));
+  Mesh out;
+  const auto refused = CGAL::corner_preserving_foliation_quad_mesh(holed, out);
+  BOOST_CHECK(refused.status == FQM::Status::CONCAVE_CORNERS);
+  BOOST_CHECK_MESSAGE(refused.message.find("hole") != std::string::npos, refused.message);
+  BOOST_CHECK(CGAL::is_empty(out));
+  const auto inspect = CGAL::corner_preserving_foliation_quad_mesh(holed, out, FQMP::allow_concave_corners(true));
+  BOOST_CHECK_MESSAGE(inspect.status == FQM::Status::QUAD_MESH_CHECK_FAILED, FQM::status_name(inspect.status) << ": " << inspect.message);
+  BOOST_CHECK(!inspect.reflex_corners);
 }

@@ -24,6 +24,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <map>
 #include <vector>
 
 namespace CGAL {
@@ -250,7 +251,6 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
         image[i] = add_vertex(out);
         const Point_3& p = soup.points[i];
         put(vpm, image[i], Out_point(p.x(), p.y(), p.z()));
-        put(kind_map, image[i], Quad_vertex_kind(soup.point_kind[i]));
         ++r.number_of_vertices;
       }
       vs[std::size_t(k)] = image[i];
@@ -260,6 +260,31 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
     else {
       put(cylinder_map, f, soup.quad_cylinder[q]);
       ++r.number_of_quads;
+    }
+  }
+  // The kinds, checked against the output's combinatorics: a vertex on the output's border is
+  // never REGULAR, and one with other than two quads there that the construction did not mark
+  // (a reflex corner: a zero of the cover on its boundary, with its three quads) is a CORNER.
+  {
+    std::vector<std::size_t> quads_at(soup.points.size(), 0);
+    std::map<std::pair<std::size_t, std::size_t>, int> edge_use;
+    for(std::size_t q = 0; q < soup.quads.size(); ++q) {
+      if(keep_sheet >= 0 && soup.quad_sheet[q] != keep_sheet) continue;
+      for(int k = 0; k < 4; ++k) {
+        const std::size_t a = soup.quads[q][std::size_t(k)], b = soup.quads[q][std::size_t((k + 1) % 4)];
+        ++quads_at[a];
+        ++edge_use[std::make_pair((std::min)(a, b), (std::max)(a, b))];
+      }
+    }
+    std::vector<char> border(soup.points.size(), 0);
+    for(const auto& eu : edge_use)
+      if(eu.second == 1) border[eu.first.first] = border[eu.first.second] = 1;
+    for(std::size_t i = 0; i < image.size(); ++i) {
+      if(image[i] == null_v) continue;
+      unsigned char k = soup.point_kind[i];
+      if(border[i] && k == QX_REGULAR) k = QX_BOUNDARY;
+      if(border[i] && k == QX_BOUNDARY && quads_at[i] != 2) k = QX_CORNER;
+      put(kind_map, image[i], Quad_vertex_kind(k));
     }
   }
   r.time_output = qx_seconds(t1);
