@@ -629,29 +629,62 @@ void ep_fail(Ep_run<QuadMesh>& run, Status status, const std::string& stage, con
   run.candidate.message = stage + ": " + message;
 }
 
+// Step 3: the partial double cover for `tagging` (the last `tagging` in a pack wins); false
+// (the run failed) if it could not be built.
+template <typename TriangleMesh, typename Cover, typename QuadMesh, typename NamedParameters>
+bool ep_make_cover(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, int tagging,
+                   const NamedParameters& np, Cover& cover, Ep_run<QuadMesh>& run)
+{
+  run.candidate.tagging = tagging;
+  const auto t = std::chrono::steady_clock::now();
+  const Status cs = make_partial_double_cover(tm, report, cover, parameters::tagging(np, tagging));
+  run.candidate.timings.cover = ep_seconds(t);
+  run.candidate.status = cs;
+  run.candidate.message = cover.message();
+  if(cs != Status::OK) {
+    ep_fail(run, cs, "partial double cover", cover.message());
+    return false;
+  }
+  run.number_of_cover_boundaries = cover.number_of_boundaries();
+  return true;
+}
+
+// The later steps work on the cover's own meshes: its point and index maps replace those of
+// the input (every other named parameter is forwarded unchanged).
+template <typename Cover, typename NamedParameters>
+auto ep_cover_parameters(const Cover& cover, const NamedParameters& np)
+{
+  return np.vertex_point_map(get(CGAL::vertex_point, cover.sheet())).vertex_index_map(get(boost::vertex_index, cover.sheet()));
+}
+
+// Step 7 on the cover: the trajectories traced into quads, the half on the input's sheet kept.
+// (`np` is the input's pack: the evaluation reads the input's points from it; `cnp` the cover's.)
+template <typename TriangleMesh, typename Cover, typename Foliation, typename NamedParameters, typename CoverParameters,
+          typename QuadMesh>
+void ep_extract_on_cover(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, const Ep_input& input,
+                         std::size_t tolerated, const Cover& cover, const Foliation& fs, const NamedParameters& np,
+                         const CoverParameters& cnp, Ep_run<QuadMesh>& run)
+{
+  ep_extract_and_evaluate(tm, report, input, tolerated, np,
+                          [&](QuadMesh& out, double h) {
+                            const auto onp = run.output_maps(cnp.vertex_point_map(get(CGAL::vertex_point, out)));
+                            return h > 0 ? extract_corner_preserving_quad_mesh(cover, fs, out,
+                                                                               parameters::target_edge_length(onp, h))
+                                         : extract_corner_preserving_quad_mesh(cover, fs, out, onp);
+                          },
+                          run);
+}
+
 // Steps 3 to 7 of the corner-preserving method for one tagging, with the weights of `mode`.
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
 void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, int tagging,
                          Ep_weights mode, const Ep_input& input, const NamedParameters& np, Ep_run<QuadMesh>& run)
 {
   typedef typename Get_traits<TriangleMesh, NamedParameters>::type GT;
-  typedef Partial_double_cover<TriangleMesh, GT> Cover;
-  run.candidate.tagging = tagging;
-
-  // Step 3: the partial double cover for this tagging (the last `tagging` in a pack wins).
+  Partial_double_cover<TriangleMesh, GT> cover;
+  if(!ep_make_cover(tm, report, tagging, np, cover, run)) return;
+  const auto cnp = ep_cover_parameters(cover, np);
   auto t = std::chrono::steady_clock::now();
-  Cover cover;
-  const Status cs = make_partial_double_cover(tm, report, cover, parameters::tagging(np, tagging));
-  run.candidate.timings.cover = ep_seconds(t);
-  run.candidate.status = cs;
-  run.candidate.message = cover.message();
-  if(cs != Status::OK) return ep_fail(run, cs, "partial double cover", cover.message());
-  run.number_of_cover_boundaries = cover.number_of_boundaries();
-
-  // The later steps work on the cover's own meshes: its point and index maps replace those of
-  // the input (every other named parameter is forwarded unchanged).
-  const auto cnp = np.vertex_point_map(get(CGAL::vertex_point, cover.sheet()))
-                     .vertex_index_map(get(boost::vertex_index, cover.sheet()));
 
   // The star weights: the automatic choice (the weights that make the quad sizes most even),
   // equal weights, or the user's.
@@ -688,15 +721,8 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   ep_record_foliation(fs, run);
   if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
 
-  // Step 7: the trajectories traced into quads, the half on the input's sheet kept.
-  ep_extract_and_evaluate(tm, report, input, report.number_of_concave_corners, np,
-                          [&](QuadMesh& out, double h) {
-                            const auto onp = run.output_maps(cnp.vertex_point_map(get(CGAL::vertex_point, out)));
-                            return h > 0 ? extract_corner_preserving_quad_mesh(cover, fs, out,
-                                                                               parameters::target_edge_length(onp, h))
-                                         : extract_corner_preserving_quad_mesh(cover, fs, out, onp);
-                          },
-                          run);
+  // Step 7 (a concave corner in one quad makes inverted corners anyway: tolerated)
+  ep_extract_on_cover(tm, report, input, report.number_of_concave_corners, cover, fs, np, cnp, run);
 }
 
 // Steps 3 to 7 of the corner-preserving method on an input with reflex corners (n = -1) on
@@ -708,19 +734,12 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
                          const Ep_input& input, const NamedParameters& np, Ep_run<QuadMesh>& run)
 {
   typedef typename Get_traits<TriangleMesh, NamedParameters>::type GT;
-  typedef Partial_double_cover<TriangleMesh, GT> Cover;
-  run.candidate.tagging = tagging;
-  auto t = std::chrono::steady_clock::now();
-  Cover cover;
-  const Status cs = make_partial_double_cover(tm, report, cover, parameters::tagging(np, tagging));
-  run.candidate.timings.cover = ep_seconds(t);
-  if(cs != Status::OK) return ep_fail(run, cs, "partial double cover", cover.message());
-  run.number_of_cover_boundaries = cover.number_of_boundaries();
-  const auto cnp = np.vertex_point_map(get(CGAL::vertex_point, cover.sheet()))
-                     .vertex_index_map(get(boost::vertex_index, cover.sheet()));
+  Partial_double_cover<TriangleMesh, GT> cover;
+  if(!ep_make_cover(tm, report, tagging, np, cover, run)) return;
+  const auto cnp = ep_cover_parameters(cover, np);
 
   // Steps 4 and 5: the tree and its lengths (the reflex-corner conditions), then the map on the cover.
-  t = std::chrono::steady_clock::now();
+  auto t = std::chrono::steady_clock::now();
   Metric_tree tree;
   std::vector<Tree_point> sheet_map, cover_map;
   std::vector<double> heights;
@@ -745,14 +764,7 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   run.candidate.timings.foliation = ep_seconds(t);
   ep_record_foliation(fs, run);
   if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
-  ep_extract_and_evaluate(tm, report, input, 0, np,
-                          [&](QuadMesh& out, double h) {
-                            const auto onp = run.output_maps(cnp.vertex_point_map(get(CGAL::vertex_point, out)));
-                            return h > 0 ? extract_corner_preserving_quad_mesh(cover, fs, out,
-                                                                               parameters::target_edge_length(onp, h))
-                                         : extract_corner_preserving_quad_mesh(cover, fs, out, onp);
-                          },
-                          run);
+  ep_extract_on_cover(tm, report, input, 0, cover, fs, np, cnp, run); // every corner exact: nothing tolerated
 }
 
 // The inputs the tree pipeline serves: concave corners and no failed condition but

@@ -571,7 +571,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(reader_says_what_is_wrong, Mesh, fqm_test::Mesh_ty
     const char* words;
   };
   typedef FQM::Mesh_file_status F;
-  for(const Case& c : {Case{"nan_coordinate.off", F::OK, Status::NON_FINITE_COORDINATES, "line 4"},
+  for(const Case& c : {Case{"nan_coordinate.off", F::OK, Status::NON_FINITE_COORDINATES, "line 6"},
                        Case{"flipped_face.off", F::OK, Status::OK, "1 faces reoriented"},
                        Case{"duplicate_face.off", F::OK, Status::INVALID_MESH, "faces 0 and 1"},
                        Case{"nonmanifold_edge.off", F::OK, Status::INVALID_MESH, "in 3 faces"},
