@@ -22,6 +22,9 @@ fqm_add_test(test_robustness LABELS fast)
 fqm_add_test(test_quadratic_differential LABELS fast)
 fqm_add_test(test_quad_extraction LABELS fast)
 fqm_add_test(test_entry_points LABELS fast)
+if(FQM_SANITIZE)
+  target_compile_definitions(test_entry_points PRIVATE FQM_NO_EXACT_KERNEL_TEST)
+endif()
 fqm_add_test(test_star_weights LABELS fast)
 
 # Issue 14: the solver output (Gmsh, VTU) and the Gmsh reader. test_io writes its files to

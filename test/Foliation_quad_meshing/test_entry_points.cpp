@@ -690,7 +690,10 @@ BOOST_AUTO_TEST_CASE(quality_of_an_empty_mesh_ranks_last)
 }
 
 // Kernel genericity: the entry point on a Surface_mesh with exact constructions gives the same
-// structure as with EPICK (the stages compute in double from the kernel's points).
+// structure as with EPICK (the stages compute in double from the kernel's points). Left out of
+// the sanitizer build (FQM_SANITIZE): the second instantiation of the whole pipeline doubles the
+// instrumented compile time of this file, and the code paths are those tested with EPICK.
+#ifndef FQM_NO_EXACT_KERNEL_TEST
 BOOST_AUTO_TEST_CASE(exact_constructions_kernel)
 {
   typedef CGAL::Exact_predicates_exact_constructions_kernel EK;
@@ -710,3 +713,4 @@ BOOST_AUTO_TEST_CASE(exact_constructions_kernel)
   BOOST_CHECK_LT(std::abs(double(er.number_of_quads) - double(r.number_of_quads)), 0.1 * double(r.number_of_quads));
   BOOST_CHECK_GT(er.min_scaled_jacobian, 0.8);
 }
+#endif // FQM_NO_EXACT_KERNEL_TEST
