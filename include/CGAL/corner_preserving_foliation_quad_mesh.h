@@ -891,7 +891,8 @@ void ep_finish(Ep_run<QuadMesh>& run, const Ep_input& input, Foliation_quad_mesh
   if(!r.quality.satisfies_output_contract()) {
     r.status = Status::QUAD_MESH_CHECK_FAILED;
     r.message = "the quad mesh fails the output contract: " + r.quality.failed_checks() +
-                " (it is returned for inspection; a concave corner, or a size too coarse for the input, can cause this)";
+                " (it is returned for inspection; a concave corner, or a size too coarse or too fine for the"
+                " foliation to resolve, can cause this)";
   }
   // the output is written only now, when a mesh was made
   CGAL::clear(quad_mesh);
