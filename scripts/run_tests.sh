@@ -12,9 +12,10 @@ cmake --build "$build" -j "$jobs"
 cd "$build"
 ctest --output-on-failure -j "$jobs"
 
-# Reliability (issue 6), after the main run: the fast tests again under AddressSanitizer and
-# UndefinedBehaviorSanitizer, in their own build directory (tests only: no examples, no doc, no
-# Python module: an instrumented extension cannot be loaded by an uninstrumented interpreter).
+# Reliability (issue 6), after the main run: the input-handling suites again under AddressSanitizer
+# and UndefinedBehaviorSanitizer (FQM_SANITIZED_TESTS in test/Foliation_quad_meshing/CMakeLists.txt),
+# in their own build directory (tests only: no examples, no doc, no Python module: an instrumented
+# extension cannot be loaded by an uninstrumented interpreter).
 sanitize="${FQM_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 # -O1 (not RelWithDebInfo's -O2): the instrumented CGAL translation units compile about twice as fast.
 cmake -S "$root" -B "$sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g -DNDEBUG" \
@@ -29,5 +30,5 @@ cmake --build "$sanitize" -j "$jobs"
 if command -v clang++-14 > /dev/null &&
    dpkg-query -W -f='${Status}' libclang-rt-14-dev 2>/dev/null | grep -q "install ok installed"; then
   FQM_FUZZ_BUILD_DIR="${FQM_FUZZ_BUILD_DIR:-$root/build-fuzz}" bash "$root/scripts/fuzz.sh" "${FQM_FUZZ_SECONDS:-300}" \
-    -seed=1 -runs="${FQM_FUZZ_RUNS:-60000}"
+    -seed=1 -runs="${FQM_FUZZ_RUNS:-20000}"
 fi

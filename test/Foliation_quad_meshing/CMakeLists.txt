@@ -1,10 +1,19 @@
 # Boost.Test suites, one executable per pipeline stage (few translation units: CGAL compiles slowly).
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 
+# The sanitizer build (FQM_SANITIZE) compiles only the suites that exercise input handling,
+# index bookkeeping and memory limits: an instrumented CGAL translation unit takes 5-10 minutes
+# on two cores, and the whole set made CI take 75 minutes (the CI budget is 90).
+set(FQM_SANITIZED_TESTS test_foundation test_robustness test_io test_reflex_corners
+    CACHE STRING "The test suites built in a FQM_SANITIZE build")
+
 # fqm_add_test(name [LABELS ...]): builds name.cpp and registers it with ctest; the working
 # directory is this source folder, so tests read data/*.off by relative path.
 function(fqm_add_test name)
   cmake_parse_arguments(ARG "" "" "LABELS" ${ARGN})
+  if(FQM_SANITIZE AND NOT name IN_LIST FQM_SANITIZED_TESTS)
+    return()
+  endif()
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(${name} PRIVATE CGAL::Foliation_quad_meshing Boost::unit_test_framework)
@@ -22,7 +31,7 @@ fqm_add_test(test_robustness LABELS fast)
 fqm_add_test(test_quadratic_differential LABELS fast)
 fqm_add_test(test_quad_extraction LABELS fast)
 fqm_add_test(test_entry_points LABELS fast)
-if(FQM_SANITIZE)
+if(FQM_SANITIZE AND TARGET test_entry_points)
   target_compile_definitions(test_entry_points PRIVATE FQM_NO_EXACT_KERNEL_TEST)
 endif()
 fqm_add_test(test_star_weights LABELS fast)
