@@ -206,9 +206,9 @@ py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, 
     try {
       tagging = o.tagging.cast<int>();
     } catch(const py::cast_error&) {
-      throw py::type_error("tagging must be 0, 1 or None");
+      throw py::type_error("tagging must be an int (0 or 1; below 2^k with k cornered loops) or None");
     }
-    if(tagging != 0 && tagging != 1) throw py::value_error("tagging must be 0, 1 or None");
+    if(tagging < 0) throw py::value_error("tagging must be 0 or 1 (below 2^k with k cornered loops), or None");
   }
 
   Mesh tm, quads;

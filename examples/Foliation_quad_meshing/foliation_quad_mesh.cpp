@@ -56,7 +56,7 @@ struct Options
 };
 
 const char* synopsis =
-  " [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain] [--tagging 0|1] [--equal-weights]"
+  " [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain] [--tagging T] [--equal-weights]"
   " [--allow-concave] [--memory-limit MIB] [--msh22] [--report FILE.json] [--svg FILE.svg] [--help]";
 
 void help(const char* program)
@@ -70,7 +70,8 @@ void help(const char* program)
             << "  --edge-length H   target quad edge length, in [1e-6, 1] x the input's bounding box diagonal\n"
             << "  --quads N         target number of quads, at least 1\n"
             << "  --plain           the plain method: every boundary loop a leaf, no corner kept\n"
-            << "  --tagging 0|1     force one of the two alternating taggings of the corner segments\n"
+            << "  --tagging T       force one alternating tagging of the corner segments: 0 or 1; with k loops\n"
+            << "                    with corners (reflex corners), 0 to 2^k - 1, bit i for the i-th loop\n"
             << "  --equal-weights   all star weights 1 instead of the automatic choice\n"
             << "  --allow-concave   mesh an input with concave corners anyway, for inspection (exit 2)\n"
             << "  --memory-limit M  refuse a run whose memory estimate exceeds M MiB (default 8192)\n"
@@ -420,8 +421,9 @@ int main(int argc, char** argv)
       if(!v) return bad_usage(argv[0], a + " needs a value");
       const std::string t = v;
       if(a == "--tagging") {
-        if(t != "0" && t != "1") return bad_usage(argv[0], "--tagging takes 0 or 1, not '" + t + "'");
-        opt.tagging = t == "1" ? 1 : 0;
+        if(t.empty() || t.size() > 2 || t.find_first_not_of("0123456789") != std::string::npos)
+          return bad_usage(argv[0], "--tagging takes 0 or 1 (0 to 2^k - 1 with k cornered loops), not '" + t + "'");
+        opt.tagging = std::stoi(t);
       } else if(a == "--edge-length") {
         if(!parse_positive(v, opt.edge_length)) return bad_usage(argv[0], "--edge-length takes a positive finite number, not '" + t + "'");
       } else if(a == "--quads") {

@@ -734,57 +734,100 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
                          const Ep_input& input, const NamedParameters& np, Ep_run<QuadMesh>& run)
 {
   typedef typename Get_traits<TriangleMesh, NamedParameters>::type GT;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
   Partial_double_cover<TriangleMesh, GT> cover;
   if(!ep_make_cover(tm, report, tagging, np, cover, run)) return;
   const auto cnp = ep_cover_parameters(cover, np);
 
-  // Steps 4 and 5: the tree and its lengths (the reflex-corner conditions), then the map on the cover.
-  auto t = std::chrono::steady_clock::now();
-  Metric_tree tree;
-  std::vector<Tree_point> sheet_map, cover_map;
-  std::vector<double> heights;
-  run.tree_harmonic_map = compute_reflex_corner_foliation(report, cover, tree, sheet_map, np);
-  if(!run.tree_harmonic_map.ok())
-    return ep_fail(run, run.tree_harmonic_map.status, "reflex-corner foliation", run.tree_harmonic_map.message);
-  const Tree_harmonic_map_report cover_report = compute_cover_tree_harmonic_map(cover, tree, sheet_map, cover_map, heights, np);
-  run.candidate.timings.harmonic_map = ep_seconds(t);
-  if(!cover_report.ok()) return ep_fail(run, cover_report.status, "tree harmonic map", cover_report.message);
-  run.target_graph = tree.describe();
-  run.candidate.metric_tree = true;
-  run.candidate.star_weights = run.tree_harmonic_map.boundary_heights;
-  run.harmonic_map.status = Status::OK;
-  run.harmonic_map.energy = cover_report.energy;
-  run.harmonic_map.factorizations = run.tree_harmonic_map.factorizations;
-  run.harmonic_map.solves = run.tree_harmonic_map.solves;
-  run.harmonic_map.message = run.tree_harmonic_map.message;
+  // Steps 4 to 7, the boundary heights within `level_tolerance` of the height range grouped.
+  auto attempt = [&](double level_tolerance, Ep_run<QuadMesh>& out) {
+    // Steps 4 and 5: the graph and its lengths (the reflex-corner conditions), then the map on the cover.
+    auto t = std::chrono::steady_clock::now();
+    Metric_tree tree;
+    std::vector<Tree_point> sheet_map, cover_map;
+    std::vector<double> heights;
+    out.tree_harmonic_map =
+      compute_reflex_corner_foliation(report, cover, tree, sheet_map, parameters::reflex_level_tolerance(np, level_tolerance));
+    if(!out.tree_harmonic_map.ok())
+      return ep_fail(out, out.tree_harmonic_map.status, "reflex-corner foliation", out.tree_harmonic_map.message);
+    const Tree_harmonic_map_report cover_report = compute_cover_tree_harmonic_map(cover, tree, sheet_map, cover_map, heights, np);
+    out.candidate.timings.harmonic_map += ep_seconds(t);
+    if(!cover_report.ok()) return ep_fail(out, cover_report.status, "tree harmonic map", cover_report.message);
+    out.target_graph = tree.describe();
+    out.candidate.metric_tree = true;
+    out.candidate.star_weights = out.tree_harmonic_map.boundary_heights;
+    out.harmonic_map.status = Status::OK;
+    out.harmonic_map.energy = cover_report.energy;
+    out.harmonic_map.factorizations = out.tree_harmonic_map.factorizations;
+    out.harmonic_map.solves = out.tree_harmonic_map.solves;
+    out.harmonic_map.message = out.tree_harmonic_map.message;
 
-  // Step 6 on the tree, step 7 unchanged.
-  t = std::chrono::steady_clock::now();
-  const auto fs = compute_cover_tree_foliation_structure(cover, tree, cover_map, cnp);
-  run.candidate.timings.foliation = ep_seconds(t);
-  ep_record_foliation(fs, run);
-  if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
-  ep_extract_on_cover(tm, report, input, 0, cover, fs, np, cnp, run); // every corner exact: nothing tolerated
+    // Step 6 on the graph, step 7 unchanged.
+    t = std::chrono::steady_clock::now();
+    const auto fs = compute_cover_tree_foliation_structure(cover, tree, cover_map, cnp);
+    out.candidate.timings.foliation += ep_seconds(t);
+    ep_record_foliation(fs, out);
+    if(!fs.ok()) return ep_fail(out, fs.status, "foliation", fs.message);
+    ep_extract_on_cover(tm, report, input, 0, cover, fs, np, cnp, out); // every corner exact: nothing tolerated
+  };
+  const double tolerance = choose_parameter(get_parameter(np, fqm_np::reflex_level_tolerance), 1e-3);
+  attempt(tolerance, run);
+
+  // Two pinned levels closer than half a row cannot both be kept by the quantisation: the layer
+  // between them gets no row and the reflex corners on them lose a quad (on curved surfaces the
+  // exact conditions put the two reflex levels of a T, or of holes side by side, 0.1-2% of the
+  // height range apart). Once, their boundaries are then given one height: the conditions are
+  // solved with one unknown for them, in the least-squares sense.
+  if(run.quad_extraction.number_of_merged_layers > 0 && !run.candidate.quality.satisfies_output_contract()) {
+    const std::vector<double>& h = run.tree_harmonic_map.boundary_heights;
+    const double range = h.empty() ? 0. : *std::max_element(h.begin(), h.end()) - *std::min_element(h.begin(), h.end());
+    const double snap = range > 0 ? 0.5 * run.quad_extraction.target_edge_length / range : 0.;
+    if(snap > tolerance && snap < 0.5) {
+      // tried aside first (the meshes' descriptors do not survive a copy of a run), then, if it
+      // passes the contract, rebuilt in `run` (deterministic)
+      Ep_run<QuadMesh> snapped;
+      snapped.candidate.tagging = tagging;
+      attempt(snap, snapped);
+      if(snapped.candidate.quality.satisfies_output_contract()) {
+        run.candidate.number_of_size_refinements = 0;
+        attempt(snap, run);
+        run.tree_harmonic_map.message += "; boundary heights within half a row grouped (reflex_level_tolerance " +
+                                         std::to_string(snap) + ")";
+      }
+    }
+  }
 }
 
-// The inputs the tree pipeline serves: concave corners and no failed condition but
-// CONCAVE_CORNERS, every concave corner reflex (n = -1), and the cornered loop the only loop
-// (no hole). `why` says what is missing when only the configuration is at fault.
+// The most cornered loops the graph pipeline takes: it tries every tagging, 2^k of them.
+constexpr std::size_t ep_max_cornered_loops = 3;
+
+// The inputs the metric-graph pipeline serves: concave corners and no failed condition but
+// CONCAVE_CORNERS and SEVERAL_CORNERED_LOOPS, every concave corner reflex (n = -1), and every
+// loop cornered (no hole without corners), at most ep_max_cornered_loops of them. `why` says
+// what is missing when only the configuration is at fault.
 template <typename TriangleMesh>
 bool ep_reflex_corners_supported(const Feasibility_report<TriangleMesh>& f, std::string& why)
 {
   if(f.number_of_concave_corners == 0) return false;
   for(Status c : f.failed_conditions)
-    if(c != Status::CONCAVE_CORNERS) return false;
+    if(c != Status::CONCAVE_CORNERS && c != Status::SEVERAL_CORNERED_LOOPS) return false;
   for(const auto& loop : f.boundary_loops)
     for(std::size_t c : loop.corners)
       if(loop.targets[c] < -1) {
         why = "a corner has n = -2 (a slit): not supported yet";
         return false;
       }
-  if(f.boundary_loops.size() > 1) {
-    why = "reflex corners together with a hole (a loop without corners) are not supported yet: the target graph "
+  if(f.number_of_cornered_loops != f.boundary_loops.size()) {
+    why = "reflex corners together with a hole without corners are not supported yet: the target graph "
           "would need partnered legs for the hole's two copies";
+    return false;
+  }
+  if(f.number_of_cornered_loops > ep_max_cornered_loops) {
+    std::ostringstream m;
+    m << f.number_of_cornered_loops << " loops with corners: at most " << ep_max_cornered_loops
+      << " are supported (every tagging is tried, 2^k of them)";
+    why = m.str();
     return false;
   }
   return true;
@@ -1140,16 +1183,20 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   in floating point, so an input and its copy scaled by any power of two give the same statuses
   and the same mesh, scaled, from about `1e-300` to `1e300`.
 
-  <b>Reflex corners.</b> When every concave corner is reflex (`n = -1`) and the cornered loop is
-  the input's only boundary loop (L, T, U, staircase shapes), steps 4 and 5 map the cover to the
-  metric tree whose edge lengths make the singular coefficient of every reflex corner vanish
+  <b>Reflex corners.</b> When every concave corner is reflex (`n = -1`) and every boundary loop has
+  corners (L, T, U, staircase shapes; plates with up to two rectangular holes: at most three
+  cornered loops), steps 4 and 5 map the cover to the metric graph whose edge lengths make the
+  singular coefficient of every reflex corner vanish
   (`Foliation_quad_meshing::compute_reflex_corner_foliation()`, the user manual's section on target
-  graphs beyond the star); each reflex corner then gets its three quads, and
+  graphs beyond the star): a tree for one cornered loop, a graph with `k - 1` cycles for `k`
+  cornered loops, whose cover has genus `k - 1`. Each reflex corner then gets its three quads, and
   `Foliation_quad_mesh_result::reflex_corners`, `target_graph` and `tree_harmonic_map` say what was
-  done. There are no star weights to search in that case.
+  done. There are no star weights to search in that case; every one of the `2^k` taggings is tried
+  (bit `i` of a tagging is that of the `i`-th cornered loop).
 
   <b>Other concave corners.</b> An input with a slit corner (`n = -2`), or with reflex corners and a
-  hole, is refused with `Status::CONCAVE_CORNERS` and a message naming what is not supported. With
+  hole without corners, is refused with `Status::CONCAVE_CORNERS` (or `Status::SEVERAL_CORNERED_LOOPS`)
+  and a message naming what is not supported. With
   `allow_concave_corners(true)` the paper's star mesh is built anyway, for inspection: a concave
   corner then gets one quad instead of `2 - n`, so the mesh fails the output contract and the
   status is `Status::QUAD_MESH_CHECK_FAILED`; `Foliation_quad_mesh_result::corners` says, per
@@ -1198,7 +1245,7 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
       \cgalParamDefault{`false`}
     \cgalParamNEnd
     \cgalParamNBegin{tagging}
-      \cgalParamDescription{forces one of the two alternating taggings, `0` or `1`}
+      \cgalParamDescription{forces one alternating tagging: `0` or `1`, or with `k` cornered loops (reflex corners) a number in `[0, 2^k)` whose bit `i` is the tagging of the `i`-th cornered loop}
       \cgalParamType{`int`}
       \cgalParamDefault{both are tried and the better quad mesh is kept}
     \cgalParamNEnd
@@ -1305,13 +1352,15 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     p.timings.total = ep_seconds(t0);
     return p;
   }
-  // Reflex corners (n = -1) on the only loop: the target graph is a metric tree (the paper's
-  // star cannot give them their three quads); other concave configurations stay refused.
+  // Reflex corners (n = -1), every loop cornered: the target graph is a metric tree, or a graph
+  // with cycles for several cornered loops (the paper's star cannot give reflex corners their
+  // three quads); other concave configurations stay refused.
   std::string unsupported;
   if(FQM::internal::ep_reflex_corners_supported(r.feasibility, unsupported)) {
     r.feasibility = FQM::analyze_corner_preserving_feasibility(tm, FQM::parameters::allow_concave_corners(snp, true));
     r.reflex_corners = r.feasibility.ok();
-  } else if(r.feasibility.status == FQM::Status::CONCAVE_CORNERS && !unsupported.empty()) {
+  } else if((r.feasibility.status == FQM::Status::CONCAVE_CORNERS ||
+              r.feasibility.status == FQM::Status::SEVERAL_CORNERED_LOOPS) && !unsupported.empty()) {
     r.feasibility.message += "; " + unsupported;
   }
   if(!r.feasibility.ok()) {
@@ -1331,6 +1380,8 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   const FQM::internal::Ep_weights mode = FQM::internal::ep_weight_mode(np);
   r.tagging_forced = !FQM::parameters::is_default_parameter<NamedParameters, FQM::fqm_np::tagging_t>::value;
   std::vector<int> taggings = {0, 1};
+  if(r.reflex_corners) // one alternating tagging per cornered loop
+    for(int t = 2; t < (1 << r.feasibility.number_of_cornered_loops); ++t) taggings.push_back(t);
   if(r.tagging_forced) {
     using FQM::parameters::choose_parameter;
     using FQM::parameters::get_parameter;

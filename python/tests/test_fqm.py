@@ -161,7 +161,10 @@ def test_bad_inputs(plate):
     G[0] = [G[0, 0], G[0, 0], G[0, 1]]
     bad(V, G, ValueError, "repeats a vertex")
     bad(V, np.vstack([F, F[:1]]), ValueError, "manifold")
-    bad(V, F, ValueError, "tagging", tagging=2)
+    bad(V, F, ValueError, "tagging", tagging=-1)
+    with pytest.raises(fqm.FoliationError) as e:  # one cornered loop: taggings 0 and 1 only
+        fqm.corner_preserving_quad_mesh(V, F, tagging=2)
+    assert e.value.status == "INVALID_PARAMETER" and "tagging must be in [0, 2)" in e.value.message
     bad(V, F, TypeError, "tagging", tagging="one")
     bad(V, F, TypeError, "quads must be a number", quads="many")
     bad(V, F, ValueError, "quads", quads=-3)

@@ -19,6 +19,7 @@
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -55,6 +56,16 @@ fqm_test::Soup cell_domain(const std::vector<std::pair<int, int> >& cells, int k
   return s;
 }
 
+// The cells of a w x h rectangle without the cells of `holes`.
+std::vector<std::pair<int, int> > frame_cells(int w, int h, const std::vector<std::pair<int, int> >& holes)
+{
+  std::vector<std::pair<int, int> > cells;
+  for(int j = 0; j < h; ++j)
+    for(int i = 0; i < w; ++i)
+      if(std::find(holes.begin(), holes.end(), std::make_pair(i, j)) == holes.end()) cells.emplace_back(i, j);
+  return cells;
+}
+
 struct Shape
 {
   std::string name;
@@ -72,6 +83,12 @@ std::vector<Shape> shapes()
     {"T with an off-centre stem", {{1, 0}, {1, 1}, {0, 2}, {1, 2}, {2, 2}, {3, 2}}, 3, 2, 2, {1, 2}},
     {"U", {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {2, 1}}, 4, 3, 2, {1, 1, 1}},
     {"staircase", {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {0, 2}}, 4, 3, 2, {1, 1, 1}},
+    // several cornered loops: the cover has genus k - 1, the leaf space k - 1 cycles (the
+    // strips left and right of a hole join its bottom node to its top node)
+    {"frame", frame_cells(3, 3, {{1, 1}}), 4, 4, 4, {1, 1, 1, 1}},
+    {"plate with an off-centre hole", frame_cells(4, 3, {{1, 1}}), 4, 4, 4, {1, 1, 1, 1}},
+    {"plate with a tall hole", frame_cells(3, 4, {{1, 1}, {1, 2}}), 4, 4, 4, {1, 1, 2, 2}},
+    {"plate with two holes", frame_cells(5, 3, {{1, 1}, {3, 1}}), 4, 5, 8, {1, 1, 1, 1, 1}},
   };
 }
 
@@ -83,25 +100,26 @@ struct Setup
   FQM::Partial_double_cover<Mesh> cover;
 };
 
-// Builds the cover whose untagged segments are horizontal (the tagging whose first untagged
-// segment has endpoints of equal y in the unbent domain, read through `flat_y`).
+// Builds the cover whose untagged segments are all horizontal (endpoints of equal y; the
+// bendings used here keep y), among the 2^k taggings of k cornered loops.
 template <typename Mesh>
 void build(const fqm_test::Soup& soup, Setup<Mesh>& s, bool horizontal_untagged = true)
 {
   s.mesh = fqm_test::to_mesh<Mesh>(soup);
   s.report = FQM::analyze_corner_preserving_feasibility(s.mesh, FQMP::allow_concave_corners(true));
   BOOST_REQUIRE_MESSAGE(s.report.ok(), s.report.message);
-  for(int tagging = 0; tagging < 2; ++tagging) {
+  for(int tagging = 0; tagging < (1 << s.report.number_of_cornered_loops); ++tagging) {
     const FQM::Status st = FQM::make_partial_double_cover(s.mesh, s.report, s.cover, FQMP::tagging(tagging));
     BOOST_REQUIRE_MESSAGE(st == FQM::Status::OK, s.cover.message());
     const auto& S = s.cover.sheet();
+    bool all = true;
     for(const auto& seg : s.cover.segments()) {
       if(seg.tagged) continue;
       const auto h = seg.halfedges.front();
       const bool horizontal = std::abs(S.point(source(h, S)).y() - S.point(target(h, S)).y()) < 1e-12;
-      if(horizontal == horizontal_untagged) return;
-      break;
+      all = all && horizontal == horizontal_untagged;
     }
+    if(all) return;
   }
   BOOST_FAIL("no tagging with the requested untagged direction");
 }
@@ -119,6 +137,23 @@ double y_of(const Cover& c, std::size_t i)
 fqm_test::Soup bent(const fqm_test::Soup& s, double R)
 {
   return fqm_test::mapped(s, [R](const fqm_test::Point_3& p) { return fqm_test::on_cylinder(p, R); });
+}
+
+// A shape projected onto a sphere of radius 4 (surface 0) or a saddle z = 0.15 (x^2 - y^2)
+// (surface 1), centred at (1, 1), or for the plates with holes 0.3 off their centre in x and y
+// (not symmetric about it).
+fqm_test::Soup curved(const Shape& shape, int surface)
+{
+  double cx = 1, cy = 1;
+  if(shape.edges >= shape.nodes) {
+    int w = 0, h = 0;
+    for(const auto& c : shape.cells) { w = std::max(w, c.first + 1); h = std::max(h, c.second + 1); }
+    cx = 0.5 * w + 0.3;
+    cy = 0.5 * h + 0.3;
+  }
+  return fqm_test::mapped(cell_domain(shape.cells, 8), [surface, cx, cy](const fqm_test::Point_3& p) {
+    return surface == 0 ? fqm_test::on_sphere(p, 4., cx, cy) : fqm_test::on_saddle(p, 0.15, cx, cy);
+  });
 }
 
 } // namespace
@@ -280,12 +315,17 @@ BOOST_AUTO_TEST_CASE(tree_topologies)
     for(std::size_t a = 0; a < tree.number_of_nodes(); ++a) degrees.push_back(tree.degree(a));
     std::sort(degrees.begin(), degrees.end());
     BOOST_TEST_MESSAGE(shape.name << ": " << tree.describe());
+    const bool holes = shape.edges >= shape.nodes; // plates with holes: one cycle per hole
+    const std::size_t strips = shape.edges - 2;    // between the holes' bottom and top nodes
     if(shape.name == "U") BOOST_CHECK((degrees == std::vector<std::size_t>{1, 1, 1, 3}));
     else if(shape.name == "staircase") BOOST_CHECK((degrees == std::vector<std::size_t>{1, 1, 2, 2}));
+    else if(holes) BOOST_CHECK((degrees == std::vector<std::size_t>{1, 1, strips + 1, strips + 1}));
     else BOOST_CHECK((degrees == std::vector<std::size_t>{1, 1, 2}));
+    BOOST_CHECK_EQUAL(tree.number_of_cycles(), s.report.number_of_cornered_loops - 1);
     std::size_t pinned = 0;
     for(std::size_t i = 0; i < s.cover.number_of_boundaries(); ++i) pinned += tree.is_pinned(i) ? 1 : 0;
-    BOOST_CHECK_EQUAL(pinned, shape.reflex == 2 && shape.name == "U" ? 1u : shape.reflex);
+    // a U's and a hole's bottom and top segments carry two reflex corners each
+    BOOST_CHECK_EQUAL(pinned, shape.name == "U" ? 1u : holes ? shape.reflex / 2 : shape.reflex);
   }
 }
 
@@ -441,10 +481,7 @@ BOOST_AUTO_TEST_CASE(curved_inputs)
   typedef fqm_test::Surface_mesh Mesh;
   for(const Shape& shape : shapes())
     for(int surface = 0; surface < 2; ++surface) {
-      const fqm_test::Soup flat = cell_domain(shape.cells, 8);
-      const fqm_test::Soup soup = fqm_test::mapped(flat, [surface](const fqm_test::Point_3& p) {
-        return surface == 0 ? fqm_test::on_sphere(p, 4., 1., 1.) : fqm_test::on_saddle(p, 0.15, 1., 1.);
-      });
+      const fqm_test::Soup soup = curved(shape, surface);
       const std::string label = shape.name + (surface == 0 ? " on a sphere" : " on a saddle");
       Setup<Mesh> s;
       build(soup, s);
@@ -457,9 +494,21 @@ BOOST_AUTO_TEST_CASE(curved_inputs)
                                << r.initial_max_abs_c1 << "), smallest singular value " << smallest_sv << ", energy "
                                << r.energy);
       const bool split_t = shape.name[0] == 'T';
-      BOOST_CHECK_EQUAL(tree.number_of_nodes(), shape.nodes + (split_t ? 1 : 0));
-      BOOST_CHECK_EQUAL(tree.number_of_edges(), shape.edges + (split_t ? 1 : 0));
-      BOOST_CHECK_SMALL(r.max_abs_c1, 1e-9);
+      const bool holes = shape.edges >= shape.nodes;
+      if(holes) {
+        // 2g more conditions than unknowns (g = k - 1 the cover's genus, user manual): exact on
+        // developable plates, a least-squares residual on curved ones (measured 8e-4 - 7e-3);
+        // two holes side by side may get their bottom (or top) levels 0.1% apart
+        BOOST_CHECK_LT(r.max_abs_c1, 1e-2);
+        BOOST_CHECK_GT(r.max_abs_c1, 1e-6);
+        BOOST_CHECK_GE(tree.number_of_nodes(), shape.nodes);
+        BOOST_CHECK_EQUAL(tree.number_of_cycles(), s.report.number_of_cornered_loops - 1);
+        if(tree.number_of_nodes() != shape.nodes) continue;
+      } else {
+        BOOST_CHECK_EQUAL(tree.number_of_nodes(), shape.nodes + (split_t ? 1 : 0));
+        BOOST_CHECK_EQUAL(tree.number_of_edges(), shape.edges + (split_t ? 1 : 0));
+        BOOST_CHECK_SMALL(r.max_abs_c1, 1e-9);
+      }
       BOOST_CHECK_EQUAL(r.number_of_unresolved_vertices, 0u);
       BOOST_CHECK_SMALL(r.lift_defect, 1e-12);
       std::vector<double> lengths;
@@ -528,6 +577,9 @@ BOOST_AUTO_TEST_CASE(quads_at_reflex_corners)
     {"T", {{1, 0}, {1, 1}, {0, 2}, {1, 2}, {2, 2}}},
     {"U", {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {2, 1}}},
     {"staircase", {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {0, 2}}},
+    {"frame", frame_cells(3, 3, {{1, 1}})},
+    {"plate with an off-centre hole", frame_cells(4, 3, {{1, 1}})},
+    {"plate with two holes", frame_cells(5, 3, {{1, 1}, {3, 1}})},
   };
   for(const Case& c : cases)
     for(double R : {0., 1.5})
@@ -563,18 +615,16 @@ BOOST_AUTO_TEST_CASE(quads_at_reflex_corners)
 }
 
 // Step 7 on curved inputs: valid quad meshes with every corner preserved (3 quads at each reflex
-// corner), the defect that of Q = 0. Not the T: on these surfaces its two reflex corners are at
-// heights 0.016-0.02 apart, the thin cylinder between their levels is merged (0 rows) and the
-// two reflex corners lose their third quad (5 of 8 corners preserved; a known limitation).
+// corner), the defect that of Q = 0. Not where the exact conditions put two reflex levels closer
+// than a row (the T, whose two reflex corners are at heights 0.016-0.02 apart; the two holes on
+// the saddle, 0.0036): step 7 then merges the thin cylinder between them (0 rows) and the reflex
+// corners lose their third quad. The entry point groups such levels (tested below).
 BOOST_AUTO_TEST_CASE(quads_on_curved_inputs)
 {
   typedef fqm_test::Surface_mesh Mesh;
   for(const Shape& shape : shapes())
     for(int surface = 0; surface < 2; ++surface) {
-      if(shape.name[0] == 'T') continue;
-      const fqm_test::Soup soup = fqm_test::mapped(cell_domain(shape.cells, 8), [surface](const fqm_test::Point_3& p) {
-        return surface == 0 ? fqm_test::on_sphere(p, 4., 1., 1.) : fqm_test::on_saddle(p, 0.15, 1., 1.);
-      });
+      const fqm_test::Soup soup = curved(shape, surface);
       const std::string label = shape.name + (surface == 0 ? " on a sphere" : " on a saddle");
       Setup<Mesh> s;
       build(soup, s);
@@ -582,6 +632,7 @@ BOOST_AUTO_TEST_CASE(quads_on_curved_inputs)
       std::vector<FQM::Tree_point> map, cmap;
       std::vector<double> ch;
       BOOST_REQUIRE(FQM::compute_reflex_corner_foliation(s.report, s.cover, tree, map).ok());
+      if(tree.number_of_nodes() != shape.nodes) continue; // split levels: see above
       BOOST_REQUIRE(FQM::compute_cover_tree_harmonic_map(s.cover, tree, map, cmap, ch).ok());
       const auto F = FQM::compute_cover_tree_foliation_structure(s.cover, tree, cmap);
       BOOST_REQUIRE(F.ok());
@@ -669,6 +720,41 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_gives_exact_grids, Mesh, fqm_test::Mes
                                                                           get(CGAL::vertex_point, quads, target(e, quads)))));
         BOOST_CHECK_CLOSE(l, 0.25, R > 0 ? 0.2 : 1e-6);
       }
+    }
+}
+
+// The entry point on the curved shapes (sphere, saddle; not developable), both mesh types: status
+// OK, every corner with its 2 - n quads, no interior singularity (Q = 0), and the bar
+// (minimum scaled Jacobian >= 0.5, maximum aspect ratio <= 4). Where the exact reflex levels are
+// closer than half a row (the T, two holes on the saddle) the run groups them and says so.
+BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_on_curved_inputs, Mesh, fqm_test::Mesh_types)
+{
+  for(const Shape& shape : shapes())
+    for(int surface = 0; surface < 2; ++surface) {
+      const std::string label = shape.name + (surface == 0 ? " on a sphere" : " on a saddle");
+      const Mesh m = fqm_test::to_mesh<Mesh>(curved(shape, surface));
+      Mesh quads;
+      const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, quads, FQMP::target_edge_length(0.25));
+      BOOST_CHECK_MESSAGE(r.ok(), label << ": " << FQM::status_name(r.status) << ": " << r.message);
+      if(!r.ok()) continue;
+      BOOST_TEST_MESSAGE("ROW | " << label << " | tagging " << r.tagging << " | " << r.number_of_quads << " quads | "
+                         << r.number_of_singularities << " singular | min SJ " << r.min_scaled_jacobian << " | mean SJ "
+                         << r.mean_scaled_jacobian << " | edge CV " << FQM::edge_length_variation(quads) << " | max aspect "
+                         << r.max_aspect_ratio << " | |c1| " << r.tree_harmonic_map.initial_max_abs_c1 << " -> "
+                         << r.tree_harmonic_map.max_abs_c1 << " | " << r.timings.total << " s | " << r.target_graph
+                         << " | " << r.tree_harmonic_map.message);
+      BOOST_CHECK(r.reflex_corners);
+      BOOST_CHECK(r.all_corners_preserved);
+      BOOST_CHECK_EQUAL(r.number_of_singularities, 0u);
+      BOOST_CHECK_GE(r.min_scaled_jacobian, 0.5);
+      BOOST_CHECK_LE(r.max_aspect_ratio, 4.);
+      std::size_t reflex = 0;
+      for(const auto& c : r.corners)
+        if(c.target == -1) {
+          ++reflex;
+          BOOST_CHECK_EQUAL(c.quads, 3);
+        }
+      BOOST_CHECK_EQUAL(reflex, shape.reflex);
     }
 }
 

@@ -304,10 +304,13 @@ Feasibility_report<TriangleMesh> analyze_normalised_feasibility(const TriangleMe
               << " corners, an odd number, so its segments cannot be tagged alternately";
       break;
     }
-  if(r.number_of_cornered_loops > 1) {
+  // Several cornered loops give a cover of positive genus, whose leaf space has cycles: the
+  // metric-graph path (the one analysed with concave corners allowed) serves them, the star does not.
+  if(r.number_of_cornered_loops > 1 && !allow_concave) {
     fail(Status::SEVERAL_CORNERED_LOOPS);
     if(!details.str().empty()) details << "; ";
-    details << r.number_of_cornered_loops << " boundary loops have corners: the partial double cover would not be of genus 0";
+    details << r.number_of_cornered_loops << " boundary loops have corners: the partial double cover is not of genus 0 "
+            << "(the star cannot be its target)";
   }
   if(r.number_of_concave_corners > 0 && !allow_concave) {
     fail(Status::CONCAVE_CORNERS);
@@ -344,8 +347,9 @@ Feasibility_report<TriangleMesh> analyze_feasibility(const TriangleMesh& tm, Met
 
   The conditions are tested in the order of `Status`: a valid manifold triangle mesh with
   finite coordinates and no zero-area face, connected, with boundary, of genus 0; then the
-  paper's test (`Q` integral), `Q <= 0`, an even number of corners on every loop, at most one
-  loop with corners, and no concave corner (unless `allow_concave_corners(true)`).
+  paper's test (`Q` integral), `Q <= 0`, an even number of corners on every loop, and, unless
+  `allow_concave_corners(true)` (the analysis for the metric-graph targets), at most one loop with
+  corners and no concave corner.
   If no boundary vertex is a corner, the analysis is that of the plain method (`Q = 2 chi`).
 
   \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
@@ -361,7 +365,9 @@ Feasibility_report<TriangleMesh> analyze_feasibility(const TriangleMesh& tm, Met
       \cgalParamExtra{loops start at, and are sorted by, their vertex of smallest index}
     \cgalParamNEnd
     \cgalParamNBegin{allow_concave_corners}
-      \cgalParamDescription{if `true`, concave corners (`n < 0`) are not a failed condition}
+      \cgalParamDescription{if `true`, concave corners (`n < 0`) and corners on several loops are not
+        failed conditions (the metric-graph targets of the entry point serve reflex corners on any number
+        of loops)}
       \cgalParamType{`bool`}
       \cgalParamDefault{`false`}
     \cgalParamNEnd

@@ -10,12 +10,12 @@
 #include <CGAL/Foliation_quad_meshing/status.h>
 
 #include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/dijkstra_shortest_paths.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <deque>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -42,7 +42,10 @@ struct Tree_point
 /*!
   \ingroup PkgFoliationQuadMeshingRef
   \brief a metric tree with a height function: the target of the harmonic map when some
-  boundaries of the surface are pinned at internal nodes (reflex corners).
+  boundaries of the surface are pinned at internal nodes (reflex corners); when `k > 1`
+  boundary loops carry corners, a metric graph with `k - 1` independent cycles (the leaf space of
+  a cover of genus `k - 1`: left and right of a rectangular hole, two edges join the hole's
+  bottom node to its top node).
 
   It generalises `Metric_star_graph`: the star is the tree with one internal node and every
   boundary at a leaf. Here every node `a` has a height `node_height[a]`, and every edge joins a
@@ -147,16 +150,21 @@ struct Metric_tree
     return best;
   }
 
-  /// `true` iff the graph is a tree (connected, one edge fewer than nodes) and every edge has a positive length
-  bool is_tree() const
+  /// `true` iff the graph is connected, has a node, and every edge has a positive length
+  bool is_connected() const
   {
-    if(number_of_nodes() == 0 || number_of_edges() + 1 != number_of_nodes()) return false;
+    if(number_of_nodes() == 0) return false;
     for(std::size_t e = 0; e < number_of_edges(); ++e)
       if(!(edge_length(e) > 0)) return false;
     for(std::size_t a = 0; a < number_of_nodes(); ++a)
       if(!(std::isfinite)(node_distance(0, a))) return false;
     return true;
   }
+  /// the number of independent cycles of a connected graph, `E - V + 1`: `0` for a tree; the
+  /// leaf space of a cover of genus `g` has `g` (one per hole with corners)
+  std::size_t number_of_cycles() const { return number_of_edges() + 1 - (std::min)(number_of_edges() + 1, number_of_nodes()); }
+  /// `true` iff the graph is a tree (connected, one edge fewer than nodes) and every edge has a positive length
+  bool is_tree() const { return is_connected() && number_of_edges() + 1 == number_of_nodes(); }
 
   /// a one-line description: nodes with heights and boundaries, edges with lengths
   std::string describe() const
@@ -175,27 +183,16 @@ struct Metric_tree
 private:
   mutable std::vector<double> m_distances;
 
+  // Dijkstra from every node (Boost.Graph): the graph may have cycles (several cornered loops)
   void compute_distances() const
   {
     const std::size_t n = number_of_nodes();
     m_distances.assign(n * n, std::numeric_limits<double>::infinity());
+    std::vector<double> d(n);
     for(std::size_t a = 0; a < n; ++a) {
-      // a tree: breadth-first search gives the path lengths
-      std::deque<std::size_t> queue(1, a);
-      m_distances[a * n + a] = 0;
-      while(!queue.empty()) {
-        const std::size_t x = queue.front();
-        queue.pop_front();
-        for(std::size_t e = 0; e < edge_nodes.size(); ++e) {
-          std::size_t y;
-          if(edge_nodes[e][0] == x) y = edge_nodes[e][1];
-          else if(edge_nodes[e][1] == x) y = edge_nodes[e][0];
-          else continue;
-          if((std::isfinite)(m_distances[a * n + y])) continue;
-          m_distances[a * n + y] = m_distances[a * n + x] + edge_length(e);
-          queue.push_back(y);
-        }
-      }
+      boost::dijkstra_shortest_paths(graph, a, boost::distance_map(d.data()));
+      for(std::size_t b = 0; b < n; ++b)
+        if(d[b] < (std::numeric_limits<double>::max)()) m_distances[a * n + b] = d[b];
     }
   }
 };

@@ -44,8 +44,10 @@ Status make_partial_double_cover(const TriangleMesh& tm, const Feasibility_repor
   \brief the partial double cover `D` of an input mesh `M` (step 3 of the method): `M` glued
   to its orientation-reversed copy <code>M'</code> along the *tagged* boundary segments.
 
-  The corners cut the cornered boundary loop into segments; every other segment is tagged
-  (the two alternatives are the taggings `0` and `1`). `D` is built on `S`, a copy of `M` in a
+  The corners cut each cornered boundary loop into segments; every other segment of a loop is
+  tagged. A loop has two alternating taggings; with `k` cornered loops a tagging is a number in
+  `[0, 2^k)` whose bit `i` is the tagging of the `i`-th cornered loop (in the report's loop order),
+  so with one cornered loop the taggings are `0` and `1`. `D` is built on `S`, a copy of `M` in a
   `Surface_mesh` in which a few edges are split at their midpoint (so every vertex of `S` lies
   on `M`):
   - every edge, other than a glued one, whose two endpoints lie on tagged segments: after
@@ -54,8 +56,9 @@ Status make_partial_double_cover(const TriangleMesh& tm, const Feasibility_repor
   - every glued boundary edge whose opposite angle is obtuse, for up to 8 rounds: in `D` such
     an edge has cotangent weight `2 cot(alpha) < 0`.
 
-  With `a` glued arcs (half the corners of the cornered loop) and `b0` corner-free loops,
-  `D` has Euler characteristic `2 chi - a`, `a + 2 b0` boundaries, and genus 0.
+  With `a` glued arcs (half the corners of the cornered loops), `k` cornered loops and `b0`
+  corner-free loops, `D` has Euler characteristic `2 chi - a`, `a + 2 b0` boundaries, and genus
+  `k - 1` (genus 0 with one cornered loop; a plate with one rectangular hole gives a torus).
   The boundaries of `D` are numbered: first one per untagged segment, in segment order
   (each made of the segment on both sheets, swap-invariant), then one per corner-free loop and
   sheet, in loop order, sheet 0 before sheet 1 (partners of each other).
@@ -83,9 +86,11 @@ public:
   /// vertex of the input
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor Input_vertex;
 
-  /// a boundary segment of the cornered loop, between two consecutive corners
+  /// a boundary segment of a cornered loop, between two consecutive corners
   struct Segment
   {
+    /// the index of its loop in the feasibility report
+    std::size_t input_loop;
     /// the position, in the input loop's `vertices`, of the corner where it starts
     std::size_t first_corner;
     /// the position, in the input loop's `vertices`, of the corner where it ends
@@ -99,7 +104,7 @@ public:
   /// what a boundary of `D` is made of
   enum class Boundary_kind
   {
-    UNTAGGED_SEGMENT, ///< an untagged segment of the cornered loop on both sheets (swap-invariant)
+    UNTAGGED_SEGMENT, ///< an untagged segment of a cornered loop on both sheets (swap-invariant)
     CORNER_FREE_LOOP  ///< a corner-free loop of the input, on one sheet
   };
 
@@ -130,11 +135,11 @@ public:
   /// `D`: the partial double cover
   const Mesh& mesh() const { return m_cover; }
 
-  /// the tagging used, `0` or `1`
+  /// the tagging used, in `[0, 2^k)` for `k` cornered loops
   int tagging() const { return m_tagging; }
-  /// the index of the cornered loop in the feasibility report
-  std::size_t cornered_loop() const { return m_cornered_loop; }
-  /// the segments of the cornered loop, the first one starting at its first corner
+  /// the indices of the cornered loops in the feasibility report, in increasing order
+  const std::vector<std::size_t>& cornered_loops() const { return m_cornered_loops; }
+  /// the segments of the cornered loops, loop after loop; those of a loop start at its first corner
   const std::vector<Segment>& segments() const { return m_segments; }
   /// the number `a` of glued (tagged) segments
   std::size_t number_of_glued_arcs() const { return m_glued_arcs; }
@@ -204,7 +209,8 @@ private:
   std::string m_message = "not built";
   Mesh m_sheet, m_cover;
   int m_tagging = 0;
-  std::size_t m_cornered_loop = 0, m_glued_arcs = 0, m_stitched_pairs = 0;
+  std::vector<std::size_t> m_cornered_loops;
+  std::size_t m_glued_arcs = 0, m_stitched_pairs = 0;
   std::size_t m_split_chords = 0, m_split_obtuse = 0, m_remaining_obtuse = 0;
   std::vector<Segment> m_segments;
   std::vector<Boundary> m_boundaries;
@@ -252,9 +258,9 @@ typename Mesh::Halfedge_index outgoing_border_halfedge(typename Mesh::Vertex_ind
   \brief builds the partial double cover of `tm` (step 3 of the method) for the tagging chosen
   by the named parameter `tagging`.
 
-  Segment `j` of the cornered loop goes from its `j`-th corner to the next one (in the order
-  of `report.boundary_loops[report.cornered_loop].corners`, i.e. along `next()` from the loop's
-  vertex of smallest index); tagging `t` glues the segments with `j % 2 == t`.
+  Segment `j` of a cornered loop goes from its `j`-th corner to the next one (in the order of
+  the loop's `corners`, i.e. along `next()` from the loop's vertex of smallest index); tagging `t`
+  glues the segments of the `i`-th cornered loop with `j % 2 == (t >> i) % 2`.
 
   The construction reuses CGAL: `copy_face_graph()` twice, `reverse_face_orientations()` on
   the second copy, and `stitch_borders()` on the tagged halfedge pairs, whose return value is
@@ -274,14 +280,14 @@ typename Mesh::Halfedge_index outgoing_border_halfedge(typename Mesh::Vertex_ind
       \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
     \cgalParamNEnd
     \cgalParamNBegin{tagging}
-      \cgalParamDescription{which of the two alternating taggings to glue, `0` (the segment leaving
-        the first corner is glued) or `1`}
+      \cgalParamDescription{which alternating tagging to glue: bit `i` is `0` if the segment leaving
+        the first corner of the `i`-th cornered loop is glued, `1` if the next one is}
       \cgalParamType{`int`}
       \cgalParamDefault{`0`}
     \cgalParamNEnd
   \cgalNamedParamsEnd
   \return `Status::OK`; `report.status` if the report is not feasible; `Status::NO_CORNERS` if
-    no loop has corners; `Status::INVALID_PARAMETER` for a tagging other than `0` or `1`;
+    no loop has corners; `Status::INVALID_PARAMETER` for a tagging outside `[0, 2^k)`;
     `Status::STITCHING_FAILED` if `stitch_borders()` did not glue every pair. The same value is
     in `cover.status()`.
 */
@@ -315,14 +321,16 @@ Status make_partial_double_cover(const TriangleMesh& tm, const Feasibility_repor
     msg << "no boundary loop has corners: the corner-preserving method is the plain method here";
     return fail(Status::NO_CORNERS);
   }
+  for(std::size_t l = 0; l < report.boundary_loops.size(); ++l)
+    if(!report.boundary_loops[l].corners.empty()) cover.m_cornered_loops.push_back(l);
+  const std::size_t k = cover.m_cornered_loops.size();
   const int tagging = choose_parameter(get_parameter(np, fqm_np::tagging), 0);
-  if(tagging != 0 && tagging != 1) {
-    msg << "tagging must be 0 or 1, not " << tagging;
+  if(k > 16 || tagging < 0 || tagging >= (1 << k)) {
+    msg << "tagging must be in [0, " << (k > 16 ? 0 : (1 << k)) << ") for " << k << " cornered loop(s), not " << tagging;
     return fail(Status::INVALID_PARAMETER);
   }
   cover.m_tagging = tagging;
-  cover.m_cornered_loop = std::size_t(report.cornered_loop);
-  const auto& loop = report.boundary_loops[cover.m_cornered_loop];
+  auto loop_tagging = [&](std::size_t i) { return (tagging >> i) & 1; };
 
   // --- S: the input copied into a Surface_mesh.
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
@@ -338,31 +346,31 @@ Status make_partial_double_cover(const TriangleMesh& tm, const Feasibility_repor
     cover.m_sheet_origin[std::size_t(p.second)] = p.first;
   }
 
-  // Segments: corners at loop positions c_0 < ... < c_{2m-1}; segment j joins c_j to c_{j+1}.
-  const std::size_t nc = loop.corners.size();
-  const std::size_t nl = loop.vertices.size();
-  std::vector<bool> glued_edge_of_loop(nl, false); // loop halfedge i glued?
-  auto sheet_of_loop_vertex = [&](std::size_t i) { return get(input_to_sheet, loop.vertices[i % nl]); };
-  for(std::size_t j = 0; j < nc; ++j) {
-    const std::size_t a = loop.corners[j], b = loop.corners[(j + 1) % nc];
-    if(int(j % 2) != tagging) continue;
-    for(std::size_t i = a; i != (b > a ? b : b + nl); ++i) glued_edge_of_loop[i % nl] = true;
-  }
-
   // Glued vertices of S, and the tagged border halfedges of S (kept up to date by the splits).
+  // On each cornered loop, corners at loop positions c_0 < ... < c_{2m-1}; segment j joins c_j to c_{j+1}.
+  auto sheet_of_loop_vertex = [&](const Boundary_loop<TriangleMesh>& loop, std::size_t i) {
+    return get(input_to_sheet, loop.vertices[i % loop.vertices.size()]);
+  };
   std::vector<bool>& glued = cover.m_glued;
   glued.assign(S.number_of_vertices(), false);
   auto is_glued_edge = S.template add_property_map<typename Mesh::Edge_index, bool>("e:fqm_glued", false).first;
   std::vector<Halfedge> glued_halfedges;
-  for(std::size_t i = 0; i < nl; ++i)
-    if(glued_edge_of_loop[i]) {
-      const Vertex s = sheet_of_loop_vertex(i), t = sheet_of_loop_vertex(i + 1);
-      glued[std::size_t(s)] = glued[std::size_t(t)] = true;
-      const Halfedge h = halfedge(s, t, S).first;
-      CGAL_assertion(is_border(h, S));
-      glued_halfedges.push_back(h);
-      is_glued_edge[edge(h, S)] = true;
+  for(std::size_t li = 0; li < k; ++li) {
+    const auto& loop = report.boundary_loops[cover.m_cornered_loops[li]];
+    const std::size_t nc = loop.corners.size(), nl = loop.vertices.size();
+    for(std::size_t j = 0; j < nc; ++j) {
+      if(int(j % 2) != loop_tagging(li)) continue;
+      const std::size_t a = loop.corners[j], b = loop.corners[(j + 1) % nc];
+      for(std::size_t i = a; i != (b > a ? b : b + nl); ++i) {
+        const Vertex s = sheet_of_loop_vertex(loop, i), t = sheet_of_loop_vertex(loop, i + 1);
+        glued[std::size_t(s)] = glued[std::size_t(t)] = true;
+        const Halfedge h = halfedge(s, t, S).first;
+        CGAL_assertion(is_border(h, S));
+        glued_halfedges.push_back(h);
+        is_glued_edge[edge(h, S)] = true;
+      }
     }
+  }
 
   // --- Refinement of S (see the class documentation). Each round first splits the chords
   // (which only appear next to new glued vertices), then the obtuse glued edges.
@@ -411,20 +419,25 @@ Status make_partial_double_cover(const TriangleMesh& tm, const Feasibility_repor
   // --- The segments, walked on the refined S.
   const std::size_t ns = S.number_of_vertices();
   cover.m_sheet_boundary.assign(ns, -1);
-  for(std::size_t j = 0; j < nc; ++j) {
-    typename Cover::Segment seg;
-    seg.first_corner = loop.corners[j];
-    seg.last_corner = loop.corners[(j + 1) % nc];
-    seg.tagged = int(j % 2) == tagging;
-    const Vertex end = sheet_of_loop_vertex(seg.last_corner);
-    Halfedge h = internal::outgoing_border_halfedge(sheet_of_loop_vertex(seg.first_corner), S);
-    do {
-      seg.halfedges.push_back(h);
-      h = next(h, S);
-    } while(source(h, S) != end);
-    cover.m_segments.push_back(std::move(seg));
+  for(std::size_t li = 0; li < k; ++li) {
+    const auto& loop = report.boundary_loops[cover.m_cornered_loops[li]];
+    const std::size_t nc = loop.corners.size();
+    for(std::size_t j = 0; j < nc; ++j) {
+      typename Cover::Segment seg;
+      seg.input_loop = cover.m_cornered_loops[li];
+      seg.first_corner = loop.corners[j];
+      seg.last_corner = loop.corners[(j + 1) % nc];
+      seg.tagged = int(j % 2) == loop_tagging(li);
+      const Vertex end = sheet_of_loop_vertex(loop, seg.last_corner);
+      Halfedge h = internal::outgoing_border_halfedge(sheet_of_loop_vertex(loop, seg.first_corner), S);
+      do {
+        seg.halfedges.push_back(h);
+        h = next(h, S);
+      } while(source(h, S) != end);
+      cover.m_segments.push_back(std::move(seg));
+    }
+    cover.m_glued_arcs += nc / 2;
   }
-  cover.m_glued_arcs = nc / 2;
 
   // --- D: S, then S reversed, stitched along the glued halfedges.
   Mesh& D = cover.m_cover;
@@ -518,7 +531,7 @@ Status make_partial_double_cover(const TriangleMesh& tm, const Feasibility_repor
         segment_of[std::size_t(target(h, S))] = int(j);
       }
   for(std::size_t l = 0; l < report.boundary_loops.size(); ++l)
-    if(l != cover.m_cornered_loop)
+    if(report.boundary_loops[l].corners.empty())
       for(auto v : report.boundary_loops[l].vertices) loop_of[std::size_t(get(input_to_sheet, v))] = int(l);
 
   std::vector<std::size_t> untagged;
@@ -526,7 +539,7 @@ Status make_partial_double_cover(const TriangleMesh& tm, const Feasibility_repor
     if(!cover.m_segments[j].tagged) untagged.push_back(j);
   std::vector<std::size_t> corner_free;
   for(std::size_t l = 0; l < report.boundary_loops.size(); ++l)
-    if(l != cover.m_cornered_loop) corner_free.push_back(l);
+    if(report.boundary_loops[l].corners.empty()) corner_free.push_back(l);
   const std::size_t nb = untagged.size() + 2 * corner_free.size();
   cover.m_boundaries.resize(nb);
   std::vector<bool> seen(nb, false);
@@ -548,7 +561,7 @@ Status make_partial_double_cover(const TriangleMesh& tm, const Feasibility_repor
       } else if(segment_of[std::size_t(s)] >= 0) {
         const std::size_t j = std::size_t(segment_of[std::size_t(s)]);
         index = std::size_t(std::find(untagged.begin(), untagged.end(), j) - untagged.begin());
-        b = {Cover::Boundary_kind::UNTAGGED_SEGMENT, cover.m_cornered_loop, j, -1, index, cycle};
+        b = {Cover::Boundary_kind::UNTAGGED_SEGMENT, cover.m_segments[j].input_loop, j, -1, index, cycle};
       }
       break;
     }

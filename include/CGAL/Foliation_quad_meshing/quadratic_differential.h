@@ -857,15 +857,18 @@ compute_cover_foliation_structure(const Partial_double_cover<TriangleMesh, GeomT
   \ingroup PkgFoliationQuadMeshingRef
   \brief computes the foliation structure of a map from a partial double cover into a metric
   tree whose internal nodes carry pinned boundaries (reflex corners:
-  `compute_reflex_corner_foliation()` and `compute_cover_tree_harmonic_map()`), for trees
-  whose branches from one internal node are paths (L, T, U, staircases).
+  `compute_reflex_corner_foliation()` and `compute_cover_tree_harmonic_map()`): trees (one
+  cornered loop: L, T, U, staircases) and graphs with cycles (several cornered loops: plates
+  with rectangular holes).
 
-  The tree is read as a star centred at its internal node `c` of largest degree: each branch
-  from `c` is a leg, a point on it is at its tree distance from `c`; the level of every other
-  internal node is inserted like the critical level of a saddle, its critical part being the
-  level's component through the pinned boundary. The structure is then that of
-  `compute_cover_foliation_structure()`, with these differences: the vertices of the pinned
-  boundaries of `D` lie at the centre (they are part of the critical level), their border edges
+  The graph is read as a star centred at an internal node `c`: the components of the graph
+  without `c` are the legs, and `c` is chosen (of largest degree, first one) so that each leg
+  lies on one side of its height; a point of a leg is at the height difference to `c`, and the
+  level of every other internal node is inserted like the critical level of a saddle, its
+  critical part being the level's component through the pinned boundary. Left and right of a
+  rectangular hole the two cylinders are then on the same leg, separated by the hole. The
+  structure is then that of `compute_cover_foliation_structure()`, with these differences: the
+  vertices of the pinned boundaries of `D` lie on critical levels, their border edges
   are critical edges (with one cylinder, on their only side), and a reflex corner is a zero on
   the boundary (`Foliation_structure::Zero::on_boundary`) with two critical leaves into the
   surface besides its two boundary edges: order `4`, counting `2` in
@@ -874,11 +877,11 @@ compute_cover_foliation_structure(const Partial_double_cover<TriangleMesh, GeomT
   reflex level.
 
   \param cover the partial double cover, without corner-free loops
-  \param tree the tree, with exactly one internal node
+  \param tree the leaf-space graph, connected, with an internal node
   \param phi the map on the vertices of `cover.mesh()` (indexed by the vertex index)
   \param np the named parameters `level_tolerance` and `verbose` of `compute_foliation_structure()`
-  \return the foliation structure; `Status::INVALID_PARAMETER` if a branch from the centre
-    forks (not supported yet) or the map does not fit the tree
+  \return the foliation structure; `Status::INVALID_PARAMETER` if no internal node has every leg
+    on one side of its height, or the map does not fit the graph
 */
 template <typename TriangleMesh, typename GeomTraits, typename NamedParameters = parameters::Default_named_parameters>
 Foliation_structure<typename GeomTraits::Point_3>
@@ -898,51 +901,60 @@ compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, 
     return out;
   }
   const auto& D = cover.mesh();
-  if(tree.status != Status::OK || !tree.is_tree() || tree.boundary_node.size() != cover.number_of_boundaries() ||
+  if(tree.status != Status::OK || !tree.is_connected() || tree.boundary_node.size() != cover.number_of_boundaries() ||
      phi.size() != D.number_of_vertices()) {
     out.message = "the tree does not fit the cover (one boundary node per boundary of the cover, one point per vertex of D)";
     return out;
   }
-  // the centre: the internal node of largest degree (first one); every branch from it must be a path
-  std::size_t centre = tree.number_of_nodes();
-  for(std::size_t a = 0; a < tree.number_of_nodes(); ++a)
-    if(tree.degree(a) >= 2 && (centre == tree.number_of_nodes() || tree.degree(a) > tree.degree(centre))) centre = a;
-  if(centre == tree.number_of_nodes()) {
-    out.message = "the tree has no internal node";
-    return out;
-  }
-  for(std::size_t a = 0; a < tree.number_of_nodes(); ++a)
-    if(a != centre && tree.degree(a) > 2) {
-      out.message = "the tree has a fork away from its centre: not supported by step 6 yet";
-      return out;
-    }
-  // branch of each edge (breadth-first from the centre), and the distance of each node to the centre
-  const std::size_t ne_tree = tree.number_of_edges();
+  // The centre: an internal node such that every component of the graph without it (a leg of
+  // the star read off the graph) lies on one side of its height, the one of largest degree
+  // (first one). The coordinate on a leg is then the height difference to the centre, and
+  // the other internal nodes are critical levels on their leg.
+  const std::size_t ne_tree = tree.number_of_edges(), nn_tree = tree.number_of_nodes();
   std::vector<long> branch(ne_tree, -1);
   std::vector<double> branch_length;
-  {
-    std::vector<std::size_t> stack;
-    for(std::size_t e = 0; e < ne_tree; ++e)
-      if(tree.edge_nodes[e][0] == centre || tree.edge_nodes[e][1] == centre) {
-        branch[e] = long(branch_length.size());
+  auto read_as_star = [&](std::size_t c) {
+    internal::Union_find uf(ne_tree); // the edges, joined at every node but c
+    for(std::size_t a = 0; a < nn_tree; ++a) {
+      if(a == c) continue;
+      long first = -1;
+      for(std::size_t e = 0; e < ne_tree; ++e)
+        if(tree.edge_nodes[e][0] == a || tree.edge_nodes[e][1] == a) {
+          if(first < 0) first = long(e);
+          else uf.unite(std::size_t(first), e);
+        }
+    }
+    std::vector<std::size_t> root_branch(ne_tree, std::size_t(-1));
+    std::vector<int> side;
+    branch_length.clear();
+    for(std::size_t e = 0; e < ne_tree; ++e) {
+      const std::size_t root = uf.find(e);
+      if(root_branch[root] == std::size_t(-1)) {
+        root_branch[root] = branch_length.size();
         branch_length.push_back(0);
-        stack.push_back(e);
+        side.push_back(0);
       }
-    while(!stack.empty()) {
-      const std::size_t e = stack.back();
-      stack.pop_back();
-      for(int k = 0; k < 2; ++k) {
-        const std::size_t a = tree.edge_nodes[e][std::size_t(k)];
-        branch_length[std::size_t(branch[e])] = (std::max)(branch_length[std::size_t(branch[e])], tree.node_distance(centre, a));
-        for(std::size_t f = 0; f < ne_tree; ++f)
-          if(branch[f] < 0 && (tree.edge_nodes[f][0] == a || tree.edge_nodes[f][1] == a) && a != centre) {
-            branch[f] = branch[e];
-            stack.push_back(f);
-          }
+      const std::size_t b = root_branch[root];
+      branch[e] = long(b);
+      for(std::size_t a : tree.edge_nodes[e]) {
+        const double dh = tree.node_height[a] - tree.node_height[c];
+        if(a == c) continue;
+        const int sd = dh > 0 ? 1 : -1;
+        if(side[b] != 0 && side[b] != sd) return false;
+        side[b] = sd;
+        branch_length[b] = (std::max)(branch_length[b], std::abs(dh));
       }
     }
+    return true;
+  };
+  std::size_t centre = nn_tree;
+  for(std::size_t a = 0; a < nn_tree; ++a)
+    if(tree.degree(a) >= 2 && (centre == nn_tree || tree.degree(a) > tree.degree(centre)) && read_as_star(a)) centre = a;
+  if(centre == nn_tree) {
+    out.message = "the graph has no internal node whose legs each lie on one side of its height: " + tree.describe();
+    return out;
   }
-  const Tree_point centre_point = tree.point_at_node(centre);
+  read_as_star(centre);
   std::vector<std::size_t> partner(branch_length.size());
   for(std::size_t e = 0; e < partner.size(); ++e) partner[e] = e;
   const Metric_star_graph star = make_metric_star_graph(partner, parameters::boundary_weights(branch_length));
@@ -967,7 +979,8 @@ compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, 
     const int b = cover.boundary_of(d);
     const bool on_pinned = b >= 0 && tree.is_pinned(std::size_t(b));
     // a pinned boundary's vertices are exactly at their node
-    const double dist = on_pinned ? tree.node_distance(centre, tree.boundary_node[std::size_t(b)]) : tree.distance(p, centre_point);
+    const double dist = std::abs((on_pinned ? tree.node_height[tree.boundary_node[std::size_t(b)]] : tree.height(p)) -
+                                 tree.node_height[centre]);
     const bool at_centre = dist <= 1e-12 * range;
     W.leg.push_back(at_centre ? -1 : int(branch[p.edge]));
     W.t.push_back(at_centre ? 0. : dist);
@@ -979,7 +992,7 @@ compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, 
   for(std::size_t a = 0; a < tree.number_of_nodes(); ++a) {
     if(a == centre || tree.degree(a) < 2) continue;
     const Tree_point q = tree.point_at_node(a);
-    pinned_levels.emplace_back(int(branch[q.edge]), tree.node_distance(centre, a));
+    pinned_levels.emplace_back(int(branch[q.edge]), std::abs(tree.node_height[a] - tree.node_height[centre]));
   }
   internal::finish_base(W);
   internal::build_foliation_structure(W, star, tol, verbose, out, &pinned, pinned_levels);

@@ -357,7 +357,7 @@ struct Reflex_corner_chart
   }
 };
 
-// The reflex corners of the cornered loop as vertices of S, with the neighbour of each along
+// The reflex corners of the cornered loops as vertices of S, with the neighbour of each along
 // its untagged segment. Returns "" or why the input is outside the supported class.
 template <typename TriangleMesh, typename Cover>
 std::string reflex_corners_of_cover(const Feasibility_report<TriangleMesh>& report, const Cover& cover,
@@ -365,25 +365,27 @@ std::string reflex_corners_of_cover(const Feasibility_report<TriangleMesh>& repo
 {
   corners.clear();
   const auto& S = cover.sheet();
-  const auto& loop = report.boundary_loops[cover.cornered_loop()];
-  for(std::size_t c : loop.corners) {
-    if(loop.targets[c] == -2) return "a corner has n = -2 (slit): not supported";
-    if(loop.targets[c] != -1) continue;
-    const auto p = cover.sheet_vertex_of_input(loop.vertices[c]);
-    bool found = false;
-    for(const auto& seg : cover.segments()) {
-      if(seg.tagged || seg.halfedges.empty()) continue;
-      std::size_t q;
-      if(seg.first_corner == c) q = std::size_t(target(seg.halfedges.front(), S));
-      else if(seg.last_corner == c) q = std::size_t(source(seg.halfedges.back(), S));
-      else continue;
-      const int b = cover.sheet_boundary_of(p);
-      if(b < 0) return "internal: a reflex corner is not on a boundary of the cover";
-      corners.push_back({{std::size_t(p), q, std::size_t(b)}});
-      found = true;
-      break;
+  for(std::size_t l : cover.cornered_loops()) {
+    const auto& loop = report.boundary_loops[l];
+    for(std::size_t c : loop.corners) {
+      if(loop.targets[c] == -2) return "a corner has n = -2 (slit): not supported";
+      if(loop.targets[c] != -1) continue;
+      const auto p = cover.sheet_vertex_of_input(loop.vertices[c]);
+      bool found = false;
+      for(const auto& seg : cover.segments()) {
+        if(seg.tagged || seg.halfedges.empty() || seg.input_loop != l) continue;
+        std::size_t q;
+        if(seg.first_corner == c) q = std::size_t(target(seg.halfedges.front(), S));
+        else if(seg.last_corner == c) q = std::size_t(source(seg.halfedges.back(), S));
+        else continue;
+        const int b = cover.sheet_boundary_of(p);
+        if(b < 0) return "internal: a reflex corner is not on a boundary of the cover";
+        corners.push_back({{std::size_t(p), q, std::size_t(b)}});
+        found = true;
+        break;
+      }
+      if(!found) return "internal: no untagged segment found at a reflex corner";
     }
-    if(!found) return "internal: no untagged segment found at a reflex corner";
   }
   return "";
 }
@@ -615,9 +617,13 @@ Tree_harmonic_map_report one_sheet_tree_map(const Cover& cover, Sheet_height_pro
   r.energy = H.energy(u);
   for(const Weighted_edge& e : H.edges)
     if(e.w > 0) r.lift_defect = (std::max)(r.lift_defect, tree.distance(map[e.i], map[e.j]) - std::abs(u[e.i] - u[e.j]));
-  if(!tree.is_tree()) {
+  // the leaf space of a height on a cover of genus g has g independent cycles
+  if(!tree.is_connected() || tree.number_of_cycles() + 1 != cover.cornered_loops().size()) {
     r.status = Status::INVALID_FOLIATION;
-    r.message = "the leaf space of the height is not a tree: " + tree.describe();
+    std::ostringstream m;
+    m << "the leaf space of the height is not a connected graph with " << cover.cornered_loops().size() - 1
+      << " cycle(s) (the genus of the cover): " << tree.describe();
+    r.message = m.str();
     return r;
   }
   r.status = Status::OK;
