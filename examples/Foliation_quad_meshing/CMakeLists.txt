@@ -49,9 +49,15 @@ if(FQM_BUILD_TESTS)
   fqm_cli_case(edge_larger_than_part "${FQM_PLATE}|out.off|--edge-length|100" 2 "outside \\[1e-6, 1\\] x the bounding box diagonal")
   fqm_cli_case(memory_limit "${FQM_PLATE}|out.off|--memory-limit|1" 2 "MEMORY_LIMIT_EXCEEDED")
   fqm_cli_case(l_shape_reflex "${FQM_TEST_DATA}/l_shape.off|out.off" 0 "target graph: +metric tree.*corners: +6 of 6 with their 2 - n quads|corners: +6 of 6 with their 2 - n quads.*target graph: +metric tree")
+  # Gmsh meshes (unstructured) of an L bracket, a U channel and a plate with a rectangular hole
+  set(FQM_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  fqm_cli_case(l_bracket "${FQM_DATA}/l_bracket.off|out.off" 0 "corners: +6 of 6 with their 2 - n quads")
+  fqm_cli_case(u_channel "${FQM_DATA}/u_channel.off|out.off" 0 "corners: +8 of 8 with their 2 - n quads")
+  fqm_cli_case(plate_with_rectangular_hole "${FQM_DATA}/plate_with_rectangular_hole.off|out.off" 0
+               "corners: +8 of 8 with their 2 - n quads.*target graph: +metric graph")
   fqm_cli_case(edge_length_zero "${FQM_PLATE}|out.off|--edge-length|0" 1 "--edge-length takes a positive finite number, not '0'")
-  fqm_cli_case(tagging_x "${FQM_PLATE}|out.off|--tagging|x" 1 "--tagging takes 0 or 1 (0 to 2^k - 1 with k cornered loops), not 'x'")
-  fqm_cli_case(tagging_2 "${FQM_PLATE}|out.off|--tagging|2" 2 "tagging must be in [0, 2) for 1 cornered loop(s), not 2")
+  fqm_cli_case(tagging_x "${FQM_PLATE}|out.off|--tagging|x" 1 "--tagging takes 0 or 1 \\(0 to 2\\^k - 1 with k cornered loops\\), not 'x'")
+  fqm_cli_case(tagging_2 "${FQM_PLATE}|out.off|--tagging|2" 2 "tagging must be in \\[0, 2\\) for 1 cornered loop\\(s\\), not 2")
   fqm_cli_case(quads_nan "${FQM_PLATE}|out.off|--quads|nan" 1 "--quads takes a positive finite number, not 'nan'")
   fqm_cli_case(unwritable_output "${FQM_PLATE}|/nonexistent-dir/out.off" 1 "cannot write /nonexistent-dir/out.off")
   fqm_cli_case(help "--help" 0 "Exit status: 0 a quad mesh that passes the output contract")
@@ -65,3 +71,19 @@ endif()
 add_executable(foliation_picture foliation_picture.cpp)
 target_link_libraries(foliation_picture PRIVATE CGAL::Foliation_quad_meshing)
 target_compile_definitions(foliation_picture PRIVATE FQM_EXAMPLE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+if(FQM_BUILD_TESTS)
+  # The pictures of the manual's figures on graphs beyond the star: a pinned boundary's critical
+  # edges are border edges of the cover (the program once read a face across them).
+  set(FQM_PICTURE_RUN ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:foliation_picture> -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR})
+  add_test(NAME picture_l_bracket
+           COMMAND ${FQM_PICTURE_RUN} "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/data/l_bracket.off|--output|picture_l_bracket"
+                   -DEXPECT_RC=0 -DEXPECT_FILE=picture_l_bracket.svg "-DEXPECT_REGEX=zero of order 4"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
+  add_test(NAME picture_plate_with_rectangular_hole
+           COMMAND ${FQM_PICTURE_RUN}
+                   "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/data/plate_with_rectangular_hole.off|--tagging|1|--output|picture_rect_hole"
+                   -DEXPECT_RC=0 -DEXPECT_FILE=picture_rect_hole.svg "-DEXPECT_REGEX=cylinder 3"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
+  set_tests_properties(picture_l_bracket picture_plate_with_rectangular_hole PROPERTIES LABELS fast)
+endif()

@@ -7,10 +7,12 @@
 //    thin lines, the critical graph in thick black, the zeros as red discs (saddles as squares);
 //  - PREFIX.ply: the refined mesh of the input's sheet with one colour per cylinder.
 //
-//   foliation_picture [INPUT] [--plain] [--tagging 0|1] [--weights w0,w1,...] [--output PREFIX]
+//   foliation_picture [INPUT] [--plain] [--tagging T] [--weights w0,w1,...] [--output PREFIX]
 //
 // The weights are given per boundary of the surface being foliated (the cover's boundaries for
-// the corner-preserving method, in the order printed); default: all 1.
+// the corner-preserving method, in the order printed); default: all 1. An input with reflex
+// corners (L, U, plates with rectangular holes) is foliated through its metric graph
+// (compute_reflex_corner_foliation(): the pinned boundaries are critical leaves), without weights.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -22,9 +24,11 @@
 #include <CGAL/Foliation_quad_meshing/metric_star_graph.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
 #include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
+#include <CGAL/Foliation_quad_meshing/tree_valued_harmonic_map.h>
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -44,7 +48,7 @@ namespace {
 
 int usage(const char* program)
 {
-  std::cerr << "usage: " << program << " [INPUT] [--plain] [--tagging 0|1] [--weights w0,w1,...] [--output PREFIX]\n";
+  std::cerr << "usage: " << program << " [INPUT] [--plain] [--tagging T] [--weights w0,w1,...] [--output PREFIX]\n";
   return EXIT_FAILURE;
 }
 
@@ -178,7 +182,9 @@ void write_svg(const std::string& file, const Structure& fs, const std::vector<b
   std::ostringstream crit;
   for(const auto& E : fs.critical_edges)
     for(auto h : E.halfedges) {
-      const bool vis = shown[std::size_t(face(h, R))] || shown[std::size_t(face(opposite(h, R), R))];
+      // a pinned boundary's critical edges are border edges: one side has no face
+      const auto visible = [&](Mesh::Face_index f) { return f != Mesh::null_face() && shown[std::size_t(f)]; };
+      const bool vis = visible(face(h, R)) || visible(face(opposite(h, R), R));
       if(!vis) continue;
       const Eigen::Vector2d a = px(project(R.point(source(h, R)))), b = px(project(R.point(target(h, R))));
       crit << "M" << a.x() << " " << a.y() << "L" << b.x() << " " << b.y();
@@ -229,7 +235,9 @@ void print_structure(const Structure& fs, const std::vector<double>& weights)
               << (z.on_fixed_point_set ? " on a glued segment" : "") << " at " << z.point << "\n";
   for(std::size_t i = 0; i < fs.cylinders.size(); ++i) {
     const auto& C = fs.cylinders[i];
-    std::cout << "    cylinder " << i << ": leg " << C.leg << " (weight " << weights[C.leg] << "), height " << C.height()
+    std::cout << "    cylinder " << i << ": leg " << C.leg;
+    if(C.leg < weights.size()) std::cout << " (weight " << weights[C.leg] << ")";
+    std::cout << ", height " << C.height()
               << ", circumference " << C.circumference << (C.boundary >= 0 ? ", on a boundary" : "") << "\n";
   }
   for(const auto& E : fs.critical_edges)
@@ -280,8 +288,14 @@ int main(int argc, char** argv)
     fs = FQM::compute_foliation_structure(mesh, star, phi);
     shown.assign(fs.refined_mesh.number_of_faces(), true);
   } else {
-    const auto report = FQM::analyze_corner_preserving_feasibility(mesh);
-    std::cout << "corner-preserving method: " << FQM::status_name(report.status) << ": " << report.message << "\n";
+    auto report = FQM::analyze_corner_preserving_feasibility(mesh);
+    // reflex corners (and corners on several loops): the metric-graph target
+    const bool reflex = !report.ok() && std::all_of(report.failed_conditions.begin(), report.failed_conditions.end(),
+                                                   [](FQM::Status c) { return c == FQM::Status::CONCAVE_CORNERS ||
+                                                                              c == FQM::Status::SEVERAL_CORNERED_LOOPS; });
+    if(reflex) report = FQM::analyze_corner_preserving_feasibility(mesh, FQM::parameters::allow_concave_corners(true));
+    std::cout << "corner-preserving method" << (reflex ? " (reflex corners: metric graph)" : "") << ": "
+              << FQM::status_name(report.status) << ": " << report.message << "\n";
     if(!report.ok()) return 2;
     FQM::Partial_double_cover<Mesh> cover;
     if(FQM::make_partial_double_cover(mesh, report, cover, FQM::parameters::tagging(tagging)) != FQM::Status::OK) {
@@ -295,14 +309,26 @@ int main(int argc, char** argv)
                               : "loop " + std::to_string(b.input_loop) + " sheet " + std::to_string(b.sheet))
                 << "]";
     std::cout << "\n";
-    if(weights.empty()) weights.assign(cover.number_of_boundaries(), 1.);
-    const FQM::Metric_star_graph star = FQM::make_metric_star_graph(cover, FQM::parameters::boundary_weights(weights));
-    if(star.status != FQM::Status::OK) { std::cerr << star.message << "\n"; return EXIT_FAILURE; }
-    std::vector<FQM::Star_point> phi(cover.mesh().number_of_vertices());
-    const auto hm = FQM::compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi));
-    std::cout << "  harmonic map: " << hm.message << "\n";
-    if(!hm.ok()) return 2;
-    fs = FQM::compute_cover_foliation_structure(cover, star, CGAL::make_property_map(phi));
+    if(reflex) {
+      FQM::Metric_tree graph;
+      std::vector<FQM::Tree_point> sheet_map, cover_map;
+      std::vector<double> heights;
+      const auto tm = FQM::compute_reflex_corner_foliation(report, cover, graph, sheet_map);
+      std::cout << "  metric graph: " << tm.message << "\n";
+      if(!tm.ok()) return 2;
+      if(!FQM::compute_cover_tree_harmonic_map(cover, graph, sheet_map, cover_map, heights).ok()) return 2;
+      fs = FQM::compute_cover_tree_foliation_structure(cover, graph, cover_map);
+      weights.clear(); // no weights: the lengths come from the reflex-corner conditions
+    } else {
+      if(weights.empty()) weights.assign(cover.number_of_boundaries(), 1.);
+      const FQM::Metric_star_graph star = FQM::make_metric_star_graph(cover, FQM::parameters::boundary_weights(weights));
+      if(star.status != FQM::Status::OK) { std::cerr << star.message << "\n"; return EXIT_FAILURE; }
+      std::vector<FQM::Star_point> phi(cover.mesh().number_of_vertices());
+      const auto hm = FQM::compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi));
+      std::cout << "  harmonic map: " << hm.message << "\n";
+      if(!hm.ok()) return 2;
+      fs = FQM::compute_cover_foliation_structure(cover, star, CGAL::make_property_map(phi));
+    }
     // show the input's sheet
     shown.assign(fs.refined_mesh.number_of_faces(), false);
     for(auto f : faces(fs.refined_mesh))

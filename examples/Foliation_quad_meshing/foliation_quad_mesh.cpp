@@ -318,8 +318,12 @@ void print_summary(const Options& opt, const Result& r)
   if(!r.ok() && r.status != FQM::Status::QUAD_MESH_CHECK_FAILED) return;
   std::cout << "kept:           " << r.tagging_reason << "\n";
   for(const auto& c : r.tagging_candidates) {
-    std::cout << "                " << FQM::internal::ep_candidate_name(c) << ": " << FQM::status_name(c.status) << ", "
-              << c.number_of_quads << " quads, contract " << (c.quality.satisfies_output_contract() ? "passed" : "failed")
+    std::cout << "                " << FQM::internal::ep_candidate_name(c) << ": " << FQM::status_name(c.status);
+    if(c.number_of_quads == 0) { // failed before a mesh was made: no measures to show
+      std::cout << ": " << c.message << "\n";
+      continue;
+    }
+    std::cout << ", " << c.number_of_quads << " quads, contract " << (c.quality.satisfies_output_contract() ? "passed" : "failed")
               << ", min SJ " << c.quality.min_scaled_jacobian << ", max aspect " << c.quality.max_aspect_ratio
               << ", edge CV " << c.edge_length_variation << ", weights";
     for(double w : c.star_weights) std::cout << " " << w;
@@ -333,9 +337,12 @@ void print_summary(const Options& opt, const Result& r)
   }
   std::cout << "quads:          " << r.number_of_quads << " (output contract: "
             << (r.quality.satisfies_output_contract() ? "passed" : "FAILED: " + r.quality.failed_checks()) << ")\n";
-  if(r.reflex_corners)
-    std::cout << "target graph:   metric tree of the reflex corners, |c1| " << r.tree_harmonic_map.initial_max_abs_c1
-              << " (equal spacing) -> " << r.tree_harmonic_map.max_abs_c1 << "; " << r.target_graph << "\n";
+  if(r.reflex_corners) {
+    const bool cycles = r.target_graph.find("cycle") != std::string::npos; // several cornered loops
+    std::cout << "target graph:   metric " << (cycles ? "graph" : "tree") << " of the reflex corners, |c1| "
+              << r.tree_harmonic_map.initial_max_abs_c1 << " (equal spacing) -> " << r.tree_harmonic_map.max_abs_c1 << "; "
+              << r.target_graph << "\n";
+  }
   std::cout << "singularities:  " << r.number_of_singularities << " (" << r.number_of_zeros() << " zero(s) of the differential)\n";
   std::cout << "scaled Jacobian: min " << r.min_scaled_jacobian << ", mean " << r.mean_scaled_jacobian << "\n";
   std::cout << "max aspect:     " << r.max_aspect_ratio << "\n";

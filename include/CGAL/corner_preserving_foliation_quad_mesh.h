@@ -221,11 +221,12 @@ struct Foliation_quad_mesh_result
 
   /// step 5: the report of the harmonic map (energy, iterations, factorisations, ...)
   Harmonic_map_report harmonic_map;
-  /// `true` iff the input has reflex corners and the target graph is a metric tree
-  /// (`Foliation_quad_meshing::compute_reflex_corner_foliation()`) instead of the star
+  /// `true` iff the input has reflex corners and the target graph is a metric tree, or a graph with
+  /// cycles for several cornered loops (`Foliation_quad_meshing::compute_reflex_corner_foliation()`),
+  /// instead of the star
   bool reflex_corners = false;
-  /// for reflex corners: the metric tree (`Foliation_quad_meshing::Metric_tree::describe()`: nodes,
-  /// edges, lengths, pinned boundaries)
+  /// for reflex corners: the metric tree or graph (`Foliation_quad_meshing::Metric_tree::describe()`:
+  /// nodes, edges, cycles, heights, pinned boundaries; heights in the scale-normalised frame)
   std::string target_graph;
   /// for reflex corners: the report of the tree-valued map (heights, the fits at the corners,
   /// `|c1|` before and after the lengths were solved for)
@@ -681,6 +682,7 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
                          Ep_weights mode, const Ep_input& input, const NamedParameters& np, Ep_run<QuadMesh>& run)
 {
   typedef typename Get_traits<TriangleMesh, NamedParameters>::type GT;
+  run.candidate.metric_tree = true; // also on failure, so that the candidate is named by its method
   Partial_double_cover<TriangleMesh, GT> cover;
   if(!ep_make_cover(tm, report, tagging, np, cover, run)) return;
   const auto cnp = ep_cover_parameters(cover, np);
@@ -755,7 +757,6 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
     out.candidate.timings.harmonic_map += ep_seconds(t);
     if(!cover_report.ok()) return ep_fail(out, cover_report.status, "tree harmonic map", cover_report.message);
     out.target_graph = tree.describe();
-    out.candidate.metric_tree = true;
     out.candidate.star_weights = out.tree_harmonic_map.boundary_heights;
     out.harmonic_map.status = Status::OK;
     out.harmonic_map.energy = cover_report.energy;
@@ -1413,7 +1414,9 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     std::ostringstream msg;
     msg << "corner-preserving foliation quad mesh (tagging " << r.tagging << "): " << r.number_of_quads << " quads, "
         << r.number_of_singularities << " singularities, " << r.corners.size() << " corner(s)";
-    if(r.reflex_corners) msg << " of which " << r.feasibility.number_of_concave_corners << " reflex (target: a metric tree)";
+    if(r.reflex_corners)
+      msg << " of which " << r.feasibility.number_of_concave_corners << " reflex (target: a metric "
+          << (r.feasibility.number_of_cornered_loops > 1 ? "graph with cycles)" : "tree)");
     if(!r.all_corners_preserved) {
       std::size_t lost = 0;
       for(const auto& c : r.corners)

@@ -352,7 +352,9 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(output_maps, Mesh, fqm_test::Mesh_types)
     }
 }
 
-// Refused inputs: their status, and the output untouched.
+// Refused or failed inputs: their status, and the output untouched. blade.off (two cornered loops,
+// two reflex corners on each) reaches the metric-graph path, whose leaf space there has an unpinned
+// node: not a graph with one cycle.
 BOOST_AUTO_TEST_CASE_TEMPLATE(infeasible_inputs_leave_the_output_untouched, Mesh, fqm_test::Mesh_types)
 {
   const Mesh sentinel = fqm_test::to_mesh<Mesh>(fqm_test::rectangle_grid(1, 1, 1, 1));
@@ -363,7 +365,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(infeasible_inputs_leave_the_output_untouched, Mesh
     Status expected;
   };
   for(const Case& c : {Case{"nefertiti.off", true, Status::Q_NOT_INTEGRAL}, Case{"nefertiti.off", false, Status::Q_POSITIVE},
-                       Case{"blade.off", true, Status::SEVERAL_CORNERED_LOOPS}}) {
+                       Case{"blade.off", true, Status::INVALID_FOLIATION}}) {
     const Mesh m = read_data<Mesh>(c.file);
     Mesh out = sentinel, empty;
     const auto r = c.corner ? CGAL::corner_preserving_foliation_quad_mesh(m, out) : CGAL::foliation_quad_mesh(m, out);

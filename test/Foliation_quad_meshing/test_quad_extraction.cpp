@@ -109,7 +109,7 @@ void print(const std::string& name, const FQM::Quad_extraction_report& r, const 
                           << q.max_boundary_distance << "; " << r.message << ", " << r.time_total << " s");
 }
 
-// The quality bar of DESIGN section 5, through the independent checker.
+// The quality bar (user manual, "The Output Contract"), through the independent checker.
 void check_quality(const std::string& name, const FQM::Quad_mesh_quality& q, double max_aspect)
 {
   BOOST_CHECK_MESSAGE(q.is_structurally_valid(),

@@ -139,9 +139,9 @@ fqm_test::Soup bent(const fqm_test::Soup& s, double R)
   return fqm_test::mapped(s, [R](const fqm_test::Point_3& p) { return fqm_test::on_cylinder(p, R); });
 }
 
-// A shape projected onto a sphere of radius 4 (surface 0) or a saddle z = 0.15 (x^2 - y^2)
-// (surface 1), centred at (1, 1), or for the plates with holes 0.3 off their centre in x and y
-// (not symmetric about it).
+// A shape projected onto a sphere of radius 4 (surface 0), a saddle z = 0.15 (x^2 - y^2)
+// (surface 1), or a wavy sheet z = 0.12 sin(2x) sin(2y) (surface 2), centred at (1, 1), or for the
+// plates with holes 0.3 off their centre in x and y (not symmetric about it).
 fqm_test::Soup curved(const Shape& shape, int surface)
 {
   double cx = 1, cy = 1;
@@ -152,6 +152,8 @@ fqm_test::Soup curved(const Shape& shape, int surface)
     cy = 0.5 * h + 0.3;
   }
   return fqm_test::mapped(cell_domain(shape.cells, 8), [surface, cx, cy](const fqm_test::Point_3& p) {
+    if(surface == 2)
+      return fqm_test::Point_3(p.x(), p.y(), 0.12 * std::sin(2 * (p.x() - cx)) * std::sin(2 * (p.y() - cy)));
     return surface == 0 ? fqm_test::on_sphere(p, 4., cx, cy) : fqm_test::on_saddle(p, 0.15, cx, cy);
   });
 }
@@ -723,15 +725,15 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_gives_exact_grids, Mesh, fqm_test::Mes
     }
 }
 
-// The entry point on the curved shapes (sphere, saddle; not developable), both mesh types: status
+// The entry point on the curved shapes (sphere, saddle, wavy sheet; not developable), both mesh types: status
 // OK, every corner with its 2 - n quads, no interior singularity (Q = 0), and the bar
 // (minimum scaled Jacobian >= 0.5, maximum aspect ratio <= 4). Where the exact reflex levels are
 // closer than half a row (the T, two holes on the saddle) the run groups them and says so.
 BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_on_curved_inputs, Mesh, fqm_test::Mesh_types)
 {
   for(const Shape& shape : shapes())
-    for(int surface = 0; surface < 2; ++surface) {
-      const std::string label = shape.name + (surface == 0 ? " on a sphere" : " on a saddle");
+    for(int surface = 0; surface < 3; ++surface) {
+      const std::string label = shape.name + (surface == 0 ? " on a sphere" : surface == 1 ? " on a saddle" : " wavy");
       const Mesh m = fqm_test::to_mesh<Mesh>(curved(shape, surface));
       Mesh quads;
       const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, quads, FQMP::target_edge_length(0.25));

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Step 2 of the method: the Gauss-Bonnet criterion and the further conditions the pipeline
-// needs (DESIGN section 4), each reported separately.
+// needs (user manual, "Feasibility"), each reported separately.
 
 #ifndef CGAL_FOLIATION_QUAD_MESHING_FEASIBILITY_H
 #define CGAL_FOLIATION_QUAD_MESHING_FEASIBILITY_H

@@ -166,11 +166,13 @@ struct Metric_tree
   /// `true` iff the graph is a tree (connected, one edge fewer than nodes) and every edge has a positive length
   bool is_tree() const { return is_connected() && number_of_edges() + 1 == number_of_nodes(); }
 
-  /// a one-line description: nodes with heights and boundaries, edges with lengths
+  /// a one-line description: nodes, edges and cycles, each node's height, degree and boundaries
   std::string describe() const
   {
     std::ostringstream s;
-    s << number_of_nodes() << " nodes, " << number_of_edges() << " edges;";
+    s << number_of_nodes() << " nodes, " << number_of_edges() << " edges";
+    if(number_of_cycles() > 0) s << ", " << number_of_cycles() << " cycle(s)";
+    s << ";";
     for(std::size_t a = 0; a < number_of_nodes(); ++a) {
       s << " node " << a << " (h " << node_height[a] << ", degree " << degree(a) << ", boundaries";
       for(std::size_t i = 0; i < boundary_node.size(); ++i)

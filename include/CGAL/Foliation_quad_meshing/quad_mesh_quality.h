@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // An independent check of a quad mesh against the triangle mesh it claims to mesh: the
-// quality bar of the method (DESIGN section 5), usable on quad meshes from any source.
+// quality bar of the method (user manual, "The Output Contract"), usable on quad meshes from any source.
 
 #ifndef CGAL_FOLIATION_QUAD_MESHING_QUAD_MESH_QUALITY_H
 #define CGAL_FOLIATION_QUAD_MESHING_QUAD_MESH_QUALITY_H

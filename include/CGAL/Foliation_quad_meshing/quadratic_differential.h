@@ -801,7 +801,7 @@ compute_foliation_structure(const TriangleMesh& tm, const Metric_star_graph& sta
   The refinement depends only on the geometry and the values, so that the structure is symmetric
   under the sheet swap when the map is (zeros come in swapped pairs or lie on glued segments).
   A zero of order `k` on `D` off the glued segments has a mirror image; one on a glued segment
-  counts one half on the input's sheet (DESIGN, section 1).
+  counts one half on the input's sheet (it is its own mirror image).
 
   \tparam TriangleMesh, GeomTraits the cover's template parameters
   \tparam StarPointMap a model of `ReadablePropertyMap` with `Partial_double_cover<TriangleMesh, GeomTraits>::Vertex`

@@ -28,7 +28,7 @@ enum class Status
   Q_NOT_INTEGRAL,            ///< the paper's Gauss-Bonnet test: `Q = 2 chi - (sum n)/2` is not an integer
   Q_POSITIVE,                ///< `Q > 0`: the method only creates zeros (curvature `-pi` each)
   ODD_CORNER_COUNT,          ///< a boundary loop has an odd number of corners, so no alternating tagging exists
-  SEVERAL_CORNERED_LOOPS,    ///< more than one loop carries corners: the partial double cover is not of genus 0
+  SEVERAL_CORNERED_LOOPS,    ///< more than one loop carries corners: the partial double cover is not of genus 0 (the star method; the metric-graph path serves it)
   CONCAVE_CORNERS,           ///< a corner has `n < 0`; refused unless `allow_concave_corners(true)`
   INVALID_PARAMETER,         ///< a named parameter has an unusable value (tagging, weights, corner map)
   NO_CORNERS,                ///< the corner-preserving cover needs a loop with corners; without corners use the plain method

@@ -947,8 +947,8 @@ Tree_harmonic_map_report compute_reflex_corner_foliation(const Feasibility_repor
   }
   if(m.ok()) {
     std::ostringstream msg;
-    msg << "reflex-corner tree: " << tree.describe() << "; max |c1| " << m.max_abs_c1 << " (equally spaced heights: "
-        << m.initial_max_abs_c1 << "); energy " << m.energy;
+    msg << "reflex-corner " << (tree.is_tree() ? "tree: " : "graph: ") << tree.describe() << "; max |c1| " << m.max_abs_c1
+        << " (equally spaced heights: " << m.initial_max_abs_c1 << "); energy " << m.energy;
     m.message = msg.str();
     tree.message = m.message;
   }

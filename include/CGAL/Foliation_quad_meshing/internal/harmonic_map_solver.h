@@ -5,7 +5,7 @@
 // star graph, E = sum_edges w_ij d(phi_i, phi_j)^2.
 //
 // State of a vertex: a leg `label` (or -1, the centre) and t >= 0 (t = 0 iff centre).
-// Exact one-vertex update (DESIGN.md section 3 step 5): with W = sum_j w_ij, T = sum_j w_ij t_j
+// Exact one-vertex update: with W = sum_j w_ij, T = sum_j w_ij t_j
 // and A_e = sum_{j on leg e} w_ij t_j, the minimiser of the local energy on leg e is
 // s_e = (2 A_e - T) / W; at most one s_e is positive (A_e > T/2 for at most one e); move to it,
 // else to the centre.  The energy is a sum of two-vertex terms whose one-sided directional
