@@ -11,13 +11,9 @@
 #include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Foliation_quad_meshing/internal/boundary_loops.h>
 #include <CGAL/Foliation_quad_meshing/internal/mesh_checks.h>
+#include <CGAL/Foliation_quad_meshing/internal/quad_shape.h>
 #include <CGAL/Foliation_quad_meshing/internal/scale_normalisation.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_halfedge_graph_segment_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/bounding_box.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Dynamic_property_map.h>
@@ -166,7 +162,6 @@ Quad_mesh_quality evaluate_quad_mesh_quality_against(const QuadMesh& quads, cons
   using parameters::get_parameter;
   typedef typename internal::Get_traits<TriangleMesh, NamedParametersT>::type GT;
   typedef typename GT::Point_3 Point_3;
-  typedef typename GT::Vector_3 Vector_3;
   typedef typename GetVertexPointMap<TriangleMesh, NamedParametersT>::const_type VPM_T_user;
   // both meshes scaled by the input's normalising power of two (exact, see
   // internal/scale_normalisation.h), so that no square over- or underflows at any scale
@@ -213,22 +208,10 @@ Quad_mesh_quality evaluate_quad_mesh_quality_against(const QuadMesh& quads, cons
   q.number_of_boundary_loops = internal::ordered_boundary_loops(quads, vim).size();
 
   // Geometry of the input: the diagonal, the surface and the boundary as AABB trees.
-  std::vector<Point_3> input_points;
-  for(auto v : vertices(tm)) input_points.push_back(get(vpm_t, v));
-  const auto box = CGAL::bounding_box(input_points.begin(), input_points.end());
-  const double diagonal = std::sqrt(CGAL::to_double(CGAL::squared_distance(box.min(), box.max())));
-
-  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM_T> Face_primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<typename GT::Kernel, Face_primitive> > Face_tree;
-  Face_tree face_tree(faces(tm).first, faces(tm).second, tm, vpm_t);
-  face_tree.accelerate_distance_queries();
-  std::vector<typename boost::graph_traits<TriangleMesh>::edge_descriptor> border_edges;
-  for(auto e : edges(tm))
-    if(is_border(e, tm)) border_edges.push_back(e);
-  typedef CGAL::AABB_halfedge_graph_segment_primitive<TriangleMesh, VPM_T> Edge_primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<typename GT::Kernel, Edge_primitive> > Edge_tree;
-  Edge_tree edge_tree(border_edges.begin(), border_edges.end(), tm, vpm_t);
-  edge_tree.accelerate_distance_queries();
+  const internal::Input_surface<TriangleMesh, VPM_T, GT> surface(tm, vpm_t);
+  const double diagonal = surface.diagonal;
+  const auto& face_tree = surface.face_tree;
+  const auto& edge_tree = surface.edge_tree;
 
   for(auto v : vertices(quads)) {
     const Point_3 p = point_q(v);
@@ -285,40 +268,14 @@ Quad_mesh_quality evaluate_quad_mesh_quality_against(const QuadMesh& quads, cons
   }
 
   // Scaled Jacobians and aspect ratios.
-  std::size_t corners = 0;
-  double sum_sj = 0, sum_aspect = 0;
-  for(auto f : faces(quads)) {
-    std::vector<Point_3> p;
-    for(auto v : vertices_around_face(halfedge(f, quads), quads)) p.push_back(point_q(v));
-    const std::size_t k = p.size();
-    double cx = 0, cy = 0, cz = 0;
-    for(const auto& x : p) { cx += CGAL::to_double(x.x()); cy += CGAL::to_double(x.y()); cz += CGAL::to_double(x.z()); }
-    const Point_3 centroid(cx / k, cy / k, cz / k);
-    const auto closest = face_tree.closest_point_and_primitive(centroid);
-    const auto tf = closest.second;
-    const auto th = halfedge(tf, tm);
-    const Point_3 a = get(vpm_t, source(th, tm)), b = get(vpm_t, target(th, tm)), c = get(vpm_t, target(next(th, tm), tm));
-    Vector_3 normal = CGAL::cross_product(b - a, c - a);
-    normal = normal / std::sqrt(CGAL::to_double(normal.squared_length()));
-    double shortest = std::numeric_limits<double>::infinity(), longest = 0;
-    for(std::size_t i = 0; i < k; ++i) {
-      const Vector_3 e1 = p[(i + 1) % k] - p[i], e2 = p[(i + k - 1) % k] - p[i];
-      const double l1 = std::sqrt(CGAL::to_double(e1.squared_length())), l2 = std::sqrt(CGAL::to_double(e2.squared_length()));
-      const double sj = (l1 > 0 && l2 > 0) ? CGAL::to_double(CGAL::cross_product(e1, e2) * normal) / (l1 * l2) : 0.;
-      q.min_scaled_jacobian = (std::min)(q.min_scaled_jacobian, sj);
-      sum_sj += sj;
-      ++corners;
-      if(sj <= 0) ++q.inverted_corners;
-      shortest = (std::min)(shortest, l1);
-      longest = (std::max)(longest, l1);
-    }
-    const double aspect = shortest > 0 ? longest / shortest : std::numeric_limits<double>::infinity();
-    q.max_aspect_ratio = (std::max)(q.max_aspect_ratio, aspect);
-    sum_aspect += aspect;
-  }
-  if(corners > 0) q.mean_scaled_jacobian = sum_sj / double(corners);
+  internal::Polygon_shape shape;
+  for(auto f : faces(quads)) shape.add_face(f, quads, point_q, surface);
+  q.min_scaled_jacobian = shape.min_scaled_jacobian;
+  q.inverted_corners = shape.inverted_corners;
+  q.max_aspect_ratio = shape.max_aspect_ratio;
+  if(shape.corners > 0) q.mean_scaled_jacobian = shape.mean_scaled_jacobian();
   else q.min_scaled_jacobian = -std::numeric_limits<double>::infinity(); // no quad: nothing to rank it by
-  if(q.number_of_faces > 0) q.mean_aspect_ratio = sum_aspect / double(q.number_of_faces);
+  q.mean_aspect_ratio = shape.mean_aspect_ratio();
   return q;
 }
 

@@ -1,0 +1,150 @@
+// Copyright (c) 2026 The Foliation_quad_meshing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The shape measures of quads against the surface they mesh (scaled Jacobian against the
+// input's normal, aspect ratio) and the input surface as AABB trees, shared by the quality
+// check (quad_mesh_quality.h) and the smoothing pass (quad_mesh_smoothing.h), so that the pass
+// accepts a move by exactly the measure the check applies afterwards.
+
+#ifndef CGAL_FOLIATION_QUAD_MESHING_INTERNAL_QUAD_SHAPE_H
+#define CGAL_FOLIATION_QUAD_MESHING_INTERNAL_QUAD_SHAPE_H
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_halfedge_graph_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/bounding_box.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Foliation_quad_meshing {
+namespace internal {
+
+// The input triangle mesh as seen by the quad measures: its bounding box diagonal, its surface
+// and its border edges as AABB trees (built once, queries are then logarithmic).
+template <typename TriangleMesh, typename VertexPointMap, typename GT>
+class Input_surface
+{
+public:
+  typedef typename GT::Point_3 Point_3;
+  typedef typename GT::Vector_3 Vector_3;
+  typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
+  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap> Face_primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<typename GT::Kernel, Face_primitive> > Face_tree;
+  typedef CGAL::AABB_halfedge_graph_segment_primitive<TriangleMesh, VertexPointMap> Edge_primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<typename GT::Kernel, Edge_primitive> > Edge_tree;
+
+  Input_surface(const TriangleMesh& tm, VertexPointMap vpm)
+    : tm_(tm), vpm_(vpm), border_edges_(border_edges(tm)), face_tree(faces(tm).first, faces(tm).second, tm, vpm),
+      edge_tree(border_edges_.begin(), border_edges_.end(), tm, vpm)
+  {
+    std::vector<Point_3> points;
+    for(auto v : vertices(tm)) points.push_back(get(vpm, v));
+    const auto box = CGAL::bounding_box(points.begin(), points.end());
+    diagonal = std::sqrt(CGAL::to_double(CGAL::squared_distance(box.min(), box.max())));
+    face_tree.accelerate_distance_queries();
+    edge_tree.accelerate_distance_queries();
+  }
+
+  // the unit normal of the input face nearest to `p`
+  Vector_3 normal_near(const Point_3& p) const
+  {
+    const auto th = halfedge(face_tree.closest_point_and_primitive(p).second, tm_);
+    const Point_3 a = get(vpm_, source(th, tm_)), b = get(vpm_, target(th, tm_)), c = get(vpm_, target(next(th, tm_), tm_));
+    const Vector_3 normal = CGAL::cross_product(b - a, c - a);
+    return normal / std::sqrt(CGAL::to_double(normal.squared_length()));
+  }
+
+private:
+  static std::vector<edge_descriptor> border_edges(const TriangleMesh& tm)
+  {
+    std::vector<edge_descriptor> border;
+    for(auto e : edges(tm))
+      if(is_border(e, tm)) border.push_back(e);
+    return border;
+  }
+
+  const TriangleMesh& tm_;
+  VertexPointMap vpm_;
+  std::vector<edge_descriptor> border_edges_;
+
+public:
+  Face_tree face_tree;
+  Edge_tree edge_tree;
+  double diagonal = 0;
+};
+
+template <typename Point_3>
+Point_3 polygon_centroid(const std::vector<Point_3>& p)
+{
+  const std::size_t k = p.size();
+  double cx = 0, cy = 0, cz = 0;
+  for(const auto& x : p) { cx += CGAL::to_double(x.x()); cy += CGAL::to_double(x.y()); cz += CGAL::to_double(x.z()); }
+  return Point_3(cx / k, cy / k, cz / k);
+}
+
+// Running extremes and sums of the shape measures over polygons. The scaled Jacobian at a corner
+// `p` with neighbours `a` (next) and `b` (previous) is `((a - p) x (b - p)) . N / (|a - p| |b - p|)`,
+// `N` the unit normal of the input face nearest to the polygon's centroid; the aspect ratio of a
+// polygon is its longest over its shortest edge.
+struct Polygon_shape
+{
+  double min_scaled_jacobian = std::numeric_limits<double>::infinity();
+  double sum_scaled_jacobian = 0;
+  std::size_t corners = 0;
+  std::size_t inverted_corners = 0;
+  double max_aspect_ratio = 0;
+  double sum_aspect_ratio = 0;
+  std::size_t polygons = 0;
+
+  // adds the polygon `p` (its corners in order) to the measures
+  template <typename Point_3, typename Surface>
+  void add(const std::vector<Point_3>& p, const Surface& surface)
+  {
+    typedef typename Surface::Vector_3 Vector_3;
+    const Vector_3 normal = surface.normal_near(polygon_centroid(p));
+    const std::size_t k = p.size();
+    double shortest = std::numeric_limits<double>::infinity(), longest = 0;
+    for(std::size_t i = 0; i < k; ++i) {
+      const Vector_3 e1 = p[(i + 1) % k] - p[i], e2 = p[(i + k - 1) % k] - p[i];
+      const double l1 = std::sqrt(CGAL::to_double(e1.squared_length())), l2 = std::sqrt(CGAL::to_double(e2.squared_length()));
+      const double sj = (l1 > 0 && l2 > 0) ? CGAL::to_double(CGAL::cross_product(e1, e2) * normal) / (l1 * l2) : 0.;
+      min_scaled_jacobian = (std::min)(min_scaled_jacobian, sj);
+      sum_scaled_jacobian += sj;
+      ++corners;
+      if(sj <= 0) ++inverted_corners;
+      shortest = (std::min)(shortest, l1);
+      longest = (std::max)(longest, l1);
+    }
+    const double aspect = shortest > 0 ? longest / shortest : std::numeric_limits<double>::infinity();
+    max_aspect_ratio = (std::max)(max_aspect_ratio, aspect);
+    sum_aspect_ratio += aspect;
+    ++polygons;
+  }
+
+  // adds the face `f` of `pm`, whose vertex points `point(v)` gives
+  template <typename PolygonMesh, typename PointOf, typename Surface>
+  void add_face(typename boost::graph_traits<PolygonMesh>::face_descriptor f, const PolygonMesh& pm, const PointOf& point,
+                const Surface& surface)
+  {
+    std::vector<std::decay_t<decltype(point(*vertices(pm).begin()))> > p;
+    for(auto v : vertices_around_face(halfedge(f, pm), pm)) p.push_back(point(v));
+    add(p, surface);
+  }
+
+  double mean_scaled_jacobian() const { return corners > 0 ? sum_scaled_jacobian / double(corners) : 0.; }
+  double mean_aspect_ratio() const { return polygons > 0 ? sum_aspect_ratio / double(polygons) : 0.; }
+};
+
+} // namespace internal
+} // namespace Foliation_quad_meshing
+} // namespace CGAL
+
+#endif // CGAL_FOLIATION_QUAD_MESHING_INTERNAL_QUAD_SHAPE_H
