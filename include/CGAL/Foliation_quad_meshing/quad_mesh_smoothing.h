@@ -1,0 +1,452 @@
+// Copyright (c) 2026 The Foliation_quad_meshing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A smoothing post-pass for quad meshes of a triangle mesh (issue 16): vertices move on the
+// input surface, the connectivity, the corners and the singular vertices never change.
+
+#ifndef CGAL_FOLIATION_QUAD_MESHING_QUAD_MESH_SMOOTHING_H
+#define CGAL_FOLIATION_QUAD_MESHING_QUAD_MESH_SMOOTHING_H
+
+#include <CGAL/Foliation_quad_meshing/boundary_corners.h>
+#include <CGAL/Foliation_quad_meshing/parameters.h>
+#include <CGAL/Foliation_quad_meshing/quad_extraction.h>
+#include <CGAL/Foliation_quad_meshing/star_weights.h>
+#include <CGAL/Foliation_quad_meshing/internal/boundary_loops.h>
+#include <CGAL/Foliation_quad_meshing/internal/mesh_checks.h>
+#include <CGAL/Foliation_quad_meshing/internal/quad_shape.h>
+#include <CGAL/Foliation_quad_meshing/internal/scale_normalisation.h>
+
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Foliation_quad_meshing {
+
+namespace fqm_np {
+enum smooth_quad_mesh_t { smooth_quad_mesh };
+} // namespace fqm_np
+
+namespace parameters {
+#ifndef DOXYGEN_RUNNING
+CGAL_FQM_ADD_NAMED_PARAMETER(smooth_quad_mesh, smooth_quad_mesh)
+#endif
+} // namespace parameters
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief the report of `smooth_quad_mesh()`: what moved, and the quad measures before and after.
+
+  The measures are those of `evaluate_quad_mesh_quality()` (scaled Jacobian against the input's
+  normal, aspect ratio) and `edge_length_variation()`.
+*/
+struct Quad_mesh_smoothing_report
+{
+  /// `true` iff the pass ran: the quad mesh is a valid, manifold polygon mesh of quads; `false`
+  /// (and the mesh untouched) otherwise, or when the entry points were told not to smooth
+  bool ran = false;
+  /// why the pass did not run (empty if it ran)
+  std::string message;
+  /// the number of sweeps over the vertices
+  std::size_t iterations = 0;
+  /// interior vertices that relax on the surface (valence 4, not constrained)
+  std::size_t number_of_free_vertices = 0;
+  /// boundary vertices that slide along the input boundary (two quads, not constrained)
+  std::size_t number_of_sliding_vertices = 0;
+  /// vertices that stay where they are: corners, zeros and other singular vertices, constrained vertices
+  std::size_t number_of_fixed_vertices = 0;
+  /// moves accepted at the full step
+  std::size_t accepted_moves = 0;
+  /// moves accepted at a halved or quartered step only
+  std::size_t shortened_moves = 0;
+  /// moves rejected at every step (they would have lowered the worst scaled Jacobian around the
+  /// vertex, below `0.9`)
+  std::size_t rejected_moves = 0;
+  /// the coefficient of variation of the edge lengths before the pass
+  double edge_length_variation_before = std::numeric_limits<double>::quiet_NaN();
+  /// ... and after
+  double edge_length_variation_after = std::numeric_limits<double>::quiet_NaN();
+  /// the smallest scaled Jacobian over the quad corners before the pass
+  double min_scaled_jacobian_before = std::numeric_limits<double>::quiet_NaN();
+  /// ... and after (at least the smaller of `min_scaled_jacobian_before` and `0.9`, see `smooth_quad_mesh()`)
+  double min_scaled_jacobian_after = std::numeric_limits<double>::quiet_NaN();
+  /// the mean scaled Jacobian over the quad corners before the pass
+  double mean_scaled_jacobian_before = std::numeric_limits<double>::quiet_NaN();
+  /// ... and after
+  double mean_scaled_jacobian_after = std::numeric_limits<double>::quiet_NaN();
+  /// the largest ratio of longest to shortest edge of a quad before the pass
+  double max_aspect_ratio_before = std::numeric_limits<double>::quiet_NaN();
+  /// ... and after
+  double max_aspect_ratio_after = std::numeric_limits<double>::quiet_NaN();
+  /// the largest distance a vertex moved, relative to the input's bounding box diagonal
+  double max_displacement = 0;
+  /// the largest distance of a quad mesh vertex to the input surface after the pass, relative to the diagonal
+  double max_distance_to_surface = 0;
+  /// seconds spent
+  double time = 0;
+};
+
+namespace internal {
+
+// see smooth_quad_mesh(): a move may lower the worst scaled Jacobian around a vertex down to this value
+constexpr double smoothing_scaled_jacobian_floor = 0.9;
+
+// The border loops of the input as closed polylines parametrised by arc length, and the point
+// and the parameter of any point on them: boundary vertices slide in this parameter.
+template <typename TriangleMesh, typename Surface>
+class Qs_boundary
+{
+public:
+  typedef typename Surface::Point_3 Point_3;
+  typedef typename Surface::Vector_3 Vector_3;
+
+  template <typename VPM, typename VIM>
+  Qs_boundary(const TriangleMesh& tm, VPM vpm, VIM vim, const Surface& surface)
+    : tm_(tm), surface_(surface), position_(get(CGAL::dynamic_halfedge_property_t<std::pair<std::size_t, std::size_t> >(), tm))
+  {
+    for(const auto& loop : ordered_boundary_loops(tm, vim)) {
+      Polyline l;
+      l.arc.push_back(0);
+      for(auto h : loop) {
+        put(position_, h, std::make_pair(loops_.size(), l.points.size()));
+        l.points.push_back(get(vpm, source(h, tm)));
+      }
+      for(std::size_t i = 0; i < l.points.size(); ++i)
+        l.arc.push_back(l.arc.back() + std::sqrt(CGAL::to_double(
+                                         CGAL::squared_distance(l.points[i], l.points[(i + 1) % l.points.size()]))));
+      loops_.push_back(std::move(l));
+    }
+  }
+
+  // the loop and the arc length parameter of the boundary point nearest to `p`, and its distance
+  std::pair<std::size_t, double> locate(const Point_3& p, double& distance) const
+  {
+    const auto cp = surface_.edge_tree.closest_point_and_primitive(p);
+    auto h = halfedge(cp.second, tm_);
+    if(!is_border(h, tm_)) h = opposite(h, tm_);
+    const std::pair<std::size_t, std::size_t> at = get(position_, h);
+    distance = std::sqrt(CGAL::to_double(CGAL::squared_distance(p, cp.first)));
+    const Polyline& l = loops_[at.first];
+    return std::make_pair(at.first, l.arc[at.second] + std::sqrt(CGAL::to_double(CGAL::squared_distance(cp.first, l.points[at.second]))));
+  }
+
+  double length(std::size_t loop) const { return loops_[loop].arc.back(); }
+
+  // the point at parameter `t` (taken modulo the length) of `loop`
+  Point_3 point(std::size_t loop, double t) const
+  {
+    const Polyline& l = loops_[loop];
+    t = wrap(loop, t);
+    const std::size_t n = l.points.size();
+    const std::size_t i = std::min<std::size_t>(n - 1, std::size_t(std::upper_bound(l.arc.begin(), l.arc.end(), t) - l.arc.begin()) - 1);
+    const double len = l.arc[i + 1] - l.arc[i];
+    const Point_3& a = l.points[i];
+    const Point_3& b = l.points[(i + 1) % n];
+    return len > 0 ? a + ((t - l.arc[i]) / len) * (b - a) : a;
+  }
+
+  // the parameter, in `[from, from + span]` (not reduced modulo the length), of the point of that
+  // arc of `loop` nearest to `p`
+  double nearest_on_arc(std::size_t loop, double from, double span, const Point_3& p) const
+  {
+    const Polyline& l = loops_[loop];
+    const std::size_t n = l.points.size();
+    const double L = l.arc.back();
+    std::size_t i = std::min<std::size_t>(n - 1, std::size_t(std::upper_bound(l.arc.begin(), l.arc.end(), from) - l.arc.begin()) - 1);
+    double offset = 0, best = from, best_d = std::numeric_limits<double>::infinity();
+    for(std::size_t visited = 0; visited <= n && l.arc[i] + offset < from + span; ++visited) {
+      const double s0 = l.arc[i] + offset, len = l.arc[i + 1] - l.arc[i];
+      if(len > 0) {
+        const Point_3& a = l.points[i];
+        const Vector_3 ab = l.points[(i + 1) % n] - a;
+        const double u = CGAL::to_double((p - a) * ab) / (len * len);
+        const double t = (std::min)((std::max)(s0 + u * len, (std::max)(s0, from)), (std::min)(s0 + len, from + span));
+        const double d = CGAL::to_double(CGAL::squared_distance(p, a + ((t - s0) / len) * ab));
+        if(d < best_d) { best_d = d; best = t; }
+      }
+      if(++i == n) { i = 0; offset += L; }
+    }
+    return best;
+  }
+
+  double wrap(std::size_t loop, double t) const
+  {
+    const double L = length(loop);
+    t = std::fmod(t, L);
+    return t < 0 ? t + L : t;
+  }
+
+private:
+  struct Polyline
+  {
+    std::vector<Point_3> points;
+    std::vector<double> arc; // arc[i]: the parameter of points[i]; arc.back(): the length
+  };
+  const TriangleMesh& tm_;
+  const Surface& surface_;
+  decltype(get(CGAL::dynamic_halfedge_property_t<std::pair<std::size_t, std::size_t> >(), std::declval<const TriangleMesh&>())) position_;
+  std::vector<Polyline> loops_;
+};
+
+} // namespace internal
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief moves the vertices of a quad mesh of `tm` to make its quads more even, without changing
+  its connectivity, its corners or its singular vertices.
+
+  Every sweep visits the vertices in the order of `vertices(quads)` (the pass is deterministic)
+  and moves each movable vertex towards the centroid of its neighbours:
+  - an interior vertex of valence 4 moves in the tangent plane of the input there, and is then
+    projected onto the input surface (the closest point of an AABB tree of `tm`);
+  - a boundary vertex with two quads slides along the input's boundary: it stays on the same
+    boundary loop, strictly between its two boundary neighbours (so it never passes a corner or
+    another vertex), at the point of that arc nearest to the centroid;
+  - every other vertex stays: boundary vertices with other than two quads (the corners, the zeros
+    on glued segments), interior vertices of valence other than 4 (the zeros), the vertices of
+    kind `Quad_vertex_kind::CORNER` or `Quad_vertex_kind::ZERO` in `quad_vertex_kind_map`, and
+    those `vertex_is_constrained_map` marks.
+
+  A move is accepted only if the smallest scaled Jacobian (as in `evaluate_quad_mesh_quality()`)
+  of the quads around the vertex does not decrease, or stays at least `0.9` (quads that good may
+  trade some of their angle for even sizes: on a graded grid of rectangles, whose scaled Jacobians
+  are all `1`, every single move lowers one); otherwise half the step, then a quarter, are tried,
+  and the vertex stays if neither is accepted. Hence no quad gets inverted and the minimum scaled
+  Jacobian of the mesh never decreases below the smaller of its value before the pass and `0.9`. The sweeps stop after
+  `number_of_iterations`, or when no vertex moved by more than `1e-4` times the mean edge length.
+
+  The centroid of the neighbours is the position that evens the lengths of the edges at the
+  vertex: the edge length variation and the aspect ratios go down where the quantisation made
+  rows or columns uneven. A regular grid of a rectangle is a fixed point (each vertex already is
+  the centroid of its neighbours, each boundary vertex the nearest boundary point to it).
+
+  \tparam QuadMesh a model of `FaceListGraph` whose vertex point map is writable and whose points
+          are constructible from three `double`s
+  \tparam TriangleMesh a model of `FaceListGraph`
+  \param quads the quad mesh, whose vertices lie on `tm` and whose boundary vertices lie on the
+     boundary of `tm` (as the entry points make them); its points are updated
+  \param tm the input triangle mesh
+  \param np_quads optional named parameters for `quads`:
+     `vertex_point_map` (default `boost::get(CGAL::vertex_point, quads)`),
+     `quad_vertex_kind_map` (a `ReadablePropertyMap` from vertices to `Quad_vertex_kind`, e.g. the one
+     the extraction filled; default: none),
+     `vertex_is_constrained_map` (a `ReadablePropertyMap` from vertices to `bool`; default: none),
+     `number_of_iterations` (the most sweeps, default `20`)
+  \param np_tm optional named parameters for `tm`: `vertex_point_map`, `geom_traits`
+  \return the report; the mesh is left untouched if it is not a valid, manifold mesh of quads
+  \pre `tm` is a valid triangle mesh
+*/
+template <typename QuadMesh, typename TriangleMesh,
+          typename NamedParametersQ = parameters::Default_named_parameters,
+          typename NamedParametersT = parameters::Default_named_parameters>
+Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh& tm,
+                                            const NamedParametersQ& np_quads = parameters::default_values(),
+                                            const NamedParametersT& np_tm = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename boost::graph_traits<QuadMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<QuadMesh>::face_descriptor face_descriptor;
+  typedef typename internal::Get_traits<TriangleMesh, NamedParametersT>::type GT;
+  typedef typename GT::Point_3 Point_3;
+  typedef typename GT::Vector_3 Vector_3;
+  typedef typename GetVertexPointMap<TriangleMesh, NamedParametersT>::const_type VPM_T_user;
+  typedef internal::Scaled_point_map<VPM_T_user> VPM_T;
+  typedef internal::Input_surface<TriangleMesh, VPM_T, GT> Surface;
+  const auto t0 = std::chrono::steady_clock::now();
+  Quad_mesh_smoothing_report r;
+  auto finish = [&]() {
+    r.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  };
+
+  if(!is_valid_polygon_mesh(quads) || !internal::all_vertices_are_manifold(quads) || faces(quads).empty()) {
+    r.message = "not a valid manifold polygon mesh";
+    return finish();
+  }
+  for(face_descriptor f : faces(quads))
+    if(halfedges_around_face(halfedge(f, quads), quads).size() != 4) {
+      r.message = "a face is not a quad";
+      return finish();
+    }
+
+  // Both meshes in the input's normalised frame (internal/scale_normalisation.h), as the checker sees them.
+  const VPM_T_user vpm_t_user = choose_parameter(get_parameter(np_tm, internal_np::vertex_point),
+                                                 get_const_property_map(vertex_point, tm));
+  const double scale = internal::normalising_scale(tm, vpm_t_user);
+  const VPM_T vpm_t(vpm_t_user, scale);
+  const Surface surface(tm, vpm_t);
+  const internal::Qs_boundary<TriangleMesh, Surface> boundary(tm, vpm_t, get_initialized_vertex_index_map(tm, np_tm), surface);
+  auto vpm_q = choose_parameter(get_parameter(np_quads, internal_np::vertex_point), get_property_map(vertex_point, quads));
+  typedef typename boost::property_traits<decltype(vpm_q)>::value_type Quad_point;
+  const auto kind = internal::quad_vertex_kind_map_of<QuadMesh>(np_quads);
+  const auto constrained = choose_parameter(get_parameter(np_quads, internal_np::vertex_is_constrained),
+                                            CGAL::Constant_property_map<vertex_descriptor, bool>(false));
+  const std::size_t max_iterations =
+    std::size_t(choose_parameter(get_parameter(np_quads, internal_np::number_of_iterations), std::size_t(20)));
+
+  // The working copy: positions (normalised), and for boundary vertices their loop and parameter.
+  enum Role { FIXED, FREE, SLIDING };
+  std::vector<vertex_descriptor> verts(vertices(quads).begin(), vertices(quads).end());
+  auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), quads);
+  std::vector<Point_3> pos, start;
+  std::vector<Role> role(verts.size(), FIXED);
+  std::vector<std::size_t> loop(verts.size(), std::size_t(-1));
+  std::vector<double> param(verts.size(), 0);
+  const double tolerance = 1e-6 * surface.diagonal; // of the output contract: farther is not on the boundary
+  for(std::size_t i = 0; i < verts.size(); ++i) {
+    const vertex_descriptor v = verts[i];
+    put(index, v, i);
+    const auto& p = get(vpm_q, v);
+    pos.emplace_back(scale * CGAL::to_double(p.x()), scale * CGAL::to_double(p.y()), scale * CGAL::to_double(p.z()));
+    const Quad_vertex_kind k = get(kind, v);
+    const bool pinned = get(constrained, v) || k == Quad_vertex_kind::CORNER || k == Quad_vertex_kind::ZERO;
+    if(is_border(v, quads)) {
+      double d = 0;
+      const auto at = boundary.locate(pos.back(), d);
+      if(d <= tolerance) { loop[i] = at.first; param[i] = at.second; }
+      std::size_t n = 0;
+      for(face_descriptor f : faces_around_target(halfedge(v, quads), quads))
+        if(f != boost::graph_traits<QuadMesh>::null_face()) ++n;
+      if(!pinned && n == 2 && d <= tolerance) role[i] = SLIDING;
+    } else if(!pinned && degree(v, quads) == 4) {
+      role[i] = FREE;
+    }
+  }
+  // a sliding vertex needs its two boundary neighbours on its loop
+  for(std::size_t i = 0; i < verts.size(); ++i) {
+    if(role[i] != SLIDING) continue;
+    const auto h = *is_border(verts[i], quads);
+    const std::size_t a = get(index, source(h, quads)), b = get(index, target(next(h, quads), quads));
+    if(a == b || loop[a] != loop[i] || loop[b] != loop[i]) role[i] = FIXED;
+  }
+  for(Role x : role) {
+    if(x == FREE) ++r.number_of_free_vertices;
+    else if(x == SLIDING) ++r.number_of_sliding_vertices;
+    else ++r.number_of_fixed_vertices;
+  }
+  start = pos;
+
+  auto point = [&](vertex_descriptor v) { return pos[get(index, v)]; };
+  auto measure = [&](internal::Polygon_shape& s) {
+    for(face_descriptor f : faces(quads)) s.add_face(f, quads, point, surface);
+  };
+  // the smallest scaled Jacobian of the quads around `v`
+  auto local_min = [&](vertex_descriptor v) {
+    internal::Polygon_shape s;
+    for(face_descriptor f : faces_around_target(halfedge(v, quads), quads))
+      if(f != boost::graph_traits<QuadMesh>::null_face()) s.add_face(f, quads, point, surface);
+    return s.min_scaled_jacobian;
+  };
+  {
+    internal::Polygon_shape s;
+    measure(s);
+    r.min_scaled_jacobian_before = s.min_scaled_jacobian;
+    r.mean_scaled_jacobian_before = s.mean_scaled_jacobian();
+    r.max_aspect_ratio_before = s.max_aspect_ratio;
+    r.edge_length_variation_before = edge_length_variation(quads, np_quads);
+  }
+  double mean_edge = 0;
+  for(auto e : edges(quads))
+    mean_edge += std::sqrt(CGAL::to_double(CGAL::squared_distance(point(source(e, quads)), point(target(e, quads)))));
+  mean_edge /= double(edges(quads).size());
+
+  while(r.iterations < max_iterations) {
+    ++r.iterations;
+    double largest_move = 0;
+    for(std::size_t i = 0; i < verts.size(); ++i) {
+      if(role[i] == FIXED) continue;
+      const vertex_descriptor v = verts[i];
+      const Point_3 p = pos[i];
+      double cx = 0, cy = 0, cz = 0;
+      std::size_t n = 0;
+      for(vertex_descriptor w : vertices_around_target(halfedge(v, quads), quads)) {
+        const Point_3& q = pos[get(index, w)];
+        cx += CGAL::to_double(q.x()); cy += CGAL::to_double(q.y()); cz += CGAL::to_double(q.z());
+        ++n;
+      }
+      const Point_3 centroid(cx / n, cy / n, cz / n);
+      // the move at step `lambda` in [0, 1]: in the tangent plane then onto the surface, or along the boundary arc
+      Vector_3 tangent = NULL_VECTOR;
+      double from = 0, span = 0, s_now = 0, s_goal = 0;
+      if(role[i] == FREE) {
+        const Vector_3 normal = surface.normal_near(p), d = centroid - p;
+        tangent = d - (d * normal) * normal;
+        if(!(std::sqrt(CGAL::to_double(tangent.squared_length())) > 1e-12 * mean_edge)) continue;
+      } else {
+        const auto h = *is_border(v, quads);
+        const std::size_t a = get(index, source(h, quads)), b = get(index, target(next(h, quads), quads));
+        // the arc between the two neighbours that holds the vertex
+        const double L = boundary.length(loop[i]);
+        from = param[a];
+        span = boundary.wrap(loop[i], param[b] - param[a]);
+        if(boundary.wrap(loop[i], param[i] - param[a]) > span) {
+          from = param[b];
+          span = L - span;
+        }
+        s_now = boundary.wrap(loop[i], param[i] - from);
+        s_goal = boundary.nearest_on_arc(loop[i], from, span, centroid) - from;
+        s_goal = (std::min)((std::max)(s_goal, 0.05 * span), 0.95 * span); // never onto a neighbour
+        if(!(std::abs(s_goal - s_now) > 1e-12 * mean_edge)) continue;
+      }
+      // quads at least this good may trade their angles for even sizes (a graded grid of
+      // rectangles has scaled Jacobian 1 everywhere: no move of one vertex keeps that)
+      const double floor = (std::min)(local_min(v), internal::smoothing_scaled_jacobian_floor);
+      bool accepted = false;
+      for(double lambda : {1., 0.5, 0.25}) {
+        if(role[i] == FREE) pos[i] = surface.face_tree.closest_point(p + lambda * tangent);
+        else pos[i] = boundary.point(loop[i], from + s_now + lambda * (s_goal - s_now));
+        if(local_min(v) >= floor) {
+          accepted = true;
+          if(lambda == 1.) ++r.accepted_moves;
+          else ++r.shortened_moves;
+          if(role[i] == SLIDING) param[i] = boundary.wrap(loop[i], from + s_now + lambda * (s_goal - s_now));
+          largest_move = (std::max)(largest_move, std::sqrt(CGAL::to_double(CGAL::squared_distance(p, pos[i]))));
+          break;
+        }
+      }
+      if(!accepted) {
+        pos[i] = p;
+        ++r.rejected_moves;
+      }
+    }
+    if(!(largest_move > 1e-4 * mean_edge)) break;
+  }
+
+  // Only the vertices that moved are written: the others keep their exact coordinates.
+  const double back = 1. / scale;
+  for(std::size_t i = 0; i < verts.size(); ++i) {
+    r.max_distance_to_surface = (std::max)(r.max_distance_to_surface,
+                                           std::sqrt(CGAL::to_double(surface.face_tree.squared_distance(pos[i]))) / surface.diagonal);
+    if(pos[i] == start[i]) continue;
+    r.max_displacement = (std::max)(r.max_displacement,
+                                    std::sqrt(CGAL::to_double(CGAL::squared_distance(pos[i], start[i]))) / surface.diagonal);
+    put(vpm_q, verts[i], Quad_point(back * CGAL::to_double(pos[i].x()), back * CGAL::to_double(pos[i].y()),
+                                    back * CGAL::to_double(pos[i].z())));
+  }
+  {
+    internal::Polygon_shape s;
+    measure(s);
+    r.min_scaled_jacobian_after = s.min_scaled_jacobian;
+    r.mean_scaled_jacobian_after = s.mean_scaled_jacobian();
+    r.max_aspect_ratio_after = s.max_aspect_ratio;
+    r.edge_length_variation_after = edge_length_variation(quads, np_quads);
+  }
+  r.ran = true;
+  return finish();
+}
+
+} // namespace Foliation_quad_meshing
+} // namespace CGAL
+
+#endif // CGAL_FOLIATION_QUAD_MESHING_QUAD_MESH_SMOOTHING_H
