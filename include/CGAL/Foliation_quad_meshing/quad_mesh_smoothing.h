@@ -57,7 +57,7 @@ struct Quad_mesh_smoothing_report
   bool ran = false;
   /// why the pass did not run (empty if it ran)
   std::string message;
-  /// the number of sweeps over the vertices
+  /// the number of sweeps over the vertices (each visits the vertices whose neighbourhood changed)
   std::size_t iterations = 0;
   /// interior vertices that relax on the surface (valence 4, not constrained)
   std::size_t number_of_free_vertices = 0;
@@ -69,8 +69,7 @@ struct Quad_mesh_smoothing_report
   std::size_t accepted_moves = 0;
   /// moves accepted at a halved or quartered step only
   std::size_t shortened_moves = 0;
-  /// moves rejected at every step (they would have lowered the worst scaled Jacobian around the
-  /// vertex, below `0.9`)
+  /// moves rejected at every step (see `smooth_quad_mesh()`)
   std::size_t rejected_moves = 0;
   /// the coefficient of variation of the edge lengths before the pass
   double edge_length_variation_before = std::numeric_limits<double>::quiet_NaN();
@@ -217,13 +216,21 @@ private:
     kind `Quad_vertex_kind::CORNER` or `Quad_vertex_kind::ZERO` in `quad_vertex_kind_map`, and
     those `vertex_is_constrained_map` marks.
 
-  A move is accepted only if the smallest scaled Jacobian (as in `evaluate_quad_mesh_quality()`)
-  of the quads around the vertex does not decrease, or stays at least `0.9` (quads that good may
-  trade some of their angle for even sizes: on a graded grid of rectangles, whose scaled Jacobians
-  are all `1`, every single move lowers one); otherwise half the step, then a quarter, are tried,
-  and the vertex stays if neither is accepted. Hence no quad gets inverted and the minimum scaled
+  A move is accepted only if
+  - the smallest scaled Jacobian (as in `evaluate_quad_mesh_quality()`) of the quads around the
+    vertex does not decrease, or stays at least `0.9` (quads that good may trade some of their
+    angle for even sizes: on a graded grid of rectangles, whose scaled Jacobians are all `1`,
+    every single move lowers one), and
+  - the lengths of the edges at the vertex get more even (their squared deviations from their
+    mean sum to no more than before), unless a quad around it is below `0.9` and the move raises
+    the smallest scaled Jacobian there (on a curved input the centroid only approximates the
+    even position: without this rule an exact grid bent onto a cylinder drifted by 2%);
+
+  otherwise half the step, then a quarter, are tried, and the vertex stays if neither is accepted. Hence no quad gets inverted and the minimum scaled
   Jacobian of the mesh never decreases below the smaller of its value before the pass and `0.9`. The sweeps stop after
-  `number_of_iterations`, or when no vertex moved by more than `1e-4` times the mean edge length.
+  `number_of_iterations`, or when no vertex moved by more than `1e-4` times the mean edge length;
+  after the first sweep, only the vertices that moved in the previous sweep and their neighbours
+  are visited.
 
   The centroid of the neighbours is the position that evens the lengths of the edges at the
   vertex: the edge length variation and the aspect ratios go down where the quantisation made
@@ -337,20 +344,56 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
   }
   start = pos;
 
+  // Per quad, the input's normal at its centroid and its smallest scaled Jacobian, for the
+  // current positions: a trial move then recomputes only the quads around the vertex.
   auto point = [&](vertex_descriptor v) { return pos[get(index, v)]; };
-  auto measure = [&](internal::Polygon_shape& s) {
-    for(face_descriptor f : faces(quads)) s.add_face(f, quads, point, surface);
+  auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), quads);
+  typedef typename Surface::Face_tree::Point_and_primitive_id Nearest;
+  std::vector<Vector_3> face_normal;
+  std::vector<double> face_min;
+  std::vector<Nearest> face_nearest; // the input point nearest to the quad's centroid
+  std::vector<Point_3> corners;
+  // adds `f` to `s` with the input's normal at its centroid (found from `hint` if not null)
+  auto add = [&](face_descriptor f, internal::Polygon_shape& s, Nearest& nearest, Vector_3& normal, const Nearest* hint) {
+    corners.clear();
+    for(vertex_descriptor w : vertices_around_face(halfedge(f, quads), quads)) corners.push_back(point(w));
+    const Point_3 c = internal::polygon_centroid(corners);
+    nearest = hint ? surface.face_tree.closest_point_and_primitive(c, *hint) : surface.face_tree.closest_point_and_primitive(c);
+    normal = surface.normal_of(nearest.second);
+    return s.add(corners, normal);
   };
-  // the smallest scaled Jacobian of the quads around `v`
-  auto local_min = [&](vertex_descriptor v) {
-    internal::Polygon_shape s;
-    for(face_descriptor f : faces_around_target(halfedge(v, quads), quads))
-      if(f != boost::graph_traits<QuadMesh>::null_face()) s.add_face(f, quads, point, surface);
-    return s.min_scaled_jacobian;
+  auto measure = [&]() {
+    internal::Polygon_shape all;
+    const std::size_t n = faces(quads).size();
+    face_normal.resize(n);
+    face_min.resize(n);
+    face_nearest.resize(n);
+    std::size_t k = 0;
+    for(face_descriptor f : faces(quads)) {
+      put(face_index, f, k);
+      face_min[k] = add(f, all, face_nearest[k], face_normal[k], nullptr);
+      ++k;
+    }
+    return all;
   };
+  // the spread of the lengths of the edges at `v`: the sum of their squared deviations from their mean
+  std::vector<double> lengths;
+  auto edge_spread = [&](vertex_descriptor v) {
+    lengths.clear();
+    for(vertex_descriptor w : vertices_around_target(halfedge(v, quads), quads))
+      lengths.push_back(std::sqrt(CGAL::to_double(CGAL::squared_distance(point(v), point(w)))));
+    double mean = 0, sum = 0;
+    for(double l : lengths) mean += l;
+    mean /= double(lengths.size());
+    for(double l : lengths) sum += (l - mean) * (l - mean);
+    return sum;
+  };
+  std::vector<face_descriptor> around;
+  std::vector<Vector_3> trial_normal;
+  std::vector<double> trial_min;
+  std::vector<Nearest> trial_nearest;
   {
-    internal::Polygon_shape s;
-    measure(s);
+    const internal::Polygon_shape s = measure();
     r.min_scaled_jacobian_before = s.min_scaled_jacobian;
     r.mean_scaled_jacobian_before = s.mean_scaled_jacobian();
     r.max_aspect_ratio_before = s.max_aspect_ratio;
@@ -361,11 +404,15 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
     mean_edge += std::sqrt(CGAL::to_double(CGAL::squared_distance(point(source(e, quads)), point(target(e, quads)))));
   mean_edge /= double(edges(quads).size());
 
+  // A sweep visits the vertices that moved in the previous one and their neighbours only: around
+  // the others nothing moved by more than the stopping tolerance.
+  const double still = 1e-4 * mean_edge;
+  std::vector<char> active(verts.size(), 1), next_active(verts.size(), 0);
   while(r.iterations < max_iterations) {
     ++r.iterations;
-    double largest_move = 0;
+    bool moved = false;
     for(std::size_t i = 0; i < verts.size(); ++i) {
-      if(role[i] == FIXED) continue;
+      if(role[i] == FIXED || !active[i]) continue;
       const vertex_descriptor v = verts[i];
       const Point_3 p = pos[i];
       double cx = 0, cy = 0, cz = 0;
@@ -376,12 +423,17 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
         ++n;
       }
       const Point_3 centroid(cx / n, cy / n, cz / n);
+      around.clear();
+      for(face_descriptor f : faces_around_target(halfedge(v, quads), quads))
+        if(f != boost::graph_traits<QuadMesh>::null_face()) around.push_back(f);
       // the move at step `lambda` in [0, 1]: in the tangent plane then onto the surface, or along the boundary arc
       Vector_3 tangent = NULL_VECTOR;
       double from = 0, span = 0, s_now = 0, s_goal = 0;
       if(role[i] == FREE) {
-        const Vector_3 normal = surface.normal_near(p), d = centroid - p;
-        tangent = d - (d * normal) * normal;
+        Vector_3 normal = NULL_VECTOR; // the mean of the quads' normals: the surface's around the vertex
+        for(face_descriptor f : around) normal = normal + face_normal[get(face_index, f)];
+        const Vector_3 d = centroid - p;
+        tangent = d - ((d * normal) / normal.squared_length()) * normal;
         if(!(std::sqrt(CGAL::to_double(tangent.squared_length())) > 1e-12 * mean_edge)) continue;
       } else {
         const auto h = *is_border(v, quads);
@@ -401,17 +453,43 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
       }
       // quads at least this good may trade their angles for even sizes (a graded grid of
       // rectangles has scaled Jacobian 1 everywhere: no move of one vertex keeps that)
-      const double floor = (std::min)(local_min(v), internal::smoothing_scaled_jacobian_floor);
+      double worst = std::numeric_limits<double>::infinity();
+      for(face_descriptor f : around) worst = (std::min)(worst, face_min[get(face_index, f)]);
+      const double floor = (std::min)(worst, internal::smoothing_scaled_jacobian_floor);
+      const double spread = edge_spread(v);
       bool accepted = false;
       for(double lambda : {1., 0.5, 0.25}) {
-        if(role[i] == FREE) pos[i] = surface.face_tree.closest_point(p + lambda * tangent);
+        if(role[i] == FREE) pos[i] = surface.face_tree.closest_point(p + lambda * tangent, p);
         else pos[i] = boundary.point(loop[i], from + s_now + lambda * (s_goal - s_now));
-        if(local_min(v) >= floor) {
+        trial_normal.resize(around.size());
+        trial_min.resize(around.size());
+        trial_nearest.resize(around.size());
+        for(std::size_t k = 0; k < around.size(); ++k) {
+          internal::Polygon_shape s;
+          const std::size_t fk = get(face_index, around[k]);
+          trial_min[k] = add(around[k], s, trial_nearest[k], trial_normal[k], &face_nearest[fk]);
+        }
+        // kept if no quad around drops below the floor, and the edges at the vertex get more even
+        // (or, for bad quads, the worst one gets better): the centroid is only an approximation of
+        // the even position on a curved, faceted input, and an exact grid of it must not drift
+        const double trial_worst = *std::min_element(trial_min.begin(), trial_min.end());
+        if(trial_worst >= floor &&
+           (edge_spread(v) <= spread || (worst < internal::smoothing_scaled_jacobian_floor && trial_worst > worst))) {
           accepted = true;
           if(lambda == 1.) ++r.accepted_moves;
           else ++r.shortened_moves;
           if(role[i] == SLIDING) param[i] = boundary.wrap(loop[i], from + s_now + lambda * (s_goal - s_now));
-          largest_move = (std::max)(largest_move, std::sqrt(CGAL::to_double(CGAL::squared_distance(p, pos[i]))));
+          for(std::size_t k = 0; k < around.size(); ++k) {
+            const std::size_t fk = get(face_index, around[k]);
+            face_normal[fk] = trial_normal[k];
+            face_min[fk] = trial_min[k];
+            face_nearest[fk] = trial_nearest[k];
+          }
+          if(std::sqrt(CGAL::to_double(CGAL::squared_distance(p, pos[i]))) > still) {
+            moved = true;
+            next_active[i] = 1;
+            for(vertex_descriptor w : vertices_around_target(halfedge(v, quads), quads)) next_active[get(index, w)] = 1;
+          }
           break;
         }
       }
@@ -420,7 +498,9 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
         ++r.rejected_moves;
       }
     }
-    if(!(largest_move > 1e-4 * mean_edge)) break;
+    if(!moved) break;
+    active.swap(next_active);
+    std::fill(next_active.begin(), next_active.end(), 0);
   }
 
   // Only the vertices that moved are written: the others keep their exact coordinates.
@@ -435,8 +515,7 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
                                     back * CGAL::to_double(pos[i].z())));
   }
   {
-    internal::Polygon_shape s;
-    measure(s);
+    const internal::Polygon_shape s = measure();
     r.min_scaled_jacobian_after = s.min_scaled_jacobian;
     r.mean_scaled_jacobian_after = s.mean_scaled_jacobian();
     r.max_aspect_ratio_after = s.max_aspect_ratio;

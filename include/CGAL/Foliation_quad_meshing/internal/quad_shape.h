@@ -54,9 +54,12 @@ public:
   }
 
   // the unit normal of the input face nearest to `p`
-  Vector_3 normal_near(const Point_3& p) const
+  Vector_3 normal_near(const Point_3& p) const { return normal_of(face_tree.closest_point_and_primitive(p).second); }
+
+  // the unit normal of the input face `f`
+  Vector_3 normal_of(typename boost::graph_traits<TriangleMesh>::face_descriptor f) const
   {
-    const auto th = halfedge(face_tree.closest_point_and_primitive(p).second, tm_);
+    const auto th = halfedge(f, tm_);
     const Point_3 a = get(vpm_, source(th, tm_)), b = get(vpm_, target(th, tm_)), c = get(vpm_, target(next(th, tm_), tm_));
     const Vector_3 normal = CGAL::cross_product(b - a, c - a);
     return normal / std::sqrt(CGAL::to_double(normal.squared_length()));
@@ -104,19 +107,19 @@ struct Polygon_shape
   double sum_aspect_ratio = 0;
   std::size_t polygons = 0;
 
-  // adds the polygon `p` (its corners in order) to the measures
-  template <typename Point_3, typename Surface>
-  void add(const std::vector<Point_3>& p, const Surface& surface)
+  // adds the polygon `p` (its corners in order) to the measures, `normal` the unit normal there;
+  // returns the polygon's smallest scaled Jacobian
+  template <typename Point_3, typename Vector_3>
+  double add(const std::vector<Point_3>& p, const Vector_3& normal)
   {
-    typedef typename Surface::Vector_3 Vector_3;
-    const Vector_3 normal = surface.normal_near(polygon_centroid(p));
     const std::size_t k = p.size();
+    double smallest = std::numeric_limits<double>::infinity();
     double shortest = std::numeric_limits<double>::infinity(), longest = 0;
     for(std::size_t i = 0; i < k; ++i) {
       const Vector_3 e1 = p[(i + 1) % k] - p[i], e2 = p[(i + k - 1) % k] - p[i];
       const double l1 = std::sqrt(CGAL::to_double(e1.squared_length())), l2 = std::sqrt(CGAL::to_double(e2.squared_length()));
       const double sj = (l1 > 0 && l2 > 0) ? CGAL::to_double(CGAL::cross_product(e1, e2) * normal) / (l1 * l2) : 0.;
-      min_scaled_jacobian = (std::min)(min_scaled_jacobian, sj);
+      smallest = (std::min)(smallest, sj);
       sum_scaled_jacobian += sj;
       ++corners;
       if(sj <= 0) ++inverted_corners;
@@ -127,6 +130,8 @@ struct Polygon_shape
     max_aspect_ratio = (std::max)(max_aspect_ratio, aspect);
     sum_aspect_ratio += aspect;
     ++polygons;
+    min_scaled_jacobian = (std::min)(min_scaled_jacobian, smallest);
+    return smallest;
   }
 
   // adds the face `f` of `pm`, whose vertex points `point(v)` gives
@@ -136,7 +141,7 @@ struct Polygon_shape
   {
     std::vector<std::decay_t<decltype(point(*vertices(pm).begin()))> > p;
     for(auto v : vertices_around_face(halfedge(f, pm), pm)) p.push_back(point(v));
-    add(p, surface);
+    add(p, surface.normal_near(polygon_centroid(p)));
   }
 
   double mean_scaled_jacobian() const { return corners > 0 ? sum_scaled_jacobian / double(corners) : 0.; }
