@@ -15,6 +15,7 @@
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
 #include <CGAL/Foliation_quad_meshing/quad_extraction.h>
 #include <CGAL/Foliation_quad_meshing/quad_mesh_quality.h>
+#include <CGAL/Foliation_quad_meshing/quad_mesh_smoothing.h>
 #include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
 #include <CGAL/Foliation_quad_meshing/star_weights.h>
 #include <CGAL/Foliation_quad_meshing/tree_valued_harmonic_map.h>
@@ -62,7 +63,7 @@ CGAL_FQM_ADD_NAMED_PARAMETER(memory_limit, memory_limit)
 /*!
   \ingroup PkgFoliationQuadMeshingRef
   \brief seconds spent in each step of the pipeline (when several configurations are tried,
-  steps 3 to 7 are those of the configuration kept; `star_weights`, `quality` and `total` cover all).
+  steps 3 to 7 are those of the configuration kept; `star_weights`, `smoothing`, `quality` and `total` cover all).
 */
 struct Foliation_quad_mesh_timings
 {
@@ -80,6 +81,8 @@ struct Foliation_quad_mesh_timings
   double foliation = 0;
   /// step 7: the quad extraction
   double quad_extraction = 0;
+  /// the smoothing post-pass (`Foliation_quad_meshing::smooth_quad_mesh()`) of the candidate(s), every size tried
+  double smoothing = 0;
   /// the quality evaluation of the candidate(s)
   double quality = 0;
   /// the whole call
@@ -111,6 +114,9 @@ struct Tagging_candidate
   std::size_t number_of_weight_evaluations = 0;
   /// the coefficient of variation of its quad edge lengths (`Foliation_quad_meshing::edge_length_variation()`)
   double edge_length_variation = std::numeric_limits<double>::quiet_NaN();
+  /// the smoothing pass run on its quad mesh before the measures above (`Foliation_quad_meshing::smooth_quad_mesh()`;
+  /// `ran == false` with `smooth_quad_mesh(false)`)
+  Quad_mesh_smoothing_report smoothing;
   /// how many times the default quad size was refined (edge length divided by `sqrt(2)`) because
   /// the mesh had an inverted quad corner or missed the quality bar, each refinement kept only if
   /// better (`0` when `target_edge_length` or `number_of_quads` is given)
@@ -218,6 +224,8 @@ struct Foliation_quad_mesh_result
   double star_weight_objective = std::numeric_limits<double>::quiet_NaN();
   /// the coefficient of variation of the output's edge lengths
   double edge_length_variation = std::numeric_limits<double>::quiet_NaN();
+  /// the smoothing pass on the output: what moved, the measures before and after, its time
+  Quad_mesh_smoothing_report smoothing;
 
   /// step 5: the report of the harmonic map (energy, iterations, factorisations, ...)
   Harmonic_map_report harmonic_map;
@@ -561,6 +569,11 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
     run.candidate.status = run.quad_extraction.status;
     run.candidate.message = run.quad_extraction.message;
     if(!run.quad_extraction.ok()) return false;
+    if(parameters::choose_parameter(parameters::get_parameter(np, fqm_np::smooth_quad_mesh), true)) {
+      run.candidate.smoothing = smooth_quad_mesh(
+        run.quads, tm, parameters::quad_vertex_kind_map(boost::make_assoc_property_map(run.vertex_kind)), np);
+      run.candidate.timings.smoothing += run.candidate.smoothing.time;
+    }
     t = std::chrono::steady_clock::now();
     run.candidate.quality = evaluate_quad_mesh_quality_against(run.quads, tm, report, parameters::default_values(), np);
     run.candidate.timings.quality += ep_seconds(t);
@@ -852,6 +865,7 @@ void ep_finish(Ep_run<QuadMesh>& run, const Ep_input& input, Foliation_quad_mesh
   r.automatic_star_weights = run.candidate.automatic_weights;
   r.star_weight_objective = run.candidate.objective;
   r.edge_length_variation = run.candidate.edge_length_variation;
+  r.smoothing = run.candidate.smoothing;
   r.harmonic_map = run.harmonic_map;
   r.target_graph = run.target_graph;
   r.tree_harmonic_map = run.tree_harmonic_map;
@@ -869,9 +883,11 @@ void ep_finish(Ep_run<QuadMesh>& run, const Ep_input& input, Foliation_quad_mesh
   r.timings.star_graph = t.star_graph;
   // the weight searches and quality evaluations of every configuration tried
   r.timings.star_weights = 0;
+  r.timings.smoothing = 0;
   r.timings.quality = 0;
   for(const Tagging_candidate& c : r.tagging_candidates) {
     r.timings.star_weights += c.timings.star_weights;
+    r.timings.smoothing += c.timings.smoothing;
     r.timings.quality += c.timings.quality;
   }
   r.timings.harmonic_map = t.harmonic_map;
@@ -1013,7 +1029,7 @@ void ep_corner_outcomes(const TriangleMesh& tm, const QuadMesh& quads, const Nam
   (4) `Foliation_quad_meshing::make_plain_metric_star_graph()`,
   (5) `Foliation_quad_meshing::compute_plain_harmonic_map()`,
   (6) `Foliation_quad_meshing::compute_foliation_structure()`,
-  (7) `Foliation_quad_meshing::extract_quad_mesh()`, then
+  (7) `Foliation_quad_meshing::extract_quad_mesh()`, then `Foliation_quad_meshing::smooth_quad_mesh()` and
   `Foliation_quad_meshing::evaluate_quad_mesh_quality()` with `Method::PLAIN`.
 
   \tparam TriangleMesh a model of `FaceListGraph` (e.g. `CGAL::Surface_mesh`, `CGAL::Polyhedron_3`)
@@ -1098,7 +1114,8 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   -# the metric star graph, `Foliation_quad_meshing::make_metric_star_graph()`;
   -# the harmonic map, `Foliation_quad_meshing::compute_cover_harmonic_map()`;
   -# the quadratic differential, `Foliation_quad_meshing::compute_cover_foliation_structure()`;
-  -# the quads, `Foliation_quad_meshing::extract_corner_preserving_quad_mesh()`, followed by
+  -# the quads, `Foliation_quad_meshing::extract_corner_preserving_quad_mesh()`, followed by the
+     smoothing pass `Foliation_quad_meshing::smooth_quad_mesh()` and
      `Foliation_quad_meshing::evaluate_quad_mesh_quality()`.
 
   <b>Star weights and tagging.</b> The weights of the star graph (the cylinder heights) are the
@@ -1239,6 +1256,13 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
         (see `Foliation_quad_meshing::extract_quad_mesh()`)}
       \cgalParamType{`double` in `[0, 1)`}
       \cgalParamDefault{`0.45`}
+    \cgalParamNEnd
+    \cgalParamNBegin{smooth_quad_mesh}
+      \cgalParamDescription{if `true`, every quad mesh made is smoothed by `Foliation_quad_meshing::smooth_quad_mesh()`
+        (same connectivity, corners and zeros fixed, no quad made worse than scaled Jacobian `0.9`) before it is
+        measured and ranked; `Foliation_quad_mesh_result::smoothing` reports the measures before and after}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`true`}
     \cgalParamNEnd
     \cgalParamNBegin{quad_cylinder_map}
       \cgalParamDescription{receives, for each quad of `quad_mesh`, the index of its cylinder (in the order of
