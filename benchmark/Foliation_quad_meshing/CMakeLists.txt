@@ -9,3 +9,6 @@ target_link_libraries(benchmark_star_weights PRIVATE CGAL::Foliation_quad_meshin
 add_executable(benchmark_pipeline benchmark_pipeline.cpp)
 target_include_directories(benchmark_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../test/Foliation_quad_meshing/include)
 target_link_libraries(benchmark_pipeline PRIVATE CGAL::Foliation_quad_meshing)
+add_executable(benchmark_smoothing benchmark_smoothing.cpp)
+target_include_directories(benchmark_smoothing PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../test/Foliation_quad_meshing/include)
+target_link_libraries(benchmark_smoothing PRIVATE CGAL::Foliation_quad_meshing)

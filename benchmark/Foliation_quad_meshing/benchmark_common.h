@@ -15,6 +15,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace fqm_benchmark {
@@ -33,6 +35,25 @@ Mesh three_hole_plate(double triangles)
   for(const auto& h : three_holes()) area -= fqm_test::pi * h.r * h.r;
   const double size = std::sqrt(area / (0.19 * triangles)); // Mesh_2 gives about 0.19 size^2 per triangle
   return fqm_test::to_mesh<Mesh>(fqm_test::rectangle_with_holes(4, 2, three_holes(), size));
+}
+
+// The plates with holes of the benchmark notes (Mesh_2), flat and curved, with their names.
+inline std::vector<std::pair<std::string, fqm_test::Soup> > plates_with_holes()
+{
+  using fqm_test::Point_3;
+  const fqm_test::Soup one = fqm_test::rectangle_with_holes(3, 2, {{1.5, 1.0, 0.45}}, 0.06);
+  const fqm_test::Soup two = fqm_test::rectangle_with_holes(4, 2, {{1.0, 1.0, 0.4}, {3.0, 0.9, 0.3}}, 0.06);
+  const fqm_test::Soup square = fqm_test::rectangle_with_holes(2, 2, {{1.0, 1.0, 0.3}}, 0.05);
+  const fqm_test::Soup small = fqm_test::rectangle_with_holes(3, 2, {{1.0, 1.0, 0.2}}, 0.05);
+  return {
+    {"one hole, flat", one},
+    {"one hole, saddle", fqm_test::mapped(one, [](const Point_3& p) { return fqm_test::on_saddle(p, 0.2, 1.5, 1.0); })},
+    {"one hole, cylinder", fqm_test::mapped(one, [](const Point_3& p) { return fqm_test::on_cylinder(p, 2.0); })},
+    {"two holes, flat", two},
+    {"two holes, saddle", fqm_test::mapped(two, [](const Point_3& p) { return fqm_test::on_saddle(p, 0.15, 2.0, 1.0); })},
+    {"square, small hole", square},
+    {"off-centre small hole", small},
+  };
 }
 
 // Runs `f` in a child process and prints that process's peak memory (max RSS), so that each

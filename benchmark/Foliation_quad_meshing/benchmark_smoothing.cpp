@@ -1,0 +1,83 @@
+// Copyright (c) 2026 The Foliation_quad_meshing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Benchmark of the smoothing post-pass (issue 16): the entry points at their defaults with
+// smooth_quad_mesh(false) and with the pass (the default), side by side, on plates with holes
+// (generated flat and curved, and the bundled files). Time = the whole call, the faster of two.
+// Usage: benchmark_smoothing [file.off ...]   (files meshed by the plain method when the
+// corner-preserving one refuses them)
+
+#include <CGAL/corner_preserving_foliation_quad_mesh.h>
+#include <CGAL/Foliation_quad_meshing/IO/read_triangle_mesh.h>
+
+#include "benchmark_common.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace FQM = CGAL::Foliation_quad_meshing;
+namespace FQMP = CGAL::Foliation_quad_meshing::parameters;
+using fqm_test::Point_3;
+using fqm_test::Surface_mesh;
+
+namespace {
+
+typedef FQM::Foliation_quad_mesh_result<Surface_mesh> Result;
+
+// The faster of two identical calls (the output is deterministic; the machine is not quiet).
+template <typename Call>
+Result run(Call call, bool smooth)
+{
+  Surface_mesh quads;
+  Result r = call(quads, FQMP::smooth_quad_mesh(smooth));
+  Surface_mesh again;
+  const Result t = call(again, FQMP::smooth_quad_mesh(smooth));
+  if(t.timings.total < r.timings.total) r.timings = t.timings; // the timings of the faster call, all of them
+  return r;
+}
+
+// One row: the measures of the kept mesh without and with the pass, the pass's own report on the
+// kept mesh, and the time of the pass (all candidates) against the whole call.
+void row(const std::string& name, const Surface_mesh& m)
+{
+  const bool plain = !FQM::analyze_corner_preserving_feasibility(m).ok();
+  const auto call = [&](Surface_mesh& q, const auto& np) {
+    return plain ? CGAL::foliation_quad_mesh(m, q, np) : CGAL::corner_preserving_foliation_quad_mesh(m, q, np);
+  };
+  const Result off = run(call, false), on = run(call, true);
+  if(!off.ok() || !on.ok()) {
+    std::printf("| %s | %s | failed: %s / %s |\n", name.c_str(), plain ? "plain" : "corner", off.message.c_str(),
+                on.message.c_str());
+    return;
+  }
+  const auto& s = on.smoothing;
+  const double pass = on.timings.smoothing; // every candidate and size tried
+  std::printf("| %s (%zu tri) | %s | %zu / %zu | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.2f / %.2f | %.3f -> %.3f, %.3f -> %.3f, "
+              "%.2f -> %.2f | %.1e | %zu | %.3f | %.3f / %.3f | %.0f%% |\n",
+              name.c_str(), faces(m).size(), plain ? "plain" : "corner", off.number_of_quads, on.number_of_quads,
+              off.edge_length_variation, on.edge_length_variation, off.min_scaled_jacobian, on.min_scaled_jacobian,
+              off.mean_scaled_jacobian, on.mean_scaled_jacobian, off.max_aspect_ratio, on.max_aspect_ratio,
+              s.edge_length_variation_before, s.edge_length_variation_after, s.min_scaled_jacobian_before,
+              s.min_scaled_jacobian_after, s.max_aspect_ratio_before, s.max_aspect_ratio_after, on.quality.max_distance_to_surface,
+              s.iterations, pass, off.timings.total, on.timings.total, 100. * pass / on.timings.total);
+  std::fflush(stdout);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::printf("| input | method | quads off / on | edge CV off / on | SJ min off / on | SJ mean off / on | aspect max off / on "
+              "| pass on the kept mesh: CV, SJ min, aspect | max distance / diag | sweeps | pass, all candidates [s] | total off / on [s] | pass share |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for(const auto& in : fqm_benchmark::plates_with_holes()) row(in.first, fqm_test::to_mesh<Surface_mesh>(in.second));
+  for(int i = 1; i < argc; ++i) {
+    Surface_mesh m;
+    const auto report = FQM::read_triangle_mesh(argv[i], m);
+    if(!report.ok()) { std::printf("| %s | unreadable: %s |\n", argv[i], report.message.c_str()); continue; }
+    const std::string path = argv[i];
+    row(path.substr(path.find_last_of('/') + 1), m);
+  }
+  return 0;
+}
