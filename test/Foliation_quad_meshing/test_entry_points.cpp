@@ -85,6 +85,9 @@ void check_accepted(const std::string& name, const Mesh& tm, const Mesh& quads,
                            << ")");
   BOOST_CHECK_MESSAGE(q.max_aspect_ratio <= 4, name << ": max aspect ratio " << q.max_aspect_ratio);
   BOOST_CHECK_MESSAGE(q.max_distance_to_surface <= 1e-6, name << ": distance to the input " << q.max_distance_to_surface);
+  // the smoothing pass keeps every vertex on the input to rounding (issue 16: 1e-9 of the diagonal)
+  BOOST_CHECK_MESSAGE(!r.smoothing.ran || q.max_distance_to_surface <= 1e-9,
+                      name << ": smoothed, distance to the input " << q.max_distance_to_surface);
   BOOST_CHECK_EQUAL(r.number_of_quads, faces(quads).size());
   BOOST_CHECK(CGAL::is_quad_mesh(quads));
   // the checker's view agrees with the result's own
@@ -309,12 +312,15 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(feasible_data_meshes, Mesh, fqm_test::Mesh_types)
 
 // The default size of step 7 is too coarse for three_peaks.off (168 quads, 2 inverted quad
 // corners, min scaled Jacobian -0.26); the entry points then refine it by sqrt(2) in edge length
-// while a refinement improves a mesh that misses the quality bar. An explicit size is never refined.
+// while a refinement improves a mesh that misses the quality bar. An explicit size is never
+// refined. Without smoothing first, then with the pass (the default): the size is refined there
+// too, but less, as the smoothed meshes miss the bar by less (measured: 340 quads against 1326,
+// the pass taking the kept mesh's minimum scaled Jacobian from 0.254 to 0.343).
 BOOST_AUTO_TEST_CASE(three_peaks_default_size)
 {
   const Surface_mesh m = read_data<Surface_mesh>("three_peaks.off");
   Surface_mesh quads;
-  const auto r = corner_and_check("three_peaks.off, corner, default size", m, quads);
+  const auto r = corner_and_check("three_peaks.off, corner, default size", m, quads, FQMP::smooth_quad_mesh(false));
   std::size_t refinements = 0;
   for(const auto& c : r.tagging_candidates) refinements += c.number_of_size_refinements;
   BOOST_CHECK_GE(refinements, 1u);
@@ -322,10 +328,18 @@ BOOST_AUTO_TEST_CASE(three_peaks_default_size)
   // the result meets the quality bar (min scaled Jacobian >= 0.3, max aspect ratio <= 4)
   BOOST_CHECK_GE(r.min_scaled_jacobian, 0.3);
   BOOST_CHECK_LE(r.max_aspect_ratio, 4.);
+  Surface_mesh smoothed;
+  const auto s = corner_and_check("three_peaks.off, corner, default size, smoothed", m, smoothed);
+  BOOST_CHECK(s.smoothing.ran);
+  BOOST_CHECK_GE(s.min_scaled_jacobian, 0.3); // the quality bar
+  BOOST_CHECK_LE(s.max_aspect_ratio, 4.);
+  BOOST_CHECK_GE(s.min_scaled_jacobian, std::min(s.smoothing.min_scaled_jacobian_before, 0.9) - 1e-12);
+  BOOST_CHECK_LT(s.number_of_quads, r.number_of_quads);
+
   // At the explicit coarse size the mesh has inverted quad corners: the output contract makes
   // that a failure (it was OK before the contract), and the mesh is still there to inspect.
   Surface_mesh fixed;
-  const auto f = CGAL::corner_preserving_foliation_quad_mesh(m, fixed, FQMP::number_of_quads(168.));
+  const auto f = CGAL::corner_preserving_foliation_quad_mesh(m, fixed, FQMP::smooth_quad_mesh(FQMP::number_of_quads(168.), false));
   BOOST_CHECK_MESSAGE(f.status == Status::QUAD_MESH_CHECK_FAILED, FQM::status_name(f.status) << ": " << f.message);
   BOOST_CHECK_GT(f.quality.inverted_corners, 0u);
   BOOST_CHECK(f.message.find("inverted") != std::string::npos);
@@ -493,6 +507,78 @@ BOOST_AUTO_TEST_CASE(no_corners_runs_the_plain_method)
   BOOST_CHECK_EQUAL(r.number_of_singularities, 0u);
 }
 
+// The smoothing pass of the entry points (issue 16), on by default: against the same run with
+// smooth_quad_mesh(false) (same tagging, explicit size, so the same extraction), the connectivity
+// is identical, the corners and zeros have not moved, every vertex is on the input to 1e-9, the
+// report's "before" is the unsmoothed mesh's measures and its "after" the result's, and the
+// minimum scaled Jacobian has not dropped below the smaller of its value before and 0.9.
+BOOST_AUTO_TEST_CASE(smoothing_is_on_by_default)
+{
+  typedef boost::graph_traits<Surface_mesh>::vertex_descriptor vertex_descriptor;
+  const auto saddle2 = [](const Point_3& p) { return fqm_test::on_saddle(p, 0.15, 2.0, 1.0); };
+  const std::vector<std::pair<std::string, fqm_test::Soup> > inputs = {
+    {"one hole", one_hole()}, {"two holes, saddle", fqm_test::mapped(two_holes(), saddle2)}};
+  for(const auto& in : inputs)
+    for(int corner = 0; corner < 2; ++corner) {
+      const std::string name = in.first + (corner ? ", corner" : ", plain");
+      const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(in.second);
+      Surface_mesh q_on, q_off;
+      std::map<vertex_descriptor, FQM::Quad_vertex_kind> kind;
+      const auto size = FQMP::quad_vertex_kind_map(FQMP::number_of_quads(300.), boost::make_assoc_property_map(kind));
+      const auto on = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, q_on, FQMP::tagging(size, 0))
+                             : CGAL::foliation_quad_mesh(m, q_on, size);
+      const auto off = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, q_off, FQMP::smooth_quad_mesh(FQMP::tagging(FQMP::number_of_quads(300.), 0), false))
+                              : CGAL::foliation_quad_mesh(m, q_off, FQMP::smooth_quad_mesh(FQMP::number_of_quads(300.), false));
+      BOOST_REQUIRE_MESSAGE(on.ok() && off.ok(), name << ": " << on.message << " / " << off.message);
+      const FQM::Quad_mesh_smoothing_report& s = on.smoothing;
+      BOOST_CHECK_MESSAGE(s.ran, name << ": " << s.message);
+      BOOST_CHECK(!off.smoothing.ran);
+      for(const auto& c : off.tagging_candidates) BOOST_CHECK(!c.smoothing.ran);
+      // same connectivity
+      BOOST_REQUIRE_EQUAL(q_on.number_of_vertices(), q_off.number_of_vertices());
+      BOOST_REQUIRE_EQUAL(q_on.number_of_faces(), q_off.number_of_faces());
+      bool same = true;
+      for(auto f : faces(q_on)) {
+        std::vector<std::size_t> a, b;
+        for(auto v : vertices_around_face(halfedge(f, q_on), q_on)) a.push_back(std::size_t(v));
+        for(auto v : vertices_around_face(halfedge(f, q_off), q_off)) b.push_back(std::size_t(v));
+        if(a != b) same = false;
+      }
+      BOOST_CHECK_MESSAGE(same, name << ": the connectivity changed");
+      // corners and zeros stay; something else moved
+      std::size_t fixed = 0, moved = 0;
+      for(auto v : vertices(q_on)) {
+        const auto k = kind.find(v);
+        BOOST_REQUIRE(k != kind.end());
+        if(k->second == FQM::Quad_vertex_kind::CORNER || k->second == FQM::Quad_vertex_kind::ZERO) {
+          ++fixed;
+          BOOST_CHECK_MESSAGE(q_on.point(v) == q_off.point(v), name << ": corner or zero " << std::size_t(v) << " moved");
+        } else if(q_on.point(v) != q_off.point(v))
+          ++moved;
+      }
+      BOOST_CHECK_GT(moved, 0u);
+      BOOST_CHECK_LE(fixed, s.number_of_fixed_vertices);
+      BOOST_CHECK_EQUAL(s.number_of_free_vertices + s.number_of_sliding_vertices + s.number_of_fixed_vertices,
+                        q_on.number_of_vertices());
+      BOOST_CHECK_LE(on.quality.max_distance_to_surface, 1e-9);
+      // the report's measures: before = the unsmoothed mesh's, after = the result's
+      BOOST_CHECK_CLOSE(s.min_scaled_jacobian_before, off.min_scaled_jacobian, 1e-7);
+      BOOST_CHECK_CLOSE(s.mean_scaled_jacobian_before, off.mean_scaled_jacobian, 1e-7);
+      BOOST_CHECK_CLOSE(s.max_aspect_ratio_before, off.max_aspect_ratio, 1e-7);
+      BOOST_CHECK_CLOSE(s.edge_length_variation_before, off.edge_length_variation, 1e-7);
+      BOOST_CHECK_CLOSE(s.min_scaled_jacobian_after, on.min_scaled_jacobian, 1e-7);
+      BOOST_CHECK_CLOSE(s.mean_scaled_jacobian_after, on.mean_scaled_jacobian, 1e-7);
+      BOOST_CHECK_CLOSE(s.max_aspect_ratio_after, on.max_aspect_ratio, 1e-7);
+      BOOST_CHECK_CLOSE(s.edge_length_variation_after, on.edge_length_variation, 1e-7);
+      // the acceptance rule, and the effect it is there for
+      BOOST_CHECK_GE(on.min_scaled_jacobian, std::min(off.min_scaled_jacobian, 0.9) - 1e-12);
+      BOOST_CHECK_LT(on.edge_length_variation, off.edge_length_variation);
+      BOOST_TEST_MESSAGE(name << ": edge CV " << off.edge_length_variation << " -> " << on.edge_length_variation
+                              << ", min SJ " << off.min_scaled_jacobian << " -> " << on.min_scaled_jacobian
+                              << ", max aspect " << off.max_aspect_ratio << " -> " << on.max_aspect_ratio);
+    }
+}
+
 // Two runs give identical output.
 BOOST_AUTO_TEST_CASE(deterministic)
 {
@@ -563,25 +649,29 @@ void check_contract(const std::string& name, const Mesh& tm, const Mesh& quads, 
 // Coarse sizes on one- and two-hole plates, both methods: the tool used to exit 0 with a
 // reversed quad (quads 0.5..4, edge lengths 2..5) and, on a two-hole plate at edge length 4..6,
 // with a non-manifold mesh of 7 boundary loops ranked first because its unmeasured minimum
-// scaled Jacobian stayed +inf.
+// scaled Jacobian stayed +inf. With and without the smoothing pass (which un-inverts some).
 BOOST_AUTO_TEST_CASE(contract_holds_at_coarse_sizes)
 {
-  std::size_t ok = 0, failed_check = 0, refused = 0;
-  for(const fqm_test::Soup& soup : {one_hole(), two_holes()}) {
-    const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(soup);
-    for(int corner = 0; corner < 2; ++corner) {
-      auto run = [&](const std::string& name, const auto& np) {
-        Surface_mesh quads;
-        const auto r = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, quads, np) : CGAL::foliation_quad_mesh(m, quads, np);
-        check_contract(name, m, quads, r);
-        (r.ok() ? ok : r.status == Status::QUAD_MESH_CHECK_FAILED ? failed_check : refused) += 1;
-      };
-      for(double n : {1., 2., 3., 4., 6., 10.}) run("quads " + std::to_string(n), FQMP::number_of_quads(n));
-      for(double h : {0.8, 1.2, 1.6, 2., 3., 4.}) run("edge length " + std::to_string(h), FQMP::target_edge_length(h));
+  for(bool smooth : {false, true}) {
+    std::size_t ok = 0, failed_check = 0, refused = 0;
+    for(const fqm_test::Soup& soup : {one_hole(), two_holes()}) {
+      const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(soup);
+      for(int corner = 0; corner < 2; ++corner) {
+        auto run = [&](const std::string& name, const auto& size) {
+          Surface_mesh quads;
+          const auto np = FQMP::smooth_quad_mesh(size, smooth);
+          const auto r = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, quads, np) : CGAL::foliation_quad_mesh(m, quads, np);
+          check_contract(name, m, quads, r);
+          (r.ok() ? ok : r.status == Status::QUAD_MESH_CHECK_FAILED ? failed_check : refused) += 1;
+        };
+        for(double n : {1., 2., 3., 4., 6., 10.}) run("quads " + std::to_string(n), FQMP::number_of_quads(n));
+        for(double h : {0.8, 1.2, 1.6, 2., 3., 4.}) run("edge length " + std::to_string(h), FQMP::target_edge_length(h));
+      }
     }
+    BOOST_TEST_MESSAGE("coarse sizes" << (smooth ? ", smoothed: " : ": ") << ok << " OK, " << failed_check
+                       << " QUAD_MESH_CHECK_FAILED, " << refused << " other");
+    if(!smooth) BOOST_CHECK_GT(failed_check, 0u); // the sweep does reach meshes that fail their check
   }
-  BOOST_TEST_MESSAGE("coarse sizes: " << ok << " OK, " << failed_check << " QUAD_MESH_CHECK_FAILED, " << refused << " other");
-  BOOST_CHECK_GT(failed_check, 0u); // the sweep does reach meshes that fail their check
 }
 
 // Sizes validated before any work: a quad count or an edge length the input cannot carry is
