@@ -58,6 +58,22 @@ if(FQM_BUILD_TESTS)
   fqm_cli_case(gmsh_in_msh_out "${FQM_TEST_DATA}/gmsh_plate_with_hole_4_1.msh|cli_plate.msh" 0 "output: +cli_plate.msh")
   fqm_cli_case(msh22_out "${FQM_PLATE}|cli_plate22.msh|--msh22" 0 "output: +cli_plate22.msh")
   fqm_cli_case(vtu_out "${FQM_PLATE}|cli_plate.vtu" 0 "output: +cli_plate.vtu")
+  # The smoothing post-pass (issue 16): on by default, its before/after line in the summary and
+  # its object in the JSON report; --no-smoothing turns it off and says so.
+  set(FQM_NUM "-?[0-9.]+(e[-+][0-9]+)?")
+  fqm_cli_case(smoothing_summary "${FQM_PLATE}|cli_smoothed.off" 0
+    "smoothing: +edge CV ${FQM_NUM} -> ${FQM_NUM}, min SJ ${FQM_NUM} -> ${FQM_NUM}, mean SJ ${FQM_NUM} -> ${FQM_NUM}, max aspect ${FQM_NUM} -> ${FQM_NUM} \\([0-9]+ sweeps, [0-9]+ moves rejected, ${FQM_NUM} s\\)")
+  fqm_cli_case(no_smoothing "${FQM_PLATE}|cli_unsmoothed.off|--no-smoothing" 0 "smoothing: +off")
+  add_test(NAME cli_smoothing_json
+           COMMAND ${FQM_CHECK_RUN} "-DARGS=${FQM_PLATE}|cli_smoothed_json.off|--report|cli_smoothing.json" -DEXPECT_RC=0
+                   -DEXPECT_FILE=cli_smoothing.json
+                   "-DEXPECT_FILE_REGEX=\"smoothing\": {\"ran\": true, \"sweeps\": [1-9][0-9]*, .*\"edge_length_variation\": \\[${FQM_NUM}, ${FQM_NUM}\\], \"min_scaled_jacobian\": \\[${FQM_NUM}, ${FQM_NUM}\\]"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
+  add_test(NAME cli_no_smoothing_json
+           COMMAND ${FQM_CHECK_RUN} "-DARGS=${FQM_PLATE}|cli_unsmoothed_json.off|--no-smoothing|--report|cli_no_smoothing.json"
+                   -DEXPECT_RC=0 -DEXPECT_FILE=cli_no_smoothing.json "-DEXPECT_FILE_REGEX=\"smoothing\": {\"ran\": false, \"sweeps\": 0,"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
+  set_tests_properties(cli_smoothing_json cli_no_smoothing_json PROPERTIES LABELS fast TIMEOUT 60)
   set_tests_properties(${FQM_CLI_TESTS} PROPERTIES LABELS fast)
 endif()
 

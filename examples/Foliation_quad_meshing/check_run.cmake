@@ -4,7 +4,8 @@
 # Runs a program and checks its exit code, its output and the files it writes (ctest's
 # PASS_REGULAR_EXPRESSION ignores the exit code).
 #   cmake -DPROGRAM=... -DARGS="a|b" (arguments separated by |) -DEXPECT_RC=2 [-DEXPECT_REGEX=...] [-DEXPECT_FILE=...]
-#         [-DWORKDIR=...] -P check_run.cmake
+#         [-DEXPECT_FILE_REGEX=...] [-DWORKDIR=...] -P check_run.cmake
+# EXPECT_FILE_REGEX: a regular expression the contents of EXPECT_FILE must match.
 if(NOT WORKDIR)
   set(WORKDIR ".")
 endif()
@@ -23,4 +24,10 @@ if(EXPECT_REGEX AND NOT "${out}${err}" MATCHES "${EXPECT_REGEX}")
 endif()
 if(EXPECT_FILE AND NOT EXISTS "${WORKDIR}/${EXPECT_FILE}")
   message(FATAL_ERROR "${EXPECT_FILE} was not written")
+endif()
+if(EXPECT_FILE AND EXPECT_FILE_REGEX)
+  file(READ "${WORKDIR}/${EXPECT_FILE}" contents)
+  if(NOT "${contents}" MATCHES "${EXPECT_FILE_REGEX}")
+    message(FATAL_ERROR "${EXPECT_FILE} does not match '${EXPECT_FILE_REGEX}'")
+  endif()
 endif()

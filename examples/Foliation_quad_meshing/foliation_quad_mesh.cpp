@@ -51,12 +51,13 @@ struct Options
   double edge_length = 0;
   double quads = 0;
   double memory_limit_mib = 8192;
-  bool plain = false, allow_concave = false, equal_weights = false, msh22 = false;
+  bool plain = false, allow_concave = false, equal_weights = false, msh22 = false, no_smoothing = false;
   int tagging = -1;
 };
 
 const char* synopsis =
   " [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain] [--tagging 0|1] [--equal-weights]"
+  " [--no-smoothing]"
   " [--allow-concave] [--memory-limit MIB] [--msh22] [--report FILE.json] [--svg FILE.svg] [--help]";
 
 void help(const char* program)
@@ -72,6 +73,7 @@ void help(const char* program)
             << "  --plain           the plain method: every boundary loop a leaf, no corner kept\n"
             << "  --tagging 0|1     force one of the two alternating taggings of the corner segments\n"
             << "  --equal-weights   all star weights 1 instead of the automatic choice\n"
+            << "  --no-smoothing    keep the extracted vertex positions (no smoothing post-pass)\n"
             << "  --allow-concave   mesh an input with concave corners anyway, for inspection (exit 2)\n"
             << "  --memory-limit M  refuse a run whose memory estimate exceeds M MiB (default 8192)\n"
             << "  --msh22           write .msh in Gmsh format 2.2 instead of 4.1\n"
@@ -244,6 +246,15 @@ bool write_json(const std::string& file, const Options& opt, const Result& r)
     << ",\n  \"automatic_star_weights\": " << (r.automatic_star_weights ? "true" : "false")
     << ",\n  \"star_weight_objective\": " << jn(r.star_weight_objective)
     << ",\n  \"edge_length_variation\": " << jn(r.edge_length_variation) << ",\n";
+  const auto& s = r.smoothing;
+  o << "  \"smoothing\": {\"ran\": " << (s.ran ? "true" : "false") << ", \"sweeps\": " << s.iterations
+    << ", \"free_vertices\": " << s.number_of_free_vertices << ", \"sliding_vertices\": " << s.number_of_sliding_vertices
+    << ", \"fixed_vertices\": " << s.number_of_fixed_vertices << ", \"rejected_moves\": " << s.rejected_moves
+    << ", \"edge_length_variation\": [" << jn(s.edge_length_variation_before) << ", " << jn(s.edge_length_variation_after)
+    << "], \"min_scaled_jacobian\": [" << jn(s.min_scaled_jacobian_before) << ", " << jn(s.min_scaled_jacobian_after)
+    << "], \"mean_scaled_jacobian\": [" << jn(s.mean_scaled_jacobian_before) << ", " << jn(s.mean_scaled_jacobian_after)
+    << "], \"max_aspect_ratio\": [" << jn(s.max_aspect_ratio_before) << ", " << jn(s.max_aspect_ratio_after)
+    << "], \"max_displacement\": " << jn(s.max_displacement) << ", \"seconds\": " << jn(s.time) << "},\n";
   const auto& h = r.harmonic_map;
   o << "  \"harmonic_map\": {\"status\": " << js(FQM::status_name(h.status)) << ", \"message\": " << js(h.message)
     << ", \"energy\": " << jn(h.energy) << ", \"residual\": " << jn(h.residual) << ", \"iterations\": " << h.iterations
@@ -282,7 +293,7 @@ bool write_json(const std::string& file, const Options& opt, const Result& r)
   o << "  \"seconds\": {\"feasibility\": " << jn(t.feasibility) << ", \"cover\": " << jn(t.cover)
     << ", \"star_weights\": " << jn(t.star_weights) << ", \"star_graph\": " << jn(t.star_graph) << ", \"harmonic_map\": " << jn(t.harmonic_map)
     << ", \"foliation\": " << jn(t.foliation) << ", \"quad_extraction\": " << jn(t.quad_extraction)
-    << ", \"quality\": " << jn(t.quality) << ", \"total\": " << jn(t.total) << "}\n}\n";
+    << ", \"smoothing\": " << jn(t.smoothing) << ", \"quality\": " << jn(t.quality) << ", \"total\": " << jn(t.total) << "}\n}\n";
   return bool(o);
 }
 
@@ -338,6 +349,15 @@ void print_summary(const Options& opt, const Result& r)
   std::cout << "singularities:  " << r.number_of_singularities << " (" << r.number_of_zeros() << " zero(s) of the differential)\n";
   std::cout << "scaled Jacobian: min " << r.min_scaled_jacobian << ", mean " << r.mean_scaled_jacobian << "\n";
   std::cout << "max aspect:     " << r.max_aspect_ratio << "\n";
+  const auto& s = r.smoothing;
+  if(s.ran)
+    std::cout << "smoothing:      edge CV " << s.edge_length_variation_before << " -> " << s.edge_length_variation_after
+              << ", min SJ " << s.min_scaled_jacobian_before << " -> " << s.min_scaled_jacobian_after << ", mean SJ "
+              << s.mean_scaled_jacobian_before << " -> " << s.mean_scaled_jacobian_after << ", max aspect "
+              << s.max_aspect_ratio_before << " -> " << s.max_aspect_ratio_after << " (" << s.iterations << " sweeps, "
+              << s.rejected_moves << " moves rejected, " << s.time << " s)\n";
+  else
+    std::cout << "smoothing:      off\n";
   std::cout << "time:           " << r.timings.total << " s\n";
 }
 
@@ -413,6 +433,7 @@ int main(int argc, char** argv)
     } else if(a == "--plain") opt.plain = true;
     else if(a == "--allow-concave") opt.allow_concave = true;
     else if(a == "--equal-weights") opt.equal_weights = true;
+    else if(a == "--no-smoothing") opt.no_smoothing = true;
     else if(a == "--msh22") opt.msh22 = true;
     else if(a == "--tagging" || a == "--edge-length" || a == "--quads" || a == "--report" || a == "--svg" ||
             a == "--memory-limit") {
@@ -478,8 +499,10 @@ int main(int argc, char** argv)
   const auto maps = FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind)),
                                             boost::make_assoc_property_map(cylinder));
   const auto base = FQMP::combine(
-    maps, FQMP::memory_limit(FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights),
-                             opt.memory_limit_mib * 1024. * 1024.));
+    maps, FQMP::smooth_quad_mesh(
+            FQMP::memory_limit(FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights),
+                               opt.memory_limit_mib * 1024. * 1024.),
+            !opt.no_smoothing));
   const Result r = opt.tagging >= 0 ? run_with_size(mesh, quads, opt, FQMP::tagging(base, opt.tagging))
                                     : run_with_size(mesh, quads, opt, base);
   print_summary(opt, r);
