@@ -317,14 +317,20 @@ public:
   }
 
   // Assembles and factorises the system of `label`, unless the factorisation held is already
-  // that of an equivalent labelling (same centre set, same leg on every edge: the values
-  // depend on nothing else). The reuse matters across solves of a kept Laplacian: a map
+  // that of an equivalent labelling: same centre set, and a sign per unknown, D, with
+  // A(label) = D A(factorised) D. The values depend only on the centre set and on which edges
+  // join two legs, and moving a vertex across an interface of two legs (what the labelled
+  // iterations and a change of weights mostly do) flips the sign of its row and column; only
+  // a change at a junction of three legs or of the centre set needs a new factorisation.
+  // Since negation is exact, solving through D gives bitwise the solution that factorising
+  // A(label) would give. The reuse also matters across solves of a kept Laplacian: a map
   // warm-started from the previous solve's result starts with the labels it ended with.
   // Returns 0 if the factorisation failed, 1 if it was computed, 2 if it was reused.
   int factorize_for(const std::vector<int>& label, bool signed_)
   {
-    if(factored && factored_signed == signed_ && (!signed_ || same_pattern(label))) return 2;
+    if(factored && factored_signed == signed_ && (!signed_ || switching_to(label))) return 2;
     factored = false;
+    flip.clear();
     assemble(label, signed_);
     if(!factorize()) return 0;
     factored = true;
@@ -336,27 +342,56 @@ public:
 private:
   bool factored = false, factored_signed = false;
   std::vector<int> factored_label;
+  // the signs D of the labelling last passed to factorize_for() relative to the factorised one,
+  // per unknown; empty for D = I
+  std::vector<signed char> flip;
 
-  bool same_pattern(const std::vector<int>& label) const
+  // Finds D (into `flip`) by a breadth-first search over the labelled unknowns: on each edge
+  // between two of them, D_i D_j is +1 iff the edge joins two legs in both labellings or in
+  // neither. False if the centre sets differ or the signs conflict around a cycle.
+  bool switching_to(const std::vector<int>& label)
   {
-    for(std::size_t c = 0; c < vertex.size(); ++c) {
-      const std::size_t i = vertex[c];
-      if((label[i] < 0) != (factored_label[i] < 0)) return false;
-      if(label[i] < 0) continue;
-      for(std::size_t k = P.offset[i]; k < P.offset[i + 1]; ++k) {
-        const std::size_t j = P.nbr[k];
-        if(P.fixed[j] >= 0 || label[j] < 0) continue;
-        if((label[i] == label[j]) != (factored_label[i] == factored_label[j])) return false;
+    const std::size_t m = vertex.size();
+    std::vector<signed char> d(m, 0);
+    std::vector<std::size_t> queue;
+    bool identity = true;
+    for(std::size_t c0 = 0; c0 < m; ++c0) {
+      if((label[vertex[c0]] < 0) != (factored_label[vertex[c0]] < 0)) return false;
+      if(label[vertex[c0]] < 0 || d[c0] != 0) continue;
+      d[c0] = 1;
+      queue.assign(1, c0);
+      while(!queue.empty()) {
+        const std::size_t c = queue.back();
+        queue.pop_back();
+        const std::size_t i = vertex[c];
+        for(std::size_t k = P.offset[i]; k < P.offset[i + 1]; ++k) {
+          const std::size_t j = P.nbr[k];
+          if(P.fixed[j] >= 0 || label[j] < 0 || factored_label[j] < 0) continue;
+          const bool same = (label[i] == label[j]) == (factored_label[i] == factored_label[j]);
+          const signed char dj = same ? d[c] : static_cast<signed char>(-d[c]);
+          const std::size_t cj = std::size_t(unknown[j]);
+          if(d[cj] == 0) { d[cj] = dj; queue.push_back(cj); if(dj < 0) identity = false; }
+          else if(d[cj] != dj) return false;
+        }
       }
     }
+    if(identity) flip.clear();
+    else flip.swap(d);
     return true;
   }
 
 public:
 
+  // Solves the system of the labelling last passed to factorize_for(): x = D A^-1 D b.
   bool solve(const Vector& b, Vector& x)
   {
-    x = solver.solve(b);
+    if(flip.empty()) x = solver.solve(b);
+    else {
+      Vector db(b);
+      for(Eigen::Index c = 0; c < db.size(); ++c) if(flip[std::size_t(c)] < 0) db[c] = -db[c];
+      x = solver.solve(db);
+      for(Eigen::Index c = 0; c < x.size(); ++c) if(flip[std::size_t(c)] < 0) x[c] = -x[c];
+    }
     return solver.info() == Eigen::Success && x.allFinite();
   }
 
