@@ -8,10 +8,15 @@
 
 #include "fqm_test_meshes.h"
 
+#include <CGAL/Foliation_quad_meshing/feasibility.h>
+#include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
+
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -33,6 +38,44 @@ Mesh three_hole_plate(double triangles)
   for(const auto& h : three_holes()) area -= fqm_test::pi * h.r * h.r;
   const double size = std::sqrt(area / (0.19 * triangles)); // Mesh_2 gives about 0.19 size^2 per triangle
   return fqm_test::to_mesh<Mesh>(fqm_test::rectangle_with_holes(4, 2, three_holes(), size));
+}
+
+inline double now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Seconds of one factorisation (symbolic analysis included) + one solve of the Laplacian of the
+// problem `P` (restricted to its free vertices), with the solver `Solver`: the unit the
+// pipeline's times are compared with.
+template <typename Solver>
+double one_factorization_and_solve(const CGAL::Foliation_quad_meshing::internal::Star_map_problem& P)
+{
+  Solver solver;
+  CGAL::Foliation_quad_meshing::internal::Signed_laplacian<Solver> L(P, solver);
+  std::vector<int> labels(P.n, 0);
+  L.assemble(labels, false);
+  Eigen::VectorXd b = Eigen::VectorXd::Ones(Eigen::Index(L.size())), x;
+  const double t0 = now();
+  if(!L.factorize() || !L.solve(b, x)) std::printf("  (reference factorisation failed)\n");
+  return now() - t0;
+}
+
+// The problem of the input's own Laplacian: the intrinsic Delaunay Laplacian of `m`, every
+// boundary loop of `report` fixed (the plain method's system).
+template <typename Mesh, typename Report>
+CGAL::Foliation_quad_meshing::internal::Star_map_problem input_laplacian_problem(const Mesh& m, const Report& report)
+{
+  namespace FQMI = CGAL::Foliation_quad_meshing::internal;
+  FQMI::Star_map_problem P;
+  std::size_t flips;
+  auto edges = FQMI::intrinsic_delaunay_weights(m, CGAL::parameters::default_values(), flips);
+  P.fixed.assign(m.number_of_vertices(), -1);
+  for(std::size_t i = 0; i < report.boundary_loops.size(); ++i)
+    for(auto v : report.boundary_loops[i].vertices) P.fixed[std::size_t(v)] = int(i);
+  for(auto& e : edges) e.w = (std::max)(e.w, 0.);
+  P.set_edges(m.number_of_vertices(), edges);
+  return P;
 }
 
 // Runs `f` in a child process and prints that process's peak memory (max RSS), so that each

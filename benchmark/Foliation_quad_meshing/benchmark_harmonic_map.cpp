@@ -29,27 +29,7 @@ typedef Eigen::SparseMatrix<double> Matrix;
 
 namespace {
 
-double now()
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 Mesh domain(double triangles) { return fqm_benchmark::three_hole_plate<Mesh>(triangles); }
-
-// One factorisation (symbolic analysis included) + one solve of the Laplacian of the problem
-// (the intrinsic Delaunay Laplacian restricted to the free vertices), with the solver `Solver`.
-template <typename Solver>
-double one_factorization_and_solve(const FQM::internal::Star_map_problem& P)
-{
-  Solver solver;
-  FQM::internal::Signed_laplacian<Solver> L(P, solver);
-  std::vector<int> labels(P.n, 0);
-  L.assemble(labels, false);
-  Eigen::VectorXd b = Eigen::VectorXd::Ones(Eigen::Index(L.size())), x;
-  const double t0 = now();
-  if(!L.factorize() || !L.solve(b, x)) std::printf("  (reference factorisation failed)\n");
-  return now() - t0;
-}
 
 template <typename Solver>
 void report(const char* what, std::size_t triangles, std::size_t vertices, const FQM::Harmonic_map_report& r,
@@ -65,33 +45,25 @@ void report(const char* what, std::size_t triangles, std::size_t vertices, const
 template <typename Solver>
 void plain_case(double triangles)
 {
-  const double t0 = now();
+  const double t0 = fqm_benchmark::now();
   Mesh m = domain(triangles);
   const auto rep = FQM::analyze_plain_foliation_feasibility(m);
   std::vector<double> w = {1.0, 0.6, 0.8, 0.4}; // by loop order of the report
   w.resize(rep.boundary_loops.size(), 1.0);
   const auto star = FQM::make_plain_metric_star_graph(rep, FQMP::boundary_weights(w));
-  std::printf("  [mesh generated in %.1f s]\n", now() - t0);
+  std::printf("  [mesh generated in %.1f s]\n", fqm_benchmark::now() - t0);
   auto phi = m.add_property_map<Mesh::Vertex_index, FQM::Star_point>("v:phi").first;
   const auto r = FQM::compute_plain_harmonic_map(m, rep, star, phi,
                    CGAL::parameters::sparse_linear_solver(CGAL::Eigen_solver_traits<Solver>()));
   // the same Laplacian
-  FQM::internal::Star_map_problem P;
-  std::size_t flips;
-  auto edges = FQM::internal::intrinsic_delaunay_weights(m, CGAL::parameters::default_values(), flips);
-  P.fixed.assign(m.number_of_vertices(), -1);
-  for(std::size_t i = 0; i < rep.boundary_loops.size(); ++i)
-    for(auto v : rep.boundary_loops[i].vertices) P.fixed[std::size_t(v)] = int(i);
-  for(auto& e : edges) e.w = std::max(e.w, 0.);
-  P.set_edges(m.number_of_vertices(), edges);
-  const double t_one = one_factorization_and_solve<Solver>(P);
+  const double t_one = fqm_benchmark::one_factorization_and_solve<Solver>(fqm_benchmark::input_laplacian_problem(m, rep));
   report<Solver>("plain (input)", m.number_of_faces(), m.number_of_vertices(), r, t_one);
 }
 
 template <typename Solver>
 void cover_case(double cover_triangles)
 {
-  const double t0 = now();
+  const double t0 = fqm_benchmark::now();
   Mesh m = domain(cover_triangles / 2);
   const auto rep = FQM::analyze_corner_preserving_feasibility(m);
   if(!rep.ok()) { std::printf("  infeasible: %s\n", rep.message.c_str()); return; }
@@ -104,7 +76,7 @@ void cover_case(double cover_triangles)
   for(const auto& b : cover.boundaries())
     w.push_back(b.kind == FQM::Partial_double_cover<Mesh>::Boundary_kind::CORNER_FREE_LOOP ? 0.6 + 0.2 * double(b.input_loop % 3) : 1.0);
   const FQM::Metric_star_graph star = FQM::make_metric_star_graph(cover.boundary_partners(), FQMP::boundary_weights(w));
-  std::printf("  [mesh and cover generated in %.1f s]\n", now() - t0);
+  std::printf("  [mesh and cover generated in %.1f s]\n", fqm_benchmark::now() - t0);
   const auto& D = cover.mesh();
   std::vector<FQM::Star_point> phi(D.number_of_vertices());
   const auto solver = CGAL::parameters::sparse_linear_solver(CGAL::Eigen_solver_traits<Solver>());
@@ -124,7 +96,7 @@ void cover_case(double cover_triangles)
     for(auto d : vertices(D)) P.fixed[std::size_t(d)] = cover.boundary_of(d);
     P.set_edges(D.number_of_vertices(), dedges);
   }
-  const double t_one = one_factorization_and_solve<Solver>(P);
+  const double t_one = fqm_benchmark::one_factorization_and_solve<Solver>(P);
   report<Solver>("cover D", D.number_of_faces(), D.number_of_vertices(), r, t_one);
 
   // the fast path: the one-sheet problem (half the unknowns), ratio against D's factorisation

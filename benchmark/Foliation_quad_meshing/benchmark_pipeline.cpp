@@ -1,15 +1,21 @@
 // Copyright (c) 2026 The Foliation_quad_meshing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Scale benchmark of the whole pipeline (issue 6): the entry points on the 4 x 2 rectangle
-// with three holes at about 10k, 100k and 1M triangles, corner-preserving and plain, with the
-// time of every stage and the peak memory of each case (its own child process).
+// Scale benchmark of the whole pipeline (issues 6 and 13): the entry points at their defaults
+// (automatic weights, both taggings for the corner method) on the 4 x 2 rectangle with three
+// holes at about 10k, 100k and 1M triangles, with the time of every stage, the peak memory of
+// each case (its own child process), and the ratio of the whole call to one factorisation +
+// solve of the input's own Laplacian measured in the same process. The weight searches are
+// then run once more on their own to count their maps, factorisations, back substitutions and
+// sweeps (the entry point's report counts the maps only).
 //
 //   benchmark_pipeline [max_triangles] [quads]      (defaults 1e6 and 2000)
 
 #include "benchmark_common.h"
 
 #include <CGAL/corner_preserving_foliation_quad_mesh.h>
+
+#include <Eigen/SparseCholesky>
 
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +26,12 @@ typedef fqm_test::Surface_mesh Mesh;
 
 namespace {
 
+void print_search(const char* what, const FQM::Star_weight_choice& w)
+{
+  std::printf("  search %s: %.2f s, %zu maps, %zu factorisations, %zu solves, %zu sweeps\n", what, w.time,
+              w.number_of_evaluations, w.number_of_factorizations, w.number_of_solves, w.number_of_sweeps);
+}
+
 void run_case(const std::string& method, double triangles, double quads)
 {
   const Mesh mesh = fqm_benchmark::three_hole_plate<Mesh>(triangles);
@@ -27,14 +39,30 @@ void run_case(const std::string& method, double triangles, double quads)
   const auto np = FQM::parameters::number_of_quads(quads);
   const auto r = method == "corner" ? CGAL::corner_preserving_foliation_quad_mesh(mesh, out, np)
                                     : CGAL::foliation_quad_mesh(mesh, out, np);
+  const double t_one = fqm_benchmark::one_factorization_and_solve<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > >(
+    fqm_benchmark::input_laplacian_problem(mesh, r.feasibility));
   const auto& t = r.timings;
   std::printf("  %zu triangles: %s, %zu quads, %zu singularities, min/mean SJ %.3f/%.3f, max aspect %.2f\n",
               mesh.number_of_faces(), FQM::status_name(r.status), r.number_of_quads, r.number_of_singularities,
               r.min_scaled_jacobian, r.mean_scaled_jacobian, r.max_aspect_ratio);
-  std::printf("  seconds: feasibility %.2f, cover %.2f, star %.3f, harmonic map %.2f (%zu factorisations), "
-              "foliation %.2f, quads %.2f, quality %.2f, total %.2f\n",
-              t.feasibility, t.cover, t.star_graph, t.harmonic_map, r.harmonic_map.factorizations, t.foliation,
-              t.quad_extraction, t.quality, t.total);
+  std::printf("  seconds: feasibility %.2f, cover %.2f, star weights %.2f, star %.3f, harmonic map %.2f (%zu factorisations, "
+              "%zu solves), foliation %.2f, quads %.2f, quality %.2f, total %.2f\n",
+              t.feasibility, t.cover, t.star_weights, t.star_graph, t.harmonic_map, r.harmonic_map.factorizations,
+              r.harmonic_map.solves, t.foliation, t.quad_extraction, t.quality, t.total);
+  std::printf("  one factorisation + solve of the input's Laplacian: %.3f s; total / that: %.1f\n", t_one, t.total / t_one);
+  for(const auto& c : r.tagging_candidates) {
+    std::printf("  candidate (tagging %d) weights", c.tagging);
+    for(double w : c.star_weights) std::printf(" %.4f", w);
+    std::printf(" (%zu maps, objective %.6f)\n", c.number_of_weight_evaluations, c.objective);
+  }
+  if(method == "corner") {
+    for(int tagging : {0, 1}) {
+      FQM::Partial_double_cover<Mesh> cover;
+      if(FQM::make_partial_double_cover(mesh, r.feasibility, cover, FQM::parameters::tagging(tagging)) != FQM::Status::OK) continue;
+      print_search(tagging == 0 ? "tagging 0" : "tagging 1", FQM::choose_star_weights(cover));
+    }
+  } else
+    print_search("plain", FQM::choose_plain_star_weights(mesh, r.feasibility));
 }
 
 } // namespace

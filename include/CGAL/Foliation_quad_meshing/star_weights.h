@@ -117,6 +117,13 @@ struct Star_weight_choice
   std::size_t number_of_floored_faces = 0;
   /// the number of objective evaluations (harmonic maps), the equal-weight one included
   std::size_t number_of_evaluations = 0;
+  /// the numeric factorisations of the sparse system over all evaluations (the pattern is
+  /// analysed once per search)
+  std::size_t number_of_factorizations = 0;
+  /// the back substitutions over all evaluations
+  std::size_t number_of_solves = 0;
+  /// the exact one-vertex (Gauss-Seidel) sweeps over all evaluations
+  std::size_t number_of_sweeps = 0;
   /// seconds spent
   double time = 0;
   /// `true` iff `status == Status::OK`
@@ -325,12 +332,22 @@ public:
     last_w_ = w;
     value = G.objective(phi_, floored);
     factorizations += r.factorizations;
+    solves += r.solves;
+    sweeps += r.sweeps;
     return r.status;
   }
 
-  std::size_t factorizations = 0;
+  // `c` with the counters of all the evaluations
+  Star_weight_choice record(Star_weight_choice c) const
+  {
+    c.number_of_factorizations = factorizations;
+    c.number_of_solves = solves;
+    c.number_of_sweeps = sweeps;
+    return c;
+  }
 
 private:
+  std::size_t factorizations = 0, solves = 0, sweeps = 0;
   Reusable_star_map_problem<SolverTraits>& R;
   const Sw_geometry& G;
   std::vector<std::size_t> partner_;
@@ -399,7 +416,7 @@ Star_weight_choice choose_star_weights(const Partial_double_cover<TriangleMesh, 
   std::vector<bool> hole(partner.size(), false);
   for(std::size_t i = 0; i < partner.size(); ++i)
     hole[i] = cover.boundaries()[i].kind == Partial_double_cover<TriangleMesh, GeomTraits>::Boundary_kind::CORNER_FREE_LOOP;
-  return internal::sw_search(partner, hole, internal::sw_options(np), std::ref(evaluate));
+  return evaluate.record(internal::sw_search(partner, hole, internal::sw_options(np), std::ref(evaluate)));
 }
 
 /*!
@@ -440,7 +457,8 @@ Star_weight_choice choose_plain_star_weights(const TriangleMesh& tm, const Feasi
   const internal::Sw_geometry G = internal::sw_geometry(tm, vpm, [&](vertex_descriptor v) { return get(index, v); });
   internal::Sw_evaluator<internal::Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(
     R, G, partner, internal::sw_map_tolerance, np);
-  return internal::sw_search(partner, std::vector<bool>(partner.size(), true), internal::sw_options(np), std::ref(evaluate));
+  return evaluate.record(
+    internal::sw_search(partner, std::vector<bool>(partner.size(), true), internal::sw_options(np), std::ref(evaluate)));
 }
 
 } // namespace Foliation_quad_meshing
