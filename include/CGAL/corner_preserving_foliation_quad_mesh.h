@@ -107,7 +107,8 @@ struct Tagging_candidate
   double objective = std::numeric_limits<double>::quiet_NaN();
   /// for automatic weights: the objective at equal weights
   double equal_weights_objective = std::numeric_limits<double>::quiet_NaN();
-  /// for automatic weights: the number of harmonic maps the weight search solved
+  /// for automatic weights: the number of objective evaluations of the weight search (harmonic
+  /// maps, and superpositions accepted instead of a map; see `Foliation_quad_meshing::Star_weight_choice`)
   std::size_t number_of_weight_evaluations = 0;
   /// the coefficient of variation of its quad edge lengths (`Foliation_quad_meshing::edge_length_variation()`)
   double edge_length_variation = std::numeric_limits<double>::quiet_NaN();

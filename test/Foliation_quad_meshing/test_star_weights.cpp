@@ -153,6 +153,40 @@ BOOST_AUTO_TEST_CASE(search_respects_the_sheet_swap_and_improves)
   BOOST_CHECK(FQM::choose_star_weights(cover, FQMP::weight_ratio_range(0.5)).status == FQM::Status::INVALID_PARAMETER);
 }
 
+// The superposition of the last labelling's basis solutions (optional) chooses the weights that
+// a harmonic map per evaluation (the default) chooses, along the same search path.
+BOOST_AUTO_TEST_CASE(superposition_keeps_the_choice)
+{
+  const Surface_mesh p = fqm_test::to_mesh<Surface_mesh>(two_holes());
+  const auto compare = [](const std::string& what, const FQM::Star_weight_choice& a, const FQM::Star_weight_choice& b) {
+    BOOST_TEST_INFO(what);
+    BOOST_REQUIRE_MESSAGE(a.ok(), a.message);
+    BOOST_REQUIRE_MESSAGE(b.ok(), b.message);
+    BOOST_TEST_MESSAGE(what << ": " << a.number_of_evaluations << " evaluations, " << a.number_of_superpositions
+                       << " superposed (" << a.number_of_rejected_superpositions << " rejected), " << a.number_of_factorizations
+                       << " factorisations, " << a.number_of_solves << " solves, " << a.number_of_sweeps << " sweeps, "
+                       << a.time << " s; a map per evaluation: " << b.number_of_factorizations << " factorisations, "
+                       << b.number_of_solves << " solves, " << b.number_of_sweeps << " sweeps, " << b.time << " s");
+    BOOST_CHECK_EQUAL(b.number_of_superpositions, 0u);
+    BOOST_CHECK_EQUAL(a.number_of_evaluations, b.number_of_evaluations);
+    BOOST_REQUIRE_EQUAL(a.weights.size(), b.weights.size());
+    for(std::size_t i = 0; i < a.weights.size(); ++i) BOOST_CHECK_CLOSE(a.weights[i], b.weights[i], 1e-6);
+    BOOST_CHECK_CLOSE(a.objective, b.objective, 1e-4);
+  };
+  const auto rep = FQM::analyze_corner_preserving_feasibility(p);
+  BOOST_REQUIRE(rep.ok());
+  for(int t = 0; t < 2; ++t) {
+    FQM::Partial_double_cover<Surface_mesh> cover;
+    BOOST_REQUIRE(FQM::make_partial_double_cover(p, rep, cover, FQMP::tagging(t)) == FQM::Status::OK);
+    compare("tagging " + std::to_string(t), FQM::choose_star_weights(cover, FQMP::weight_search_superposition(true)),
+            FQM::choose_star_weights(cover));
+  }
+  const auto prep = FQM::analyze_plain_foliation_feasibility(p);
+  BOOST_REQUIRE(prep.ok());
+  compare("plain", FQM::choose_plain_star_weights(p, prep, FQMP::weight_search_superposition(true)),
+          FQM::choose_plain_star_weights(p, prep));
+}
+
 // The entry points' default (automatic weights) against equal weights, at the same quad count
 // target, on plates with holes, flat and on a saddle: the targets for the corner method
 // (edge-length variation <= 0.35, never worse than equal weights, min scaled Jacobian >= 0.5,

@@ -39,6 +39,7 @@ enum weight_search_passes_t { weight_search_passes };
 enum weight_search_tolerance_t { weight_search_tolerance };
 enum weight_scan_points_t { weight_scan_points };
 enum automatic_star_weights_t { automatic_star_weights };
+enum weight_search_superposition_t { weight_search_superposition };
 } // namespace fqm_np
 
 namespace parameters {
@@ -48,6 +49,7 @@ CGAL_FQM_ADD_NAMED_PARAMETER(weight_search_passes, weight_search_passes)
 CGAL_FQM_ADD_NAMED_PARAMETER(weight_search_tolerance, weight_search_tolerance)
 CGAL_FQM_ADD_NAMED_PARAMETER(weight_scan_points, weight_scan_points)
 CGAL_FQM_ADD_NAMED_PARAMETER(automatic_star_weights, automatic_star_weights)
+CGAL_FQM_ADD_NAMED_PARAMETER(weight_search_superposition, weight_search_superposition)
 #endif
 } // namespace parameters
 
@@ -94,6 +96,21 @@ CGAL_FQM_ADD_NAMED_PARAMETER(automatic_star_weights, automatic_star_weights)
   evaluation: the weights only scale the map, so the objective does not depend on them.
   (The scan on 7 points and tolerance 0.2 gave the same edge-length variation to 0.004 on the
   benchmark's plates, with 20% more evaluations.)
+
+  <b>Superposition (optional, off by default).</b> For a fixed labelling (the leg of each vertex
+  and the set at the centre) the signed system of the map is linear in the weights. With
+  `weight_search_superposition(true)` the search first tries the last map's labelling: one basis
+  solution per weight orbit (a back substitution with the factorisation held, once per
+  labelling), their combination with the new weights, and the check that the labelling is
+  consistent (every labelled vertex at `t > 0` on its leg, and the exact one-vertex update moving
+  no vertex by more than the map tolerance times the longest leg, the solver's own stopping
+  rule). If it passes, that is the map (no factorisation, no sweep); otherwise the warm-started
+  map above is solved, and its labelling is the next one tried. Measured on the benchmark's
+  plates (10,000 triangles, one to three holes, both methods), no superposition passed: the
+  search's steps change a log-weight by about 0.08 or more (the golden-section tolerance is
+  0.35), which moves the zero set across vertices, so every check failed and the basis solutions
+  were extra back substitutions (62 -> 142 on the two-hole plate, tagging 0, same weights; see
+  the benchmark notes, issue 13).
 */
 struct Star_weight_choice
 {
@@ -115,12 +132,17 @@ struct Star_weight_choice
   double equal_weights_objective = std::numeric_limits<double>::infinity();
   /// the number of faces at the gradient floor for the chosen weights
   std::size_t number_of_floored_faces = 0;
-  /// the number of objective evaluations (harmonic maps), the equal-weight one included
+  /// the number of objective evaluations, the equal-weight one included: harmonic maps, and
+  /// superpositions of the last map's labelling accepted instead (`number_of_superpositions`)
   std::size_t number_of_evaluations = 0;
+  /// the evaluations that were a superposition of basis solutions (no harmonic map solved)
+  std::size_t number_of_superpositions = 0;
+  /// the superpositions tried and rejected (labelling inconsistent), each followed by a map
+  std::size_t number_of_rejected_superpositions = 0;
   /// the numeric factorisations of the sparse system over all evaluations (the pattern is
   /// analysed once per search)
   std::size_t number_of_factorizations = 0;
-  /// the back substitutions over all evaluations
+  /// the back substitutions over all evaluations (the superposition's basis solutions included)
   std::size_t number_of_solves = 0;
   /// the exact one-vertex (Gauss-Seidel) sweeps over all evaluations
   std::size_t number_of_sweeps = 0;
@@ -302,7 +324,14 @@ inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, con
 
 // The objective as a function of the weights: one harmonic map of the reusable problem per
 // call, warm-started from the previous call's map with each leg rescaled to the new weights
-// (t on leg e times w_new[e] / w_old[e]), solved to `tolerance`.
+// (t on leg e times w_new[e] / w_old[e]), solved to `tolerance`. With
+// weight_search_superposition(true), tried first: for a fixed labelling (leg per vertex, centre
+// set) the signed system is linear in the leg lengths, so the map of the last map's labelling at
+// weights w is sum_o w_o x_o, one basis solution x_o per weight orbit o (a back substitution
+// with the factorisation held, computed once per labelling). It is accepted as the map if it is
+// consistent: every labelled vertex at t > 0 on its leg, and the exact one-vertex update moving
+// no vertex by more than `tolerance` times the longest leg (the solver's own stopping rule, so
+// an accepted superposition is a map the solver could have returned).
 template <typename SolverTraits, typename NamedParameters>
 class Sw_evaluator
 {
@@ -310,12 +339,21 @@ public:
   Sw_evaluator(Reusable_star_map_problem<SolverTraits>& problem, const Sw_geometry& geometry,
                const std::vector<std::size_t>& partner, double tolerance, const NamedParameters& np)
     : R(problem), G(geometry), partner_(partner), tolerance_(tolerance), np_(np), phi_(problem.P.n)
-  {}
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    superposition_ = choose_parameter(get_parameter(np, fqm_np::weight_search_superposition), false) &&
+                     !choose_parameter(get_parameter(np, fqm_np::use_reference_solver), false);
+    center_threshold_ = choose_parameter(get_parameter(np, fqm_np::center_threshold), 1e-12);
+    root_.resize(partner_.size());
+    for(std::size_t e = 0; e < partner_.size(); ++e) root_[e] = (std::min)(e, partner_[e] < partner_.size() ? partner_[e] : e);
+  }
 
   Status operator()(const std::vector<double>& w, double& value, std::size_t& floored)
   {
     const Metric_star_graph star = make_metric_star_graph(partner_, parameters::boundary_weights(w));
     if(star.status != Status::OK) return star.status;
+    if(superpose(star, w, value, floored)) return Status::OK;
     const bool warm = !last_w_.empty();
     const auto initial = [&](std::size_t i) {
       Star_point p = phi_[i];
@@ -324,16 +362,17 @@ public:
     };
     Star_map_state s;
     const Harmonic_map_report r = R.solve(star, warm, initial, s, parameters::harmonic_map_tolerance(np_, tolerance_));
-    if(r.status != Status::OK && r.status != Status::NOT_CONVERGED) { last_w_.clear(); return r.status; }
+    factorizations += r.factorizations;
+    solves += r.solves;
+    sweeps += r.sweeps;
+    if(r.status != Status::OK && r.status != Status::NOT_CONVERGED) { last_w_.clear(); label_.clear(); return r.status; }
     for(std::size_t i = 0; i < R.P.n; ++i) {
       phi_[i] = Star_point();
       if(s.label[i] >= 0) { phi_[i].edge = std::size_t(s.label[i]); phi_[i].t = s.t[i]; }
     }
+    if(s.label != label_) { label_.swap(s.label); basis_.clear(); }
     last_w_ = w;
     value = G.objective(phi_, floored);
-    factorizations += r.factorizations;
-    solves += r.solves;
-    sweeps += r.sweeps;
     return r.status;
   }
 
@@ -343,11 +382,77 @@ public:
     c.number_of_factorizations = factorizations;
     c.number_of_solves = solves;
     c.number_of_sweeps = sweeps;
+    c.number_of_superpositions = superposed;
+    c.number_of_rejected_superpositions = rejected;
     return c;
   }
 
 private:
-  std::size_t factorizations = 0, solves = 0, sweeps = 0;
+  // The superposition of the last labelling's basis solutions at the weights of `star`, into
+  // phi_ and `value` if consistent (see above); false (nothing changed) otherwise.
+  bool superpose(const Metric_star_graph& star, const std::vector<double>& w, double& value, std::size_t& floored)
+  {
+    if(!superposition_ || label_.empty() || R.degenerate_weights > 0 || !R.L) return false;
+    Star_map_problem& P = R.P;
+    fill_legs(star, P);
+    if(P.leg_length.size() != root_.size()) return false;
+    for(std::size_t e = 0; e < root_.size(); ++e)
+      if(P.leg_length[e] != P.leg_length[root_[e]]) return false; // not constant on the orbits
+    Signed_laplacian<typename SolverTraits::Solver>& L = *R.L;
+    const std::size_t m = L.size();
+    if(basis_.empty()) {
+      const int f = L.factorize_for(label_, true);
+      if(f == 1) ++factorizations;
+      if(f == 0) { label_.clear(); return false; }
+      Eigen::VectorXd b, x;
+      for(std::size_t o = 0; o < root_.size(); ++o) {
+        if(root_[o] != o) continue;
+        b.setZero(Eigen::Index(m));
+        bool any = false;
+        for(std::size_t c = 0; c < m; ++c) {
+          const std::size_t i = L.vertex[c];
+          if(label_[i] < 0) continue;
+          double r = 0;
+          for(std::size_t k = P.offset[i]; k < P.offset[i + 1]; ++k) {
+            const int lj = P.fixed[P.nbr[k]];
+            if(lj < 0 || root_[std::size_t(lj)] != o) continue;
+            r += (lj == label_[i] ? 1. : -1.) * P.w[k];
+          }
+          b[Eigen::Index(c)] = r;
+          any = any || r != 0;
+        }
+        if(!any) continue;
+        ++solves;
+        if(!L.solve(b, x)) { basis_.clear(); label_.clear(); return false; }
+        basis_.emplace_back(o, x);
+      }
+      if(basis_.empty()) { label_.clear(); return false; }
+    }
+    Star_map_solver S(P, center_threshold_);
+    Star_map_state s;
+    s.label = label_;
+    s.t.assign(P.n, 0.);
+    S.set_fixed(s);
+    for(std::size_t c = 0; c < m; ++c) {
+      const std::size_t i = L.vertex[c];
+      if(label_[i] < 0) continue;
+      double t = 0;
+      for(const auto& bo : basis_) t += P.leg_length[bo.first] * bo.second[Eigen::Index(c)];
+      if(!(t > S.center_eps)) { ++rejected; return false; } // the labelling changes: a map is needed
+      s.t[i] = (std::min)(t, P.leg_length[std::size_t(label_[i])]);
+    }
+    if(!(S.residual(s) <= tolerance_)) { ++rejected; return false; }
+    for(std::size_t i = 0; i < P.n; ++i) {
+      phi_[i] = Star_point();
+      if(s.label[i] >= 0) { phi_[i].edge = std::size_t(s.label[i]); phi_[i].t = s.t[i]; }
+    }
+    last_w_ = w;
+    ++superposed;
+    value = G.objective(phi_, floored);
+    return true;
+  }
+
+  std::size_t factorizations = 0, solves = 0, sweeps = 0, superposed = 0, rejected = 0;
   Reusable_star_map_problem<SolverTraits>& R;
   const Sw_geometry& G;
   std::vector<std::size_t> partner_;
@@ -355,6 +460,11 @@ private:
   const NamedParameters& np_;
   std::vector<Star_point> phi_;
   std::vector<double> last_w_;
+  bool superposition_ = false;
+  double center_threshold_ = 1e-12;
+  std::vector<std::size_t> root_;      // per leg: the smallest leg of its orbit
+  std::vector<int> label_;             // the labelling of the last map (empty: none usable)
+  std::vector<std::pair<std::size_t, Eigen::VectorXd> > basis_; // (orbit root, x_o) for label_
 };
 
 } // namespace internal
@@ -385,6 +495,11 @@ private:
       \cgalParamDescription{the number of values of the common hole factor scanned first (`0` or `1`: no scan)}
       \cgalParamType{`std::size_t`}
       \cgalParamDefault{`5`}
+    \cgalParamNEnd
+    \cgalParamNBegin{weight_search_superposition}
+      \cgalParamDescription{whether an evaluation first tries the superposition of the last labelling's basis solutions (see `Star_weight_choice`)}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`false` (measured: never accepted on the benchmark's plates, see `Star_weight_choice`)}
     \cgalParamNEnd
     \cgalParamNBegin{weight_search_tolerance}
       \cgalParamDescription{the golden-section tolerance, in log-weight}
