@@ -98,8 +98,9 @@ struct Tagging_candidate
 {
   /// the tagging, `0` or `1` (`-1` for the plain method)
   int tagging = 0;
-  /// `true` iff the target graph is the metric tree of the reflex corners (`star_weights` then
-  /// holds the heights of the cover's boundaries in the tree)
+  /// `true` iff the configuration used the metric tree or graph of the reflex corners instead of
+  /// the star, also when it failed (`star_weights` then holds the heights of the cover's
+  /// boundaries in the graph, or nothing if the graph could not be built)
   bool metric_tree = false;
   /// the star weights used, one per boundary of the surface foliated
   std::vector<double> star_weights;
@@ -696,7 +697,6 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
                          Ep_weights mode, const Ep_input& input, const NamedParameters& np, Ep_run<QuadMesh>& run)
 {
   typedef typename Get_traits<TriangleMesh, NamedParameters>::type GT;
-  run.candidate.metric_tree = true; // also on failure, so that the candidate is named by its method
   Partial_double_cover<TriangleMesh, GT> cover;
   if(!ep_make_cover(tm, report, tagging, np, cover, run)) return;
   const auto cnp = ep_cover_parameters(cover, np);
@@ -752,6 +752,7 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   typedef typename Get_traits<TriangleMesh, NamedParameters>::type GT;
   using parameters::choose_parameter;
   using parameters::get_parameter;
+  run.candidate.metric_tree = true; // also on failure, so that the candidate is named by its method
   Partial_double_cover<TriangleMesh, GT> cover;
   if(!ep_make_cover(tm, report, tagging, np, cover, run)) return;
   const auto cnp = ep_cover_parameters(cover, np);

@@ -192,6 +192,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(rectangle_is_a_regular_grid, Mesh, fqm_test::Mesh_
   BOOST_CHECK_EQUAL(r.quality.interior_valences.count(4), 1u);
   BOOST_CHECK_EQUAL(r.number_of_zeros(), 0u);
   BOOST_CHECK_EQUAL(r.tagging_candidates.size(), 2u);
+  for(const auto& c : r.tagging_candidates) BOOST_CHECK(!c.metric_tree); // convex corners only: the star
 }
 
 // Plates with one and two holes, flat and on a saddle, both methods, both mesh types.
@@ -283,7 +284,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(monkey_saddle_hexagon, Mesh, fqm_test::Mesh_types)
   BOOST_CHECK_EQUAL(r.quality.interior_defect + r.quality.boundary_defect, 2);
 }
 
-// The real meshes a user should get a quad mesh for (shared/data/README.md), with the default
+// The real meshes a user should get a quad mesh for (the user manual's table of real meshes), with the default
 // size (three_peaks.off also at 1200 quads; its default size is checked below).
 BOOST_AUTO_TEST_CASE_TEMPLATE(feasible_data_meshes, Mesh, fqm_test::Mesh_types)
 {

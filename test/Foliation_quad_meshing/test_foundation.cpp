@@ -265,7 +265,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(every_failure_condition, Mesh, Mesh_types)
     BOOST_TEST(std::string(FQM::status_name(s)) != "UNKNOWN");
 }
 
-// The real meshes of shared/data, with what their README says a user should get.
+// The real meshes of data/, with what a user should get (the user manual's table of real meshes).
 BOOST_AUTO_TEST_CASE_TEMPLATE(cgal_data_meshes, Mesh, Mesh_types)
 {
   struct Expected

@@ -680,6 +680,20 @@ BOOST_AUTO_TEST_CASE(fine_l_timing)
   }
 }
 
+// Every reflex corner of an entry point's result has its 3 quads, and there are as many as the shape has.
+template <typename Result>
+void check_reflex_corners(const Result& r, const Shape& shape)
+{
+  std::size_t reflex = 0;
+  for(const auto& c : r.corners)
+    if(c.target == -1) {
+      ++reflex;
+      BOOST_CHECK_EQUAL(c.quads, 3);
+    }
+  BOOST_CHECK_EQUAL(reflex, shape.reflex);
+  for(const auto& c : r.tagging_candidates) BOOST_CHECK(c.metric_tree); // every tagging tried the graph, none the star
+}
+
 // The entry point on the rectilinear shapes (L, T centred and off-centre, U, staircase), flat and
 // bent onto a cylinder of radius 1.5 (isometric: the same grid), on both mesh types: status OK
 // with the metric-tree target, and the exact grid of size h = 1/4 (the independent checker's
@@ -703,13 +717,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_gives_exact_grids, Mesh, fqm_test::Mes
       BOOST_CHECK_EQUAL(r.number_of_quads, shape.cells.size() * 16);
       BOOST_CHECK_EQUAL(r.number_of_singularities, 0u);
       BOOST_CHECK(r.all_corners_preserved);
-      std::size_t reflex = 0;
-      for(const auto& c : r.corners)
-        if(c.target == -1) {
-          ++reflex;
-          BOOST_CHECK_EQUAL(c.quads, 3);
-        }
-      BOOST_CHECK_EQUAL(reflex, shape.reflex);
+      check_reflex_corners(r, shape);
       BOOST_CHECK_LE(r.tree_harmonic_map.max_abs_c1, 1e-9);
       BOOST_CHECK_GT(r.min_scaled_jacobian, 0.999);
       BOOST_CHECK_LT(r.max_aspect_ratio, R > 0 ? 1.002 : 1.001); // bent: chords of arcs across, straight along
@@ -750,13 +758,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_on_curved_inputs, Mesh, fqm_test::Mesh
       BOOST_CHECK_EQUAL(r.number_of_singularities, 0u);
       BOOST_CHECK_GE(r.min_scaled_jacobian, 0.5);
       BOOST_CHECK_LE(r.max_aspect_ratio, 4.);
-      std::size_t reflex = 0;
-      for(const auto& c : r.corners)
-        if(c.target == -1) {
-          ++reflex;
-          BOOST_CHECK_EQUAL(c.quads, 3);
-        }
-      BOOST_CHECK_EQUAL(reflex, shape.reflex);
+      check_reflex_corners(r, shape);
     }
 }
 

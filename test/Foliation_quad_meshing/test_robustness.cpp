@@ -516,7 +516,8 @@ fqm_check::Fuzz_outcome replay(const std::filesystem::path& p)
 } // namespace
 
 // Every seed of the fuzz corpus through the harness's own entry, with the expected outcome
-// of the ones whose outcome is known.
+// of the ones whose outcome is known (square_hole.off's first byte asks for allow_concave_corners:
+// its two cornered loops are then served by the metric graph).
 BOOST_AUTO_TEST_CASE(fuzz_corpus_replays)
 {
   const auto files = files_in("fuzz/corpus");
@@ -526,7 +527,7 @@ BOOST_AUTO_TEST_CASE(fuzz_corpus_replays)
     {"grid3x3_polyhedron.off", Status::OK}, {"grid3x3_soup.off", Status::OK},
     {"rectangle_with_hole.off", Status::OK}, {"annulus.off", Status::OK},
     {"l_shape.off", Status::CONCAVE_CORNERS}, {"l_shape_concave_allowed.off", Status::OK},
-    {"square_hole.off", Status::SEVERAL_CORNERED_LOOPS}, {"tetrahedron.off", Status::CLOSED_SURFACE},
+    {"square_hole.off", Status::OK}, {"tetrahedron.off", Status::CLOSED_SURFACE},
     {"quad.off", Status::NOT_TRIANGLE_MESH}, {"two_components.off", Status::NOT_CONNECTED},
     {"isolated_vertex.off", Status::NOT_CONNECTED}, {"degenerate_triangle.off", Status::DEGENERATE_FACES}};
   std::size_t loaded = 0;

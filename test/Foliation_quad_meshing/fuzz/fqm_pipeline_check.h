@@ -308,7 +308,8 @@ void check_report(Checker& c, const Mesh& m, const FQM::Feasibility_report<Mesh>
   c.check(r.failed(Status::Q_NOT_INTEGRAL) == (r.twice_Q % 2 != 0), "Q_NOT_INTEGRAL flag wrong");
   c.check(r.failed(Status::Q_POSITIVE) == (r.twice_Q > 0), "Q_POSITIVE flag wrong");
   c.check(r.failed(Status::ODD_CORNER_COUNT) == odd, "ODD_CORNER_COUNT flag wrong");
-  c.check(r.failed(Status::SEVERAL_CORNERED_LOOPS) == (cornered > 1), "SEVERAL_CORNERED_LOOPS flag wrong");
+  // with allow_concave_corners(true) several cornered loops are served (the metric graph with cycles)
+  c.check(r.failed(Status::SEVERAL_CORNERED_LOOPS) == (cornered > 1 && !allow_concave), "SEVERAL_CORNERED_LOOPS flag wrong");
   c.check(r.failed(Status::CONCAVE_CORNERS) == (concave > 0 && !allow_concave), "CONCAVE_CORNERS flag wrong");
   if(method == FQM::Method::PLAIN) c.check(r.ok() == (b >= 2), "plain method: OK iff at least two boundary loops");
   (void)sizeof(Report);
@@ -339,16 +340,16 @@ void serialize_report(std::ostringstream& canon, std::ostringstream& det, const 
 
 template <typename Cover>
 void check_cover(Checker& c, const Cover& cover, int input_chi, std::size_t input_vertices, std::size_t input_faces,
-                 std::size_t input_loops, std::size_t corners_on_loop)
+                 std::size_t input_loops, std::size_t cornered_loops, std::size_t corners_on_loops)
 {
   typedef typename Cover::Vertex Vertex;
   typedef typename Cover::Face Face;
   const auto& S = cover.sheet();
   const auto& D = cover.mesh();
   const std::size_t a = cover.number_of_glued_arcs();
-  const std::size_t b0 = input_loops - 1;
+  const std::size_t b0 = input_loops - cornered_loops; // corner-free loops: one boundary per sheet
 
-  c.check(a == corners_on_loop / 2 && a >= 1, "number_of_glued_arcs != corners / 2");
+  c.check(a == corners_on_loops / 2 && a >= 1, "number_of_glued_arcs != corners / 2");
   c.check(CGAL::is_valid_polygon_mesh(S) && CGAL::is_triangle_mesh(S), "the sheet S is not a valid triangle mesh");
   c.check(chi(S) == input_chi && border_cycles(S) == input_loops, "the sheet S does not have the input's topology");
   c.check(S.number_of_vertices() >= input_vertices && S.number_of_faces() >= input_faces, "the sheet S lost elements");
@@ -359,7 +360,7 @@ void check_cover(Checker& c, const Cover& cover, int input_chi, std::size_t inpu
                                                std::to_string(input_chi) + ", a = " + std::to_string(a) + ")");
   const std::size_t nb = border_cycles(D);
   c.check(nb == a + 2 * b0 && cover.number_of_boundaries() == nb, "the cover does not have a + 2 b0 boundaries");
-  c.check(2 - int(nb) - chi(D) == 0, "the cover is not of genus 0");
+  c.check(2 - int(nb) - chi(D) == 2 * (int(cornered_loops) - 1), "the cover's genus is not the number of cornered loops - 1");
   c.check(face_components(D) == 1, "the cover is not connected");
   c.check(D.number_of_faces() == 2 * S.number_of_faces(), "the cover does not have twice the faces of S");
 
@@ -394,7 +395,7 @@ void check_cover(Checker& c, const Cover& cover, int input_chi, std::size_t inpu
   const auto& B = cover.boundaries();
   std::size_t untagged = 0;
   for(const auto& seg : cover.segments()) untagged += seg.tagged ? 0 : 1;
-  c.check(cover.segments().size() == corners_on_loop && untagged == a, "segment count or tagging wrong");
+  c.check(cover.segments().size() == corners_on_loops && untagged == a, "segment count or tagging wrong");
   for(std::size_t i = 0; i < B.size(); ++i) {
     const auto& bd = B[i];
     c.check(bd.partner < B.size() && B[bd.partner].partner == i, "boundary partners are not an involution");
@@ -513,8 +514,11 @@ Pipeline_result run_pipeline(const Mesh& tm, const Pipeline_options& opt = Pipel
         if(cs != Status::OK) continue;
         c.check(rc.ok() && rc.cornered_loop >= 0, "OK cover from an infeasible report");
         if(!(rc.ok() && rc.cornered_loop >= 0)) continue;
+        std::size_t cornered = 0, corners = 0; // several cornered loops with allow_concave_corners(true)
+        for(const auto& loop : rc.boundary_loops)
+          if(!loop.corners.empty()) { ++cornered; corners += loop.corners.size(); }
         detail::check_cover(c, cover, rc.euler_characteristic, rc.number_of_vertices, rc.number_of_faces,
-                            rc.boundary_loops.size(), rc.boundary_loops[std::size_t(rc.cornered_loop)].corners.size());
+                            rc.boundary_loops.size(), cornered, corners);
         detail::check_cover_input_maps(c, cover, tm);
 
         c.context("star graph, tagging " + std::to_string(tagging));

@@ -87,10 +87,21 @@ public:
 template <typename Point_3>
 Point_3 polygon_centroid(const std::vector<Point_3>& p)
 {
+  // Each coordinate is summed in ascending order, so that the centroid is bitwise the same
+  // whichever corner a face's cycle starts at: a copy of the mesh (copy_face_graph) may start
+  // it elsewhere, and on a folded input a centroid one ulp away can be nearest to the other
+  // side of the fold, whose normal flips the sign of the scaled Jacobians.
   const std::size_t k = p.size();
-  double cx = 0, cy = 0, cz = 0;
-  for(const auto& x : p) { cx += CGAL::to_double(x.x()); cy += CGAL::to_double(x.y()); cz += CGAL::to_double(x.z()); }
-  return Point_3(cx / k, cy / k, cz / k);
+  double c[3];
+  std::vector<double> v(k);
+  for(int axis = 0; axis < 3; ++axis) {
+    for(std::size_t i = 0; i < k; ++i) v[i] = CGAL::to_double(p[i][axis]);
+    std::sort(v.begin(), v.end());
+    c[axis] = 0;
+    for(double x : v) c[axis] += x;
+    c[axis] /= double(k);
+  }
+  return Point_3(c[0], c[1], c[2]);
 }
 
 // Running extremes and sums of the shape measures over polygons. The scaled Jacobian at a corner
