@@ -53,6 +53,9 @@ if(FQM_BUILD_TESTS)
   set(FQM_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
   fqm_cli_case(l_bracket "${FQM_DATA}/l_bracket.off|out.off" 0 "corners: +6 of 6 with their 2 - n quads")
   fqm_cli_case(u_channel "${FQM_DATA}/u_channel.off|out.off" 0 "corners: +8 of 8 with their 2 - n quads")
+  # reflex corners next to a round hole (Q = -2): the tree with the hole's legs at a junction
+  fqm_cli_case(l_bracket_with_hole "${FQM_DATA}/l_bracket_with_hole.off|out.off" 0
+               "singularities: +2.*corners: +6 of 6 with their 2 - n quads|corners: +6 of 6 with their 2 - n quads.*singularities: +2")
   fqm_cli_case(plate_with_rectangular_hole "${FQM_DATA}/plate_with_rectangular_hole.off|out.off" 0
                "corners: +8 of 8 with their 2 - n quads.*target graph: +metric graph")
   fqm_cli_case(edge_length_zero "${FQM_PLATE}|out.off|--edge-length|0" 1 "--edge-length takes a positive finite number, not '0'")
@@ -101,5 +104,9 @@ if(FQM_BUILD_TESTS)
                    "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/data/plate_with_rectangular_hole.off|--tagging|1|--output|picture_rect_hole"
                    -DEXPECT_RC=0 -DEXPECT_FILE=picture_rect_hole.svg "-DEXPECT_REGEX=cylinder 3"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
-  set_tests_properties(picture_l_bracket picture_plate_with_rectangular_hole PROPERTIES LABELS fast)
+  add_test(NAME picture_l_bracket_with_hole
+           COMMAND ${FQM_PICTURE_RUN} "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/data/l_bracket_with_hole.off|--output|picture_l_bracket_with_hole"
+                   -DEXPECT_RC=0 -DEXPECT_FILE=picture_l_bracket_with_hole.svg "-DEXPECT_REGEX=legs at a junction"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
+  set_tests_properties(picture_l_bracket picture_plate_with_rectangular_hole picture_l_bracket_with_hole PROPERTIES LABELS fast)
 endif()

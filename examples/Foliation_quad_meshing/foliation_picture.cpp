@@ -12,7 +12,8 @@
 // The weights are given per boundary of the surface being foliated (the cover's boundaries for
 // the corner-preserving method, in the order printed); default: all 1. An input with reflex
 // corners (L, U, plates with rectangular holes) is foliated through its metric graph
-// (compute_reflex_corner_foliation(): the pinned boundaries are critical leaves), without weights.
+// (compute_reflex_corner_foliation(), or compute_reflex_corner_foliation_with_holes() next to round
+// holes: the pinned boundaries are critical leaves), without weights.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -313,10 +314,14 @@ int main(int argc, char** argv)
       FQM::Metric_tree graph;
       std::vector<FQM::Tree_point> sheet_map, cover_map;
       std::vector<double> heights;
-      const auto tm = FQM::compute_reflex_corner_foliation(report, cover, graph, sheet_map);
+      // a corner-free loop (a round hole) has partnered legs: the map is solved on the star read off the tree
+      const bool holes = std::any_of(cover.boundaries().begin(), cover.boundaries().end(),
+                                     [&](const auto& b) { return b.partner != std::size_t(&b - &cover.boundaries()[0]); });
+      const auto tm = holes ? FQM::compute_reflex_corner_foliation_with_holes(report, cover, graph, cover_map)
+                            : FQM::compute_reflex_corner_foliation(report, cover, graph, sheet_map);
       std::cout << "  metric graph: " << tm.message << "\n";
       if(!tm.ok()) return 2;
-      if(!FQM::compute_cover_tree_harmonic_map(cover, graph, sheet_map, cover_map, heights).ok()) return 2;
+      if(!holes && !FQM::compute_cover_tree_harmonic_map(cover, graph, sheet_map, cover_map, heights).ok()) return 2;
       fs = FQM::compute_cover_tree_foliation_structure(cover, graph, cover_map);
       weights.clear(); // no weights: the lengths come from the reflex-corner conditions
     } else {

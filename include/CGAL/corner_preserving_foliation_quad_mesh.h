@@ -756,6 +756,8 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   Partial_double_cover<TriangleMesh, GT> cover;
   if(!ep_make_cover(tm, report, tagging, np, cover, run)) return;
   const auto cnp = ep_cover_parameters(cover, np);
+  bool with_holes = false;
+  for(std::size_t b = 0; b < cover.number_of_boundaries(); ++b) with_holes = with_holes || cover.boundaries()[b].partner != b;
 
   // Steps 4 to 7, the boundary heights within `level_tolerance` of the height range grouped.
   auto attempt = [&](double level_tolerance, Ep_run<QuadMesh>& out) {
@@ -764,11 +766,19 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
     Metric_tree tree;
     std::vector<Tree_point> sheet_map, cover_map;
     std::vector<double> heights;
-    out.tree_harmonic_map =
-      compute_reflex_corner_foliation(report, cover, tree, sheet_map, parameters::reflex_level_tolerance(np, level_tolerance));
+    Tree_harmonic_map_report cover_report;
+    if(with_holes) { // corner-free loops: the star solver with pinned boundaries, on both sheets at once
+      out.tree_harmonic_map = compute_reflex_corner_foliation_with_holes(
+        report, cover, tree, cover_map, parameters::reflex_level_tolerance(np, level_tolerance));
+      cover_report = out.tree_harmonic_map;
+    } else {
+      out.tree_harmonic_map =
+        compute_reflex_corner_foliation(report, cover, tree, sheet_map, parameters::reflex_level_tolerance(np, level_tolerance));
+      if(out.tree_harmonic_map.ok())
+        cover_report = compute_cover_tree_harmonic_map(cover, tree, sheet_map, cover_map, heights, np);
+    }
     if(!out.tree_harmonic_map.ok())
       return ep_fail(out, out.tree_harmonic_map.status, "reflex-corner foliation", out.tree_harmonic_map.message);
-    const Tree_harmonic_map_report cover_report = compute_cover_tree_harmonic_map(cover, tree, sheet_map, cover_map, heights, np);
     out.candidate.timings.harmonic_map += ep_seconds(t);
     if(!cover_report.ok()) return ep_fail(out, cover_report.status, "tree harmonic map", cover_report.message);
     out.target_graph = tree.describe();
@@ -834,9 +844,9 @@ bool ep_reflex_corners_supported(const Feasibility_report<TriangleMesh>& f, std:
         why = "a corner has n = -2 (a slit): not supported yet";
         return false;
       }
-  if(f.number_of_cornered_loops != f.boundary_loops.size()) {
-    why = "reflex corners together with a hole without corners are not supported yet: the target graph "
-          "would need partnered legs for the hole's two copies";
+  if(f.number_of_cornered_loops != f.boundary_loops.size() && f.number_of_cornered_loops > 1) {
+    why = "reflex corners on several loops together with a hole without corners are not supported yet: the "
+          "target graph would have cycles and partnered legs";
     return false;
   }
   if(f.number_of_cornered_loops > ep_max_cornered_loops) {

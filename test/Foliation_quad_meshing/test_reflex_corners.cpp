@@ -762,12 +762,12 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_on_curved_inputs, Mesh, fqm_test::Mesh
     }
 }
 
-// The default size on a flat L, and the configurations not served yet: an L with a round hole
-// (reflex corners and a corner-free loop) is refused with CONCAVE_CORNERS and says why; with
-// allow_concave_corners(true) the star mesh is built for inspection and fails the output contract.
+// The default size on a flat L, and a configuration not served yet: a rectangular hole next to a
+// round one (corners on several loops and a corner-free loop) is refused with a status and says why.
 BOOST_AUTO_TEST_CASE(entry_point_default_size_and_unsupported_configurations)
 {
   typedef fqm_test::Surface_mesh Mesh;
+  typedef fqm_test::Point_2 P;
   const Mesh l = fqm_test::to_mesh<Mesh>(cell_domain({{0, 0}, {1, 0}, {0, 1}}, 8));
   Mesh quads;
   const auto r = CGAL::corner_preserving_foliation_quad_mesh(l, quads);
@@ -775,15 +775,142 @@ BOOST_AUTO_TEST_CASE(entry_point_default_size_and_unsupported_configurations)
   BOOST_CHECK(r.all_corners_preserved);
   BOOST_CHECK_EQUAL(r.number_of_singularities, 0u);
   const Mesh holed = fqm_test::to_mesh<Mesh>(fqm_test::planar_domain(
-    {fqm_test::Point_2(0, 0), fqm_test::Point_2(2, 0), fqm_test::Point_2(2, 1), fqm_test::Point_2(1, 1), fqm_test::Point_2(1, 2),
-     fqm_test::Point_2(0, 2)},
-    {fqm_test::circle(0.5, 0.5, 0.2, 16)}, 0.1));
+    {P(0, 0), P(4, 0), P(4, 2), P(0, 2)}, {{P(1, 0.5), P(1, 1.5), P(2, 1.5), P(2, 0.5)}, fqm_test::circle(3, 1, 0.3, 16)}, 0.15));
   Mesh out;
   const auto refused = CGAL::corner_preserving_foliation_quad_mesh(holed, out);
-  BOOST_CHECK(refused.status == FQM::Status::CONCAVE_CORNERS);
-  BOOST_CHECK_MESSAGE(refused.message.find("hole") != std::string::npos, refused.message);
+  BOOST_CHECK_MESSAGE(refused.status == FQM::Status::CONCAVE_CORNERS || refused.status == FQM::Status::SEVERAL_CORNERED_LOOPS,
+                      FQM::status_name(refused.status));
+  BOOST_CHECK_MESSAGE(refused.message.find("hole without corners") != std::string::npos, refused.message);
   BOOST_CHECK(CGAL::is_empty(out));
-  const auto inspect = CGAL::corner_preserving_foliation_quad_mesh(holed, out, FQMP::allow_concave_corners(true));
-  BOOST_CHECK_MESSAGE(inspect.status == FQM::Status::QUAD_MESH_CHECK_FAILED, FQM::status_name(inspect.status) << ": " << inspect.message);
-  BOOST_CHECK(!inspect.reflex_corners);
+}
+
+namespace {
+
+// Rectilinear parts with a round hole (a corner-free loop: Q = -2, two interior zeros besides
+// the reflex corners): the outer polygon, the hole, and the number of reflex corners.
+struct Holed_shape { std::string name; std::vector<fqm_test::Point_2> outer; double cx, cy, r; std::size_t reflex; };
+std::vector<Holed_shape> holed_shapes()
+{
+  typedef fqm_test::Point_2 P;
+  return {
+    {"L with a round hole", {P(0, 0), P(2, 0), P(2, 1), P(1, 1), P(1, 2), P(0, 2)}, 0.5, 0.5, 0.2, 1},
+    {"T with a round hole", {P(1, 0), P(2, 0), P(2, 1), P(3, 1), P(3, 2), P(0, 2), P(0, 1), P(1, 1)}, 1.5, 1.5, 0.25, 2},
+    {"U with a round hole", {P(0, 0), P(3, 0), P(3, 2), P(2, 2), P(2, 1), P(1, 1), P(1, 2), P(0, 2)}, 1.5, 0.5, 0.25, 2},
+    {"staircase with a round hole", {P(0, 0), P(3, 0), P(3, 1), P(2, 1), P(2, 2), P(1, 2), P(1, 3), P(0, 3)}, 0.5, 0.5, 0.25, 2},
+  };
+}
+
+fqm_test::Soup holed_soup(const Holed_shape& shape, int surface)
+{
+  const fqm_test::Soup flat = fqm_test::planar_domain(shape.outer, {fqm_test::circle(shape.cx, shape.cy, shape.r, 24)}, 0.1);
+  if(surface == 1) return bent(flat, 1.5);
+  if(surface == 2) return fqm_test::mapped(flat, [](const fqm_test::Point_3& p) { return fqm_test::on_saddle(p, 0.15, 1., 1.); });
+  return flat;
+}
+
+} // namespace
+
+// Steps 4 and 5 with a round hole, against the mathematics: c1 = 0 at every reflex corner, the
+// map on D symmetric under the sheet swap (the holes' two copies exchanged), its energy on the
+// mirrored Laplacian of D the reported one, the boundaries at their nodes, and the tree a tree
+// whose internal nodes are the junction of the holes' legs (degree 4) and the pinned boundaries.
+BOOST_AUTO_TEST_CASE(tree_map_with_a_round_hole)
+{
+  typedef fqm_test::Surface_mesh Mesh;
+  const Holed_shape shape = holed_shapes()[0];
+  for(int tagging = 0; tagging < 2; ++tagging) {
+    Setup<Mesh> s;
+    s.mesh = fqm_test::to_mesh<Mesh>(holed_soup(shape, 0));
+    s.report = FQM::analyze_corner_preserving_feasibility(s.mesh, FQMP::allow_concave_corners(true));
+    BOOST_REQUIRE(s.report.ok());
+    BOOST_REQUIRE(FQM::make_partial_double_cover(s.mesh, s.report, s.cover, FQMP::tagging(tagging)) == FQM::Status::OK);
+    FQM::Metric_tree tree;
+    std::vector<FQM::Tree_point> map;
+    const auto r = FQM::compute_reflex_corner_foliation_with_holes(s.report, s.cover, tree, map);
+    BOOST_TEST_MESSAGE("tagging " << tagging << ": " << r.message);
+    BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+    BOOST_CHECK(tree.is_tree());
+    BOOST_CHECK_EQUAL(tree.number_of_nodes(), 6u); // junction, pinned node, two leaves, two hole copies
+    std::size_t junctions = 0, pinned = 0;
+    for(std::size_t a = 0; a < tree.number_of_nodes(); ++a) {
+      if(tree.degree(a) == 4) ++junctions;
+      if(tree.degree(a) == 2) ++pinned;
+    }
+    BOOST_CHECK_EQUAL(junctions, 1u);
+    BOOST_CHECK_EQUAL(pinned, 1u);
+    BOOST_CHECK_SMALL(r.max_abs_c1, 1e-9);
+    BOOST_CHECK_GT(r.initial_max_abs_c1, 1e3 * r.max_abs_c1);
+    const auto& cover = s.cover;
+    const auto& D = cover.mesh();
+    // the boundary at each node (the hole copies' nodes are leaves of their own)
+    const std::size_t N = cover.number_of_boundaries();
+    std::vector<std::size_t> boundary_at(tree.number_of_nodes(), N);
+    for(std::size_t b = 0; b < N; ++b) boundary_at[tree.boundary_node[b]] = b;
+    double asym = 0;
+    std::size_t exchanged = 0, wrong_exchange = 0;
+    for(auto d : vertices(D)) {
+      const FQM::Tree_point p = map[std::size_t(d)], q = map[std::size_t(cover.swap(d))];
+      asym = std::max(asym, std::abs(tree.height(p) - tree.height(q)));
+      const int b = cover.boundary_of(d);
+      if(b >= 0) BOOST_CHECK_SMALL(tree.distance(p, tree.point_at_node(tree.boundary_node[std::size_t(b)])), 1e-12);
+      // the swap exchanges the holes' legs only: edges ending at partner boundaries
+      if(p.edge != q.edge) {
+        ++exchanged;
+        const std::size_t bp = boundary_at[tree.edge_nodes[p.edge][1]], bq = boundary_at[tree.edge_nodes[q.edge][1]];
+        if(bp == N || bq == N || cover.boundaries()[bp].partner != bq) ++wrong_exchange;
+      }
+    }
+    BOOST_CHECK_SMALL(asym, 1e-12);
+    BOOST_CHECK_GT(exchanged, 0u);
+    BOOST_CHECK_EQUAL(wrong_exchange, 0u);
+    std::size_t flips = 0;
+    double E = 0;
+    for(const auto& e : FQM::internal::sheet_weights(cover, CGAL::parameters::default_values(), flips))
+      for(int k = 0; k < 2; ++k) {
+        typedef Mesh::Vertex_index V;
+        const auto a = cover.cover_vertex(V(V::size_type(e.i)), k), b = cover.cover_vertex(V(V::size_type(e.j)), k);
+        const double dd = tree.distance(map[std::size_t(a)], map[std::size_t(b)]);
+        E += std::max(0., e.w) * dd * dd;
+      }
+    BOOST_CHECK_CLOSE(E, r.energy, 1e-6);
+  }
+}
+
+// The entry point on the parts with a round hole (L, T, U, staircase), flat, bent onto a cylinder
+// and on a saddle, on both mesh types: status OK with the tree target, the output contract, every
+// corner with its 2 - n quads (3 at each reflex corner), interior defects adding up to -2Q = 4
+// (two simple zeros: valence-6 vertices), c1 = 0, min scaled Jacobian >= 0.5, max aspect <= 4.
+BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_with_a_round_hole, Mesh, fqm_test::Mesh_types)
+{
+  for(const Holed_shape& shape : holed_shapes())
+    for(int surface = 0; surface < 3; ++surface) {
+      const std::string label = shape.name + (surface == 0 ? " flat" : surface == 1 ? " on a cylinder" : " on a saddle");
+      const Mesh m = fqm_test::to_mesh<Mesh>(holed_soup(shape, surface));
+      Mesh quads;
+      const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, quads);
+      BOOST_REQUIRE_MESSAGE(r.ok(), label << ": " << FQM::status_name(r.status) << ": " << r.message);
+      BOOST_TEST_MESSAGE("ROW | " << label << " | tagging " << r.tagging << " | " << r.number_of_quads << " quads | "
+                         << r.number_of_singularities << " singular | min SJ " << r.min_scaled_jacobian << " | mean SJ "
+                         << r.mean_scaled_jacobian << " | edge CV " << FQM::edge_length_variation(quads) << " | max aspect "
+                         << r.max_aspect_ratio << " | |c1| " << r.tree_harmonic_map.initial_max_abs_c1 << " -> "
+                         << r.tree_harmonic_map.max_abs_c1 << " | " << r.timings.total << " s | " << r.target_graph);
+      BOOST_CHECK(r.all_corners_preserved);
+      std::size_t reflex = 0;
+      for(const auto& c : r.corners)
+        if(c.target == -1) {
+          ++reflex;
+          BOOST_CHECK_EQUAL(c.quads, 3);
+        }
+      BOOST_CHECK_EQUAL(reflex, shape.reflex);
+      BOOST_CHECK_LE(r.tree_harmonic_map.max_abs_c1, 1e-9);
+      BOOST_CHECK_GE(r.min_scaled_jacobian, 0.5);
+      BOOST_CHECK_LE(r.max_aspect_ratio, 4.);
+      const auto q = FQM::evaluate_quad_mesh_quality(quads, m, FQM::Method::CORNER_PRESERVING, CGAL::parameters::default_values(),
+                                                     FQMP::allow_concave_corners(true));
+      BOOST_CHECK_MESSAGE(q.satisfies_output_contract(), label << ": " << q.failed_checks());
+      BOOST_CHECK_EQUAL(q.expected_defect, 4);
+      BOOST_CHECK_EQUAL(q.interior_defect + q.boundary_defect, q.expected_defect);
+      for(const auto& kv : q.interior_valences) BOOST_CHECK_MESSAGE(kv.first == 4 || kv.first == 6, label << ": valence " << kv.first);
+      BOOST_CHECK_GE(r.number_of_singularities, 2u);
+    }
 }

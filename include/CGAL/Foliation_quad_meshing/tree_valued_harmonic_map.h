@@ -37,12 +37,14 @@ namespace Foliation_quad_meshing {
 namespace fqm_np {
 enum reflex_fit_rings_t { reflex_fit_rings };
 enum reflex_level_tolerance_t { reflex_level_tolerance };
+enum hole_leg_length_t { hole_leg_length };
 } // namespace fqm_np
 
 namespace parameters {
 #ifndef DOXYGEN_RUNNING
 CGAL_FQM_ADD_NAMED_PARAMETER(reflex_fit_rings, reflex_fit_rings)
 CGAL_FQM_ADD_NAMED_PARAMETER(reflex_level_tolerance, reflex_level_tolerance)
+CGAL_FQM_ADD_NAMED_PARAMETER(hole_leg_length, hole_leg_length)
 #endif
 } // namespace parameters
 
@@ -141,13 +143,18 @@ struct Sheet_height_problem
   std::size_t clamped = 0, flips = 0, factorizations = 0, solves = 0;
   bool ok = false;
 
+  // `neumann[b] != 0`: boundary b is left free (a corner-free loop, whose leaves the height
+  // cannot describe: see compute_reflex_corner_foliation_with_holes())
   template <typename Cover, typename NamedParameters>
-  void build(const Cover& cover, const NamedParameters& np)
+  void build(const Cover& cover, const NamedParameters& np, const std::vector<char>& neumann = {})
   {
     const auto& S = cover.sheet();
     n = S.number_of_vertices();
     fixed.assign(n, -1);
-    for(auto v : vertices(S)) fixed[std::size_t(v)] = cover.sheet_boundary_of(v);
+    for(auto v : vertices(S)) {
+      const int b = cover.sheet_boundary_of(v);
+      fixed[std::size_t(v)] = b >= 0 && std::size_t(b) < neumann.size() && neumann[std::size_t(b)] ? -1 : b;
+    }
     edges = sheet_weights(cover, np, flips);
     for(Weighted_edge& e : edges)
       if(e.w < 0) { e.w = 0; ++clamped; }
@@ -634,6 +641,161 @@ Tree_harmonic_map_report one_sheet_tree_map(const Cover& cover, Sheet_height_pro
   return r;
 }
 
+// The boundary heights of compute_reflex_corner_foliation() (see there), for the boundaries of
+// the cover not marked in `neumann`; the marked ones (corner-free loops) are left free in `H`
+// and get height 0. Fills `H`, the reflex corners and their charts, `heights` (one per boundary
+// of the cover), the height `u` on S and, in `r`, the timings, the singular values of the
+// reduced conditions and the "before" c1. Returns false with r's status and message on failure.
+template <typename TriangleMesh, typename Cover, typename NamedParameters>
+bool reflex_corner_heights(const Feasibility_report<TriangleMesh>& report, const Cover& cover, const NamedParameters& np,
+                           const std::vector<char>& neumann, std::chrono::steady_clock::time_point t0,
+                           Sheet_height_problem& H, std::vector<std::array<std::size_t, 3> >& corners,
+                           std::vector<Reflex_corner_chart>& charts, std::vector<double>& heights,
+                           std::vector<double>& u, Tree_harmonic_map_report& r)
+{
+  typedef typename Cover::Vertex Vertex;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const std::size_t rings = choose_parameter(get_parameter(np, fqm_np::reflex_fit_rings), std::size_t(3));
+  const double level_tol = choose_parameter(get_parameter(np, fqm_np::reflex_level_tolerance), 1e-3);
+  r.message = reflex_corners_of_cover(report, cover, corners);
+  if(!r.message.empty()) return false;
+  std::vector<std::size_t> active;
+  for(std::size_t b = 0; b < cover.number_of_boundaries(); ++b)
+    if(b >= neumann.size() || !neumann[b]) active.push_back(b);
+  const std::size_t N = active.size(), R = corners.size();
+  if(N < 2) { r.message = "the cover has fewer than two boundaries with Dirichlet data"; return false; }
+
+  H.build(cover, np, neumann);
+  r.time_laplacian = seconds_from(t0);
+  if(!H.ok) { r.status = Status::SOLVER_FAILED; r.message = "the factorisation of the sheet Laplacian failed"; return false; }
+
+  // basis solutions, one back substitution each
+  auto t1 = std::chrono::steady_clock::now();
+  std::vector<std::vector<double> > phi(N);
+  for(std::size_t j = 0; j < N; ++j) {
+    std::vector<double> e(cover.number_of_boundaries(), 0.);
+    e[active[j]] = 1;
+    if(!H.solve(e, phi[j])) { r.status = Status::SOLVER_FAILED; r.message = "a back substitution failed"; return false; }
+  }
+  r.time_solves = seconds_from(t1);
+
+  // the condition matrix C (R x N)
+  t1 = std::chrono::steady_clock::now();
+  charts.assign(R, Reflex_corner_chart());
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(Eigen::Index(R), Eigen::Index(N));
+  for(std::size_t p = 0; p < R; ++p) {
+    charts[p].build(cover.sheet(), Vertex(typename Vertex::size_type(corners[p][0])),
+                    Vertex(typename Vertex::size_type(corners[p][1])), rings);
+    charts[p].fit.boundary = corners[p][2];
+    if(!charts[p].ok) { r.status = Status::INVALID_PARAMETER; r.message = "too few vertices around a reflex corner for the fit"; return false; }
+    for(std::size_t j = 0; j < N; ++j) C(Eigen::Index(p), Eigen::Index(j)) = charts[p].coefficients(phi[j])[0];
+  }
+  r.time_fits = seconds_from(t1);
+
+  // solve C G y = 0 on the complement of the constants, G the grouping (boundary -> group)
+  std::vector<std::size_t> group(N);
+  std::iota(group.begin(), group.end(), 0);
+  std::vector<double> h(N, 0.);
+  for(int pass = 0; pass < 8; ++pass) {
+    const std::size_t ng = *std::max_element(group.begin(), group.end()) + 1;
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(Eigen::Index(N), Eigen::Index(ng));
+    for(std::size_t j = 0; j < N; ++j) G(Eigen::Index(j), Eigen::Index(group[j])) = 1;
+    if(ng < 2) { r.status = Status::INVALID_PARAMETER; r.message = "all boundaries at one level"; return false; }
+    // orthonormal basis of the vectors y of R^ng with G y orthogonal to the constant vector of R^N
+    Eigen::VectorXd w = G.transpose() * Eigen::VectorXd::Ones(Eigen::Index(N)); // group sizes
+    Eigen::MatrixXd M = Eigen::MatrixXd::Identity(Eigen::Index(ng), Eigen::Index(ng));
+    M.col(0) = w;
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(M);
+    Eigen::MatrixXd Qfull = qr.householderQ();
+    Eigen::MatrixXd Q = Qfull.rightCols(Eigen::Index(ng - 1)); // orthogonal to w
+    Eigen::VectorXd y;
+    if(R == 0) y = Q.col(0);
+    else {
+      Eigen::MatrixXd CQ = C * G * Q;
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(CQ, Eigen::ComputeFullV);
+      y = Q * svd.matrixV().col(svd.matrixV().cols() - 1);
+      r.condition_singular_values.assign(svd.singularValues().data(),
+                                         svd.singularValues().data() + svd.singularValues().size());
+    }
+    Eigen::VectorXd hv = G * y;
+    for(std::size_t j = 0; j < N; ++j) h[j] = hv[Eigen::Index(j)];
+    // regroup
+    const double hmin = *std::min_element(h.begin(), h.end()), hmax = *std::max_element(h.begin(), h.end());
+    const double tol = level_tol * (hmax - hmin);
+    std::vector<std::size_t> order(N);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&h](std::size_t a, std::size_t b) { return h[a] < h[b]; });
+    std::vector<std::size_t> new_group(N);
+    std::size_t g = 0;
+    for(std::size_t k = 0; k < N; ++k) {
+      if(k > 0 && h[order[k]] - h[order[k - 1]] > tol) ++g;
+      new_group[order[k]] = g;
+    }
+    // canonical numbering: by first boundary
+    std::vector<std::size_t> renum(N, std::size_t(-1));
+    std::size_t next = 0;
+    for(std::size_t j = 0; j < N; ++j) {
+      if(renum[new_group[j]] == std::size_t(-1)) renum[new_group[j]] = next++;
+      new_group[j] = renum[new_group[j]];
+    }
+    // grouped heights must be exactly equal in the end: repeat if the grouping changed
+    bool same = true;
+    for(std::size_t a = 0; a < N && same; ++a)
+      for(std::size_t b = 0; b < N && same; ++b) same = (group[a] == group[b]) == (new_group[a] == new_group[b]);
+    group = new_group;
+    if(same) break;
+  }
+  // sign, translation, scale
+  const double mean = std::accumulate(h.begin(), h.end(), 0.) / double(N);
+  if(h[0] > mean) for(double& x : h) x = -x;
+  const double hmin = *std::min_element(h.begin(), h.end());
+  for(double& x : h) x -= hmin;
+  u.assign(H.n, 0.);
+  for(std::size_t j = 0; j < N; ++j)
+    for(std::size_t i = 0; i < H.n; ++i) u[i] += h[j] * phi[j][i];
+  double area = 0;
+  {
+    const auto& S = cover.sheet();
+    for(auto f : faces(S)) {
+      const auto hf = halfedge(f, S);
+      area += std::sqrt(CGAL::to_double(CGAL::squared_area(S.point(source(hf, S)), S.point(target(hf, S)),
+                                                           S.point(target(next(hf, S), S)))));
+    }
+  }
+  const double E = H.energy(u);
+  if(!(E > 0)) { r.status = Status::INVALID_PARAMETER; r.message = "the chosen height is constant"; return false; }
+  const double scale = std::sqrt(area / E);
+  for(double& x : h) x *= scale;
+  // snap the groups to one height
+  {
+    std::vector<double> sum(N, 0.), cnt(N, 0.);
+    for(std::size_t j = 0; j < N; ++j) { sum[group[j]] += h[j]; cnt[group[j]] += 1; }
+    for(std::size_t j = 0; j < N; ++j) h[j] = sum[group[j]] / cnt[group[j]];
+  }
+
+  // "before": equally spaced heights in the order of the chosen ones, same range
+  {
+    const std::vector<double> levels = distinct_levels(h);
+    std::vector<double> h0(N);
+    for(std::size_t j = 0; j < N; ++j) {
+      const std::size_t k = std::size_t(std::lower_bound(levels.begin(), levels.end(), h[j] - 1e-12 * levels.back()) - levels.begin());
+      h0[j] = levels.size() > 1 ? levels.back() * double(k) / double(levels.size() - 1) : 0.;
+    }
+    r.initial_max_abs_c1 = 0;
+    for(std::size_t p = 0; p < R; ++p) {
+      double c = 0;
+      for(std::size_t j = 0; j < N; ++j) c += C(Eigen::Index(p), Eigen::Index(j)) * h0[j];
+      r.initial_max_abs_c1 = (std::max)(r.initial_max_abs_c1, std::abs(c));
+    }
+  }
+
+  std::vector<double> h_all(cover.number_of_boundaries(), 0.);
+  for(std::size_t j = 0; j < N; ++j) h_all[active[j]] = h[j];
+  heights.swap(h_all);
+  return true;
+}
+
 } // namespace internal
 
 /*!
@@ -784,145 +946,16 @@ Tree_harmonic_map_report compute_reflex_corner_foliation(const Feasibility_repor
                                                          Metric_tree& tree, std::vector<Tree_point>& out,
                                                          const NamedParameters& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  typedef typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex Vertex;
   const auto t0 = std::chrono::steady_clock::now();
   Tree_harmonic_map_report r;
   r.message = internal::check_tree_cover(cover);
   if(!r.message.empty()) return r;
-  const std::size_t rings = choose_parameter(get_parameter(np, fqm_np::reflex_fit_rings), std::size_t(3));
-  const double level_tol = choose_parameter(get_parameter(np, fqm_np::reflex_level_tolerance), 1e-3);
   std::vector<std::array<std::size_t, 3> > corners;
-  r.message = internal::reflex_corners_of_cover(report, cover, corners);
-  if(!r.message.empty()) return r;
-  const std::size_t N = cover.number_of_boundaries(), R = corners.size();
-  if(N < 2) { r.message = "the cover has fewer than two boundaries"; return r; }
-
   internal::Sheet_height_problem H;
-  H.build(cover, np);
-  r.time_laplacian = internal::seconds_from(t0);
-  if(!H.ok) { r.status = Status::SOLVER_FAILED; r.message = "the factorisation of the sheet Laplacian failed"; return r; }
-
-  // basis solutions, one back substitution each
-  auto t1 = std::chrono::steady_clock::now();
-  std::vector<std::vector<double> > phi(N);
-  for(std::size_t j = 0; j < N; ++j) {
-    std::vector<double> e(N, 0.);
-    e[j] = 1;
-    if(!H.solve(e, phi[j])) { r.status = Status::SOLVER_FAILED; r.message = "a back substitution failed"; return r; }
-  }
-  r.time_solves = internal::seconds_from(t1);
-
-  // the condition matrix C (R x N)
-  t1 = std::chrono::steady_clock::now();
-  std::vector<internal::Reflex_corner_chart> charts(R);
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(Eigen::Index(R), Eigen::Index(N));
-  for(std::size_t p = 0; p < R; ++p) {
-    charts[p].build(cover.sheet(), Vertex(typename Vertex::size_type(corners[p][0])),
-                    Vertex(typename Vertex::size_type(corners[p][1])), rings);
-    charts[p].fit.boundary = corners[p][2];
-    if(!charts[p].ok) { r.status = Status::INVALID_PARAMETER; r.message = "too few vertices around a reflex corner for the fit"; return r; }
-    for(std::size_t j = 0; j < N; ++j) C(Eigen::Index(p), Eigen::Index(j)) = charts[p].coefficients(phi[j])[0];
-  }
-  r.time_fits = internal::seconds_from(t1);
-
-  // solve C G y = 0 on the complement of the constants, G the grouping (boundary -> group)
-  std::vector<std::size_t> group(N);
-  std::iota(group.begin(), group.end(), 0);
-  std::vector<double> h(N, 0.);
-  for(int pass = 0; pass < 8; ++pass) {
-    const std::size_t ng = *std::max_element(group.begin(), group.end()) + 1;
-    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(Eigen::Index(N), Eigen::Index(ng));
-    for(std::size_t j = 0; j < N; ++j) G(Eigen::Index(j), Eigen::Index(group[j])) = 1;
-    if(ng < 2) { r.status = Status::INVALID_PARAMETER; r.message = "all boundaries at one level"; return r; }
-    // orthonormal basis of the vectors y of R^ng with G y orthogonal to the constant vector of R^N
-    Eigen::VectorXd w = G.transpose() * Eigen::VectorXd::Ones(Eigen::Index(N)); // group sizes
-    Eigen::MatrixXd M = Eigen::MatrixXd::Identity(Eigen::Index(ng), Eigen::Index(ng));
-    M.col(0) = w;
-    Eigen::HouseholderQR<Eigen::MatrixXd> qr(M);
-    Eigen::MatrixXd Qfull = qr.householderQ();
-    Eigen::MatrixXd Q = Qfull.rightCols(Eigen::Index(ng - 1)); // orthogonal to w
-    Eigen::VectorXd y;
-    if(R == 0) y = Q.col(0);
-    else {
-      Eigen::MatrixXd CQ = C * G * Q;
-      Eigen::JacobiSVD<Eigen::MatrixXd> svd(CQ, Eigen::ComputeFullV);
-      y = Q * svd.matrixV().col(svd.matrixV().cols() - 1);
-      r.condition_singular_values.assign(svd.singularValues().data(),
-                                         svd.singularValues().data() + svd.singularValues().size());
-    }
-    Eigen::VectorXd hv = G * y;
-    for(std::size_t j = 0; j < N; ++j) h[j] = hv[Eigen::Index(j)];
-    // regroup
-    const double hmin = *std::min_element(h.begin(), h.end()), hmax = *std::max_element(h.begin(), h.end());
-    const double tol = level_tol * (hmax - hmin);
-    std::vector<std::size_t> order(N);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&h](std::size_t a, std::size_t b) { return h[a] < h[b]; });
-    std::vector<std::size_t> new_group(N);
-    std::size_t g = 0;
-    for(std::size_t k = 0; k < N; ++k) {
-      if(k > 0 && h[order[k]] - h[order[k - 1]] > tol) ++g;
-      new_group[order[k]] = g;
-    }
-    // canonical numbering: by first boundary
-    std::vector<std::size_t> renum(N, std::size_t(-1));
-    std::size_t next = 0;
-    for(std::size_t j = 0; j < N; ++j) {
-      if(renum[new_group[j]] == std::size_t(-1)) renum[new_group[j]] = next++;
-      new_group[j] = renum[new_group[j]];
-    }
-    // grouped heights must be exactly equal in the end: repeat if the grouping changed
-    bool same = true;
-    for(std::size_t a = 0; a < N && same; ++a)
-      for(std::size_t b = 0; b < N && same; ++b) same = (group[a] == group[b]) == (new_group[a] == new_group[b]);
-    group = new_group;
-    if(same) break;
-  }
-  // sign, translation, scale
-  const double mean = std::accumulate(h.begin(), h.end(), 0.) / double(N);
-  if(h[0] > mean) for(double& x : h) x = -x;
-  const double hmin = *std::min_element(h.begin(), h.end());
-  for(double& x : h) x -= hmin;
-  std::vector<double> u(H.n, 0.);
-  for(std::size_t j = 0; j < N; ++j)
-    for(std::size_t i = 0; i < H.n; ++i) u[i] += h[j] * phi[j][i];
-  double area = 0;
-  {
-    const auto& S = cover.sheet();
-    for(auto f : faces(S)) {
-      const auto hf = halfedge(f, S);
-      area += std::sqrt(CGAL::to_double(CGAL::squared_area(S.point(source(hf, S)), S.point(target(hf, S)),
-                                                           S.point(target(next(hf, S), S)))));
-    }
-  }
-  const double E = H.energy(u);
-  if(!(E > 0)) { r.status = Status::INVALID_PARAMETER; r.message = "the chosen height is constant"; return r; }
-  const double scale = std::sqrt(area / E);
-  for(double& x : h) x *= scale;
-  // snap the groups to one height
-  {
-    std::vector<double> sum(N, 0.), cnt(N, 0.);
-    for(std::size_t j = 0; j < N; ++j) { sum[group[j]] += h[j]; cnt[group[j]] += 1; }
-    for(std::size_t j = 0; j < N; ++j) h[j] = sum[group[j]] / cnt[group[j]];
-  }
-
-  // "before": equally spaced heights in the order of the chosen ones, same range
-  {
-    const std::vector<double> levels = internal::distinct_levels(h);
-    std::vector<double> h0(N);
-    for(std::size_t j = 0; j < N; ++j) {
-      const std::size_t k = std::size_t(std::lower_bound(levels.begin(), levels.end(), h[j] - 1e-12 * levels.back()) - levels.begin());
-      h0[j] = levels.size() > 1 ? levels.back() * double(k) / double(levels.size() - 1) : 0.;
-    }
-    r.initial_max_abs_c1 = 0;
-    for(std::size_t p = 0; p < R; ++p) {
-      double c = 0;
-      for(std::size_t j = 0; j < N; ++j) c += C(Eigen::Index(p), Eigen::Index(j)) * h0[j];
-      r.initial_max_abs_c1 = (std::max)(r.initial_max_abs_c1, std::abs(c));
-    }
-  }
+  std::vector<internal::Reflex_corner_chart> charts;
+  std::vector<double> h, u;
+  if(!internal::reflex_corner_heights(report, cover, np, std::vector<char>(), t0, H, corners, charts, h, u, r)) return r;
+  const std::size_t R = corners.size();
 
   Tree_harmonic_map_report m = internal::one_sheet_tree_map(cover, H, h, u, tree, out);
   m.time_laplacian = r.time_laplacian;
@@ -1050,6 +1083,306 @@ Tree_harmonic_map_report compute_cover_tree_harmonic_map(const Partial_double_co
   }
   r.status = Status::OK;
   r.message = one_sheet ? "cover map copied from the one-sheet map" : "cover map solved on D";
+  r.time_total = internal::seconds_from(t0);
+  return r;
+}
+
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief chooses the target tree of a surface with reflex corners on its one cornered loop and
+  corner-free loops (round holes: `Q < 0`, interior zeros), and computes the harmonic map from
+  the partial double cover into it (steps 4 and 5 beyond the star).
+
+  A corner-free loop has two copies on the cover, swapped by the sheet swap; its leaves circle
+  the hole, so the map is no longer the lift of one height on the sheet, and the height method
+  of `compute_reflex_corner_foliation()` does not apply. The target is built instead as a star
+  read off a tree (user manual, "Reflex corners next to round holes"):
+  -# the heights `h_b` of the cornered loop's boundaries are those of
+     `compute_reflex_corner_foliation()` with the corner-free loops left free (Neumann);
+  -# the holes' legs meet at a junction `J` at the mean height `h_J` of that first height on the
+     holes (moved off a pinned level by 2% of the height range if closer), each of length
+     `hole_leg_length * perimeter / (2 pi)`;
+  -# `J` is the centre of a star with one leg up (the boundaries above `h_J`, a boundary at
+     distance `h_b - h_J`), one leg down, and one leg per hole copy (the copies' legs partnered).
+     The boundaries of reflex corners are pinned at interior points of their leg: the star
+     solver of `compute_one_sheet_harmonic_map()` with a Dirichlet position per boundary. Each
+     leg must end at the boundaries without a reflex corner: a fork of the tree beyond a pinned
+     node at different heights is refused;
+  -# the heights of the pinned boundaries (one unknown per group of equal height) are then
+     corrected by Gauss-Newton steps on the reflex-corner conditions `c1(p) = 0` (finite
+     differences, a few star solves per step, each started from the previous map).
+
+  The tree is then `J` with the two legs subdivided at the boundaries' heights and the holes'
+  legs; `cover_map` is the one-sheet map copied to both sheets, the holes' legs swapped on sheet
+  `1`, as points of `tree`. `compute_cover_tree_foliation_structure()` reads it back as the star
+  centred at `J`.
+
+  \param report the feasibility analysis (with `allow_concave_corners(true)`)
+  \param cover the partial double cover: one cornered loop, with reflex corners, and at least one
+     corner-free loop
+  \param tree receives the tree
+  \param cover_map receives the map, indexed by the vertices of `cover.mesh()`
+  \param np optional named parameters: `reflex_fit_rings` and `reflex_level_tolerance` of
+    `compute_reflex_corner_foliation()`, the solver parameters of `compute_one_sheet_harmonic_map()`,
+    and `hole_leg_length` (`double`, default `0.5`)
+  \return the report: the boundary heights (a hole's copies at `h_J` plus their leg length), the
+    fits at the corners after the correction, `initial_max_abs_c1` before it; `Status::INVALID_PARAMETER`
+    for inputs outside this class (with the reason), `Status::SOLVER_FAILED`, `Status::NOT_CONVERGED`
+*/
+template <typename TriangleMesh, typename GeomTraits, typename NamedParameters = parameters::Default_named_parameters>
+Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasibility_report<TriangleMesh>& report,
+                                                                    const Partial_double_cover<TriangleMesh, GeomTraits>& cover,
+                                                                    Metric_tree& tree, std::vector<Tree_point>& cover_map,
+                                                                    const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef Partial_double_cover<TriangleMesh, GeomTraits> Cover;
+  typedef typename Cover::Vertex Vertex;
+  const auto t0 = std::chrono::steady_clock::now();
+  Tree_harmonic_map_report r;
+  if(cover.status() != Status::OK) { r.message = "the partial double cover is not usable: " + cover.message(); return r; }
+  if(cover.cornered_loops().size() != 1) { r.message = "reflex corners next to corner-free loops need exactly one cornered loop"; return r; }
+  const double leg_factor = choose_parameter(get_parameter(np, fqm_np::hole_leg_length), 0.5);
+  if(!(leg_factor > 0) || !(leg_factor < 1e3)) { r.message = "hole_leg_length must be in (0, 1000)"; return r; }
+  const std::size_t N = cover.number_of_boundaries();
+  std::vector<char> hole(N, 0);
+  for(std::size_t b = 0; b < N; ++b) hole[b] = cover.boundaries()[b].partner != b ? 1 : 0;
+  if(std::find(hole.begin(), hole.end(), 1) == hole.end()) { r.message = "the cover has no corner-free loop"; return r; }
+
+  // (1) the cornered loop's heights, the holes free
+  internal::Sheet_height_problem H0;
+  std::vector<std::array<std::size_t, 3> > corners;
+  std::vector<internal::Reflex_corner_chart> charts;
+  std::vector<double> h, u0;
+  if(!internal::reflex_corner_heights(report, cover, np, hole, t0, H0, corners, charts, h, u0, r)) return r;
+  const std::size_t R = corners.size();
+  if(R == 0) { r.message = "no reflex corner"; return r; }
+  if(!H0.solve(h, u0)) { r.status = Status::SOLVER_FAILED; r.message = "a back substitution failed"; return r; } // at the scaled heights
+  std::vector<char> pinned(N, 0);
+  for(const auto& c : corners) pinned[c[2]] = 1;
+  double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
+  for(std::size_t b = 0; b < N; ++b)
+    if(!hole[b]) { hmin = (std::min)(hmin, h[b]); hmax = (std::max)(hmax, h[b]); }
+  const double range = hmax - hmin;
+  if(!(range > 0)) { r.message = "every boundary has the same height"; return r; }
+
+  // (2) the junction and the holes' legs
+  const auto& S = cover.sheet();
+  const auto& D = cover.mesh();
+  double sum = 0, count = 0;
+  for(Vertex v : vertices(S)) {
+    const int b = cover.sheet_boundary_of(v);
+    if(b >= 0 && hole[std::size_t(b)]) { sum += u0[std::size_t(v)]; count += 1; }
+  }
+  double hJ = sum / count;
+  for(std::size_t b = 0; b < N; ++b)
+    if(pinned[b] && std::abs(hJ - h[b]) < 0.02 * range) hJ = h[b] + (hJ >= h[b] ? 0.02 : -0.02) * range;
+  hJ = (std::max)(hmin + 0.02 * range, (std::min)(hmax - 0.02 * range, hJ));
+  std::vector<double> leg_of_hole(N, 0.);
+  for(std::size_t b = 0; b < N; ++b) {
+    if(!hole[b]) continue;
+    double perimeter = 0;
+    for(auto hd : cover.boundaries()[b].halfedges)
+      perimeter += std::sqrt(CGAL::to_double(CGAL::squared_distance(D.point(source(hd, D)), D.point(target(hd, D)))));
+    leg_of_hole[b] = leg_factor * perimeter / (2 * 3.14159265358979323846);
+  }
+  for(std::size_t b = 0; b < N; ++b) // the two copies of a loop have the same length
+    if(hole[b]) leg_of_hole[b] = leg_of_hole[cover.boundaries()[b].partner] = (std::max)(leg_of_hole[b], leg_of_hole[cover.boundaries()[b].partner]);
+
+  // (3) the star centred at J: leg 0 up, leg 1 down, then one leg per hole copy
+  std::vector<std::size_t> leg(N);
+  std::vector<std::size_t> hole_leg(N, 0), partner_legs{0, 1};
+  std::vector<double> lengths{hmax - hJ, hJ - hmin};
+  for(std::size_t b = 0; b < N; ++b)
+    if(hole[b]) { hole_leg[b] = lengths.size(); lengths.push_back(leg_of_hole[b]); partner_legs.push_back(0); }
+  for(std::size_t b = 0; b < N; ++b) {
+    leg[b] = hole[b] ? hole_leg[b] : (h[b] > hJ ? 0 : 1);
+    if(hole[b]) partner_legs[hole_leg[b]] = hole_leg[cover.boundaries()[b].partner];
+  }
+  // every boundary short of its leg's end must be pinned, and every pinned one short of it
+  for(std::size_t b = 0; b < N; ++b) {
+    if(hole[b]) continue;
+    const bool at_end = std::abs(std::abs(h[b] - hJ) - lengths[leg[b]]) <= 1e-9 * range;
+    if(at_end == bool(pinned[b])) {
+      std::ostringstream m;
+      m << "the tree forks beyond the junction of the holes' legs (boundary " << b << " at height " << h[b]
+        << (pinned[b] ? " is pinned at the end of its leg" : " ends short of its leg") << "): not supported yet";
+      r.status = Status::INVALID_PARAMETER;
+      r.message = m.str();
+      return r;
+    }
+  }
+  const Metric_star_graph star = make_metric_star_graph(partner_legs, parameters::boundary_weights(lengths));
+  if(star.status != Status::OK) { r.status = Status::INVALID_PARAMETER; r.message = "the star: " + star.message; return r; }
+  internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > P;
+  internal::build_one_sheet_problem(cover, np, P);
+  std::vector<int> sheet_boundary(S.number_of_vertices(), -1);
+  for(Vertex v : vertices(S)) sheet_boundary[std::size_t(v)] = cover.sheet_boundary_of(v);
+
+  // the pinned groups (equal heights) and the evaluation of the conditions for their heights
+  std::vector<std::size_t> group(N, std::size_t(-1));
+  std::vector<double> x;
+  for(std::size_t b = 0; b < N; ++b) {
+    if(!pinned[b]) continue;
+    for(std::size_t a = 0; a < b && group[b] == std::size_t(-1); ++a)
+      if(pinned[a] && h[a] == h[b]) group[b] = group[a];
+    if(group[b] == std::size_t(-1)) { group[b] = x.size(); x.push_back(h[b]); }
+  }
+  internal::Star_map_state state;
+  bool has_state = false;
+  Harmonic_map_report last;
+  std::vector<double> u(S.number_of_vertices(), 0.);
+  auto evaluate = [&](const std::vector<double>& xs, internal::Star_map_state& s, Eigen::VectorXd& c) {
+    P.P.fixed_t.assign(P.P.fixed.size(), 0.);
+    for(std::size_t i = 0; i < P.P.fixed.size(); ++i) {
+      const int b = sheet_boundary[i];
+      if(b < 0) continue;
+      const std::size_t bb = std::size_t(b);
+      const double hb = hole[bb] ? hJ + leg_of_hole[bb] : pinned[bb] ? xs[group[bb]] : h[bb];
+      P.P.fixed[i] = int(leg[bb]);
+      P.P.fixed_t[i] = hole[bb] ? leg_of_hole[bb] : std::abs(hb - hJ);
+    }
+    const internal::Star_map_state start = s;
+    last = P.solve(star, has_state, [&](std::size_t i) {
+      Star_point q;
+      if(start.label[i] >= 0) { q.edge = std::size_t(start.label[i]); q.t = start.t[i]; }
+      return q;
+    }, s, np);
+    r.factorizations += last.factorizations;
+    r.solves += last.solves;
+    if(last.status != Status::OK) return false;
+    for(std::size_t i = 0; i < u.size(); ++i)
+      u[i] = s.label[i] < 0 ? hJ : s.label[i] == 1 ? hJ - s.t[i] : hJ + s.t[i];
+    c.resize(Eigen::Index(R));
+    for(std::size_t p = 0; p < R; ++p) c[Eigen::Index(p)] = charts[p].coefficients(u)[0];
+    return true;
+  };
+
+  // (4) Gauss-Newton on the pinned heights
+  Eigen::VectorXd c;
+  if(!evaluate(x, state, c)) { r.status = last.status; r.message = "the star map: " + last.message; return r; }
+  has_state = true;
+  r.initial_max_abs_c1 = c.cwiseAbs().maxCoeff();
+  const double step = 1e-4 * range;
+  for(int it = 0; it < 8 && c.cwiseAbs().maxCoeff() > 1e-12; ++it) {
+    Eigen::MatrixXd J(Eigen::Index(R), Eigen::Index(x.size()));
+    for(std::size_t g = 0; g < x.size(); ++g) {
+      std::vector<double> xg = x;
+      xg[g] += step;
+      internal::Star_map_state sg = state;
+      Eigen::VectorXd cg;
+      if(!evaluate(xg, sg, cg)) { r.status = last.status; r.message = "the star map: " + last.message; return r; }
+      J.col(Eigen::Index(g)) = (cg - c) / step;
+    }
+    const Eigen::VectorXd dx = J.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(-c);
+    bool improved = false;
+    for(double lambda = 1; lambda > 0.05 && !improved; lambda *= 0.5) {
+      std::vector<double> xn = x;
+      for(std::size_t g = 0; g < x.size(); ++g) {
+        xn[g] += lambda * dx[Eigen::Index(g)];
+        // a pinned boundary stays strictly inside its leg
+        const bool up = x[g] > hJ;
+        const double lo = up ? hJ + 1e-3 * range : hmin + 1e-3 * range, hi = up ? hmax - 1e-3 * range : hJ - 1e-3 * range;
+        xn[g] = (std::max)(lo, (std::min)(hi, xn[g]));
+      }
+      internal::Star_map_state sn = state;
+      Eigen::VectorXd cn;
+      if(!evaluate(xn, sn, cn)) { r.status = last.status; r.message = "the star map: " + last.message; return r; }
+      if(cn.cwiseAbs().maxCoeff() < c.cwiseAbs().maxCoeff()) { x = xn; state = sn; c = cn; improved = true; }
+    }
+    if(!improved) break;
+  }
+  // the map for the heights kept (`u` and the solver's report are those of the last evaluation)
+  {
+    internal::Star_map_state s = state;
+    Eigen::VectorXd cf;
+    if(!evaluate(x, s, cf)) { r.status = last.status; r.message = "the star map: " + last.message; return r; }
+    state = s;
+  }
+
+  // (5) the tree: J, the two legs subdivided at the boundaries' heights, the holes' legs
+  tree = Metric_tree();
+  const std::size_t J = tree.add_node(hJ);
+  tree.boundary_node.assign(N, 0);
+  tree.partner = cover.boundary_partners();
+  std::array<std::vector<double>, 2> dist;  // distances from J of the nodes along legs 0 and 1
+  std::array<std::vector<std::size_t>, 2> node, edge;
+  for(int l = 0; l < 2; ++l) {
+    dist[std::size_t(l)].push_back(0);
+    node[std::size_t(l)].push_back(J);
+  }
+  std::vector<double> hb(N);
+  for(std::size_t b = 0; b < N; ++b) hb[b] = hole[b] ? hJ + leg_of_hole[b] : pinned[b] ? x[group[b]] : h[b];
+  for(int l = 0; l < 2; ++l) {
+    std::vector<double> d;
+    for(std::size_t b = 0; b < N; ++b)
+      if(!hole[b] && leg[b] == std::size_t(l)) d.push_back(std::abs(hb[b] - hJ));
+    std::sort(d.begin(), d.end());
+    d.erase(std::unique(d.begin(), d.end()), d.end());
+    for(double dd : d) {
+      const std::size_t a = tree.add_node(l == 0 ? hJ + dd : hJ - dd);
+      edge[std::size_t(l)].push_back(tree.add_edge(node[std::size_t(l)].back(), a));
+      node[std::size_t(l)].push_back(a);
+      dist[std::size_t(l)].push_back(dd);
+    }
+  }
+  for(std::size_t b = 0; b < N; ++b) {
+    if(hole[b]) {
+      tree.boundary_node[b] = tree.add_node(hb[b]);
+      hole_leg[b] = tree.add_edge(J, tree.boundary_node[b]); // now the tree edge of the copy
+      continue;
+    }
+    const std::vector<double>& d = dist[leg[b]];
+    const std::size_t k = std::size_t(std::find(d.begin(), d.end(), std::abs(hb[b] - hJ)) - d.begin());
+    tree.boundary_node[b] = node[leg[b]][k];
+  }
+  std::vector<std::size_t> tree_edge_of_leg(lengths.size(), 0);
+  for(std::size_t b = 0; b < N; ++b)
+    if(hole[b]) tree_edge_of_leg[leg[b]] = hole_leg[b];
+  auto to_tree = [&](int label, double t) {
+    Tree_point q;
+    if(label < 0) { // the centre J: the lower end of leg 0's first edge
+      q.edge = edge[0][0];
+      q.t = 0;
+    } else if(label >= 2) {
+      q.edge = tree_edge_of_leg[std::size_t(label)];
+      q.t = (std::min)(t, tree.edge_length(q.edge));
+    } else {
+      const std::vector<double>& d = dist[std::size_t(label)];
+      std::size_t k = 0;
+      while(k + 2 < d.size() && t > d[k + 1]) ++k;
+      q.edge = edge[std::size_t(label)][k];
+      const double tc = (std::max)(d[k], (std::min)(d[k + 1], t));
+      q.t = label == 0 ? tc - d[k] : d[k + 1] - tc;
+    }
+    return q;
+  };
+  cover_map.assign(D.number_of_vertices(), Tree_point());
+  for(Vertex d : vertices(D)) {
+    const std::size_t i = std::size_t(cover.sheet_vertex(d));
+    int label = state.label[i];
+    if(label >= 2 && cover.sheet_of(d) == 1) label = int(partner_legs[std::size_t(label)]);
+    cover_map[std::size_t(d)] = to_tree(label, state.t[i]);
+  }
+
+  // (6) the report
+  r.status = last.status;
+  r.energy = 2 * last.energy;
+  r.boundary_heights = hb;
+  r.max_abs_c1 = 0;
+  r.corners.clear();
+  for(std::size_t p = 0; p < R; ++p) {
+    r.corners.push_back(charts[p].evaluate(u));
+    r.max_abs_c1 = (std::max)(r.max_abs_c1, std::abs(r.corners.back().coefficients[0]));
+  }
+  r.number_of_unresolved_vertices = 0;
+  std::ostringstream msg;
+  msg << "reflex-corner tree with holes' legs at a junction: " << tree.describe() << "; max |c1| " << r.max_abs_c1
+      << " (first heights: " << r.initial_max_abs_c1 << "); energy " << r.energy << "; " << last.message;
+  r.message = msg.str();
+  tree.message = r.message;
   r.time_total = internal::seconds_from(t0);
   return r;
 }

@@ -44,10 +44,19 @@ struct Star_map_problem
   std::vector<std::size_t> nbr;
   std::vector<double> w;
   std::vector<int> fixed;          // leg index, or -1 if free
+  // per vertex, where on its leg a fixed vertex sits; empty: at the leg's end. A boundary pinned
+  // at an interior point of a leg (a reflex corner's boundary next to a corner-free loop's legs,
+  // see tree_valued_harmonic_map.h) has t below the leg length.
+  std::vector<double> fixed_t;
   std::vector<char> restricted;    // 1: may only sit on an allowed leg or at the centre
   std::vector<char> allowed_leg;   // per leg: allowed for restricted vertices
   std::vector<double> leg_length;  // per leg
   double max_leg = 1;
+
+  double fixed_value(std::size_t i) const
+  {
+    return fixed_t.empty() ? leg_length[std::size_t(fixed[i])] : fixed_t[i];
+  }
 
   // Builds the CSR adjacency from undirected edges (loops dropped, parallel edges merged).
   void set_edges(std::size_t nv, const std::vector<Weighted_edge>& edges)
@@ -201,7 +210,7 @@ public:
   void set_fixed(Star_map_state& s) const
   {
     for(std::size_t i = 0; i < P.n; ++i)
-      if(P.fixed[i] >= 0) { s.label[i] = P.fixed[i]; s.t[i] = P.leg_length[std::size_t(P.fixed[i])]; }
+      if(P.fixed[i] >= 0) { s.label[i] = P.fixed[i]; s.t[i] = P.fixed_value(i); }
   }
 
   // Reference solver: Gauss-Seidel until the residual is below `tol`.
@@ -469,7 +478,8 @@ public:
           const std::size_t i = L.vertex[c];
           double r = 0;
           for(std::size_t k = P.offset[i]; k < P.offset[i + 1]; ++k)
-            if(P.fixed[P.nbr[k]] == int(e)) r += P.w[k];
+            if(P.fixed[P.nbr[k]] == int(e))
+              r += P.fixed_t.empty() ? P.w[k] : P.w[k] * P.fixed_t[P.nbr[k]] / P.leg_length[e];
           b[Eigen::Index(c)] = r;
         }
         ++st.solves;
