@@ -9,6 +9,7 @@
 
 #include <CGAL/corner_preserving_foliation_quad_mesh.h>
 
+#include "benchmark_common.h"
 #include "fqm_test_meshes.h"
 
 #include <chrono>
@@ -87,20 +88,9 @@ void print(const std::string& name, const std::string& method, const char* mode,
 int main(int argc, char** argv)
 {
   const double N = argc > 1 ? std::atof(argv[1]) : 400.;
-  const fqm_test::Soup one = fqm_test::rectangle_with_holes(3, 2, {{1.5, 1.0, 0.45}}, 0.06);
-  const fqm_test::Soup two = fqm_test::rectangle_with_holes(4, 2, {{1.0, 1.0, 0.4}, {3.0, 0.9, 0.3}}, 0.06);
-  const fqm_test::Soup square = fqm_test::rectangle_with_holes(2, 2, {{1.0, 1.0, 0.3}}, 0.05);
-  const fqm_test::Soup small = fqm_test::rectangle_with_holes(3, 2, {{1.0, 1.0, 0.2}}, 0.05);
-  std::vector<Input> inputs = {
-    {"one hole, flat", one},
-    {"one hole, saddle", fqm_test::mapped(one, [](const Point_3& p) { return fqm_test::on_saddle(p, 0.2, 1.5, 1.0); })},
-    {"one hole, cylinder", fqm_test::mapped(one, [](const Point_3& p) { return fqm_test::on_cylinder(p, 2.0); })},
-    {"two holes, flat", two},
-    {"two holes, saddle", fqm_test::mapped(two, [](const Point_3& p) { return fqm_test::on_saddle(p, 0.15, 2.0, 1.0); })},
-    {"square, small hole", square},
-    {"off-centre small hole", small},
-    {"rectangle (no hole)", fqm_test::rectangle_grid(3, 2, 45, 30)},
-  };
+  std::vector<Input> inputs;
+  for(const auto& p : fqm_benchmark::plates_with_holes()) inputs.push_back({p.first, p.second});
+  inputs.push_back({"rectangle (no hole)", fqm_test::rectangle_grid(3, 2, 45, 30)});
   std::printf("target %g quads\n\n", N);
   std::printf("| input | method | weights | chosen weights | tagging | edge CV | SJ min | SJ mean | aspect max | quads (/target) | objective | maps | search [s] | total [s] | time / equal |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");

@@ -53,9 +53,12 @@ if(FQM_BUILD_TESTS)
   set(FQM_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
   fqm_cli_case(l_bracket "${FQM_DATA}/l_bracket.off|out.off" 0 "corners: +6 of 6 with their 2 - n quads")
   fqm_cli_case(u_channel "${FQM_DATA}/u_channel.off|out.off" 0 "corners: +8 of 8 with their 2 - n quads")
-  # reflex corners next to a round hole (Q = -2): the tree with the hole's legs at a junction
+  # reflex corners next to a round hole (Q = -2): the tree with the hole's legs at a junction; a
+  # plate with a rectangular and a round hole (corners on two loops and a corner-free loop)
   fqm_cli_case(l_bracket_with_hole "${FQM_DATA}/l_bracket_with_hole.off|out.off" 0
                "singularities: +2.*corners: +6 of 6 with their 2 - n quads|corners: +6 of 6 with their 2 - n quads.*singularities: +2")
+  fqm_cli_case(plate_with_two_holes "${FQM_DATA}/plate_with_two_holes.off|out.off" 0
+               "singularities: +2.*corners: +8 of 8 with their 2 - n quads|corners: +8 of 8 with their 2 - n quads.*singularities: +2")
   fqm_cli_case(plate_with_rectangular_hole "${FQM_DATA}/plate_with_rectangular_hole.off|out.off" 0
                "corners: +8 of 8 with their 2 - n quads.*target graph: +metric graph")
   fqm_cli_case(edge_length_zero "${FQM_PLATE}|out.off|--edge-length|0" 1 "--edge-length takes a positive finite number, not '0'")

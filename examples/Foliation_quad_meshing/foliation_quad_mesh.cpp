@@ -351,7 +351,7 @@ void print_summary(const Options& opt, const Result& r)
   if(r.reflex_corners) {
     const bool cycles = r.target_graph.find("cycle") != std::string::npos; // several cornered loops
     std::cout << "target graph:   metric " << (cycles ? "graph" : "tree") << " of the reflex corners, |c1| "
-              << r.tree_harmonic_map.initial_max_abs_c1 << " (equal spacing) -> " << r.tree_harmonic_map.max_abs_c1 << "; "
+              << r.tree_harmonic_map.initial_max_abs_c1 << " (first heights) -> " << r.tree_harmonic_map.max_abs_c1 << "; "
               << r.target_graph << "\n";
   }
   std::cout << "singularities:  " << r.number_of_singularities << " (" << r.number_of_zeros() << " zero(s) of the differential)\n";

@@ -741,10 +741,11 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   ep_extract_on_cover(tm, report, input, report.number_of_concave_corners, cover, fs, np, cnp, run);
 }
 
-// Steps 3 to 7 of the corner-preserving method on an input with reflex corners (n = -1) on
-// its one cornered loop (user manual, "Target graphs beyond the star"): the target is the metric
-// tree whose lengths make every reflex corner's singular coefficient c1 vanish, so there are no
-// weights to search; steps 6 and 7 are those of the star, on the tree's foliation.
+// Steps 3 to 7 of the corner-preserving method on an input with reflex corners (n = -1) (user
+// manual, "Target graphs beyond the star"): the target is the metric tree or graph whose lengths
+// make every reflex corner's singular coefficient c1 vanish (next to round holes: the tree with
+// the holes' legs at a junction, "Reflex Corners next to Round Holes"), so there are no weights
+// to search; steps 6 and 7 are those of the star, on the graph's foliation.
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
 void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, int tagging,
                          const Ep_input& input, const NamedParameters& np, Ep_run<QuadMesh>& run)
@@ -829,9 +830,10 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
 constexpr std::size_t ep_max_cornered_loops = 3;
 
 // The inputs the metric-graph pipeline serves: concave corners and no failed condition but
-// CONCAVE_CORNERS and SEVERAL_CORNERED_LOOPS, every concave corner reflex (n = -1), and every
-// loop cornered (no hole without corners), at most ep_max_cornered_loops of them. `why` says
-// what is missing when only the configuration is at fault.
+// CONCAVE_CORNERS and SEVERAL_CORNERED_LOOPS, every concave corner reflex (n = -1), and at most
+// ep_max_cornered_loops cornered loops (holes without corners are served by
+// compute_reflex_corner_foliation_with_holes()). `why` says what is missing when only the
+// configuration is at fault.
 template <typename TriangleMesh>
 bool ep_reflex_corners_supported(const Feasibility_report<TriangleMesh>& f, std::string& why)
 {
@@ -844,11 +846,6 @@ bool ep_reflex_corners_supported(const Feasibility_report<TriangleMesh>& f, std:
         why = "a corner has n = -2 (a slit): not supported yet";
         return false;
       }
-  if(f.number_of_cornered_loops != f.boundary_loops.size() && f.number_of_cornered_loops > 1) {
-    why = "reflex corners on several loops together with a hole without corners are not supported yet: the "
-          "target graph would have cycles and partnered legs";
-    return false;
-  }
   if(f.number_of_cornered_loops > ep_max_cornered_loops) {
     std::ostringstream m;
     m << f.number_of_cornered_loops << " loops with corners: at most " << ep_max_cornered_loops

@@ -680,9 +680,20 @@ BOOST_AUTO_TEST_CASE(fine_l_timing)
   }
 }
 
+// One row of the benchmark notes' tables (run with --log_level=message).
+template <typename Result, typename Mesh>
+void print_row(const std::string& label, const Result& r, const Mesh& quads)
+{
+  BOOST_TEST_MESSAGE("ROW | " << label << " | tagging " << r.tagging << " | " << r.number_of_quads << " quads | "
+                     << r.number_of_singularities << " singular | min SJ " << r.min_scaled_jacobian << " | mean SJ "
+                     << r.mean_scaled_jacobian << " | edge CV " << FQM::edge_length_variation(quads) << " | max aspect "
+                     << r.max_aspect_ratio << " | |c1| " << r.tree_harmonic_map.initial_max_abs_c1 << " -> "
+                     << r.tree_harmonic_map.max_abs_c1 << " | " << r.timings.total << " s | " << r.target_graph);
+}
+
 // Every reflex corner of an entry point's result has its 3 quads, and there are as many as the shape has.
-template <typename Result>
-void check_reflex_corners(const Result& r, const Shape& shape)
+template <typename Result, typename AnyShape>
+void check_reflex_corners(const Result& r, const AnyShape& shape)
 {
   std::size_t reflex = 0;
   for(const auto& c : r.corners)
@@ -708,11 +719,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_gives_exact_grids, Mesh, fqm_test::Mes
       Mesh quads;
       const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, quads, FQMP::target_edge_length(0.25));
       BOOST_REQUIRE_MESSAGE(r.ok(), label << ": " << FQM::status_name(r.status) << ": " << r.message);
-      BOOST_TEST_MESSAGE("ROW | " << label << " | tagging " << r.tagging << " | " << r.number_of_quads << " quads | "
-                         << r.number_of_singularities << " singular | min SJ " << r.min_scaled_jacobian << " | mean SJ "
-                         << r.mean_scaled_jacobian << " | edge CV " << FQM::edge_length_variation(quads) << " | max aspect "
-                         << r.max_aspect_ratio << " | |c1| " << r.tree_harmonic_map.initial_max_abs_c1 << " -> "
-                         << r.tree_harmonic_map.max_abs_c1 << " | " << r.timings.total << " s | " << r.target_graph);
+      print_row(label, r, quads);
       BOOST_CHECK(r.reflex_corners);
       BOOST_CHECK_EQUAL(r.number_of_quads, shape.cells.size() * 16);
       BOOST_CHECK_EQUAL(r.number_of_singularities, 0u);
@@ -762,8 +769,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_on_curved_inputs, Mesh, fqm_test::Mesh
     }
 }
 
-// The default size on a flat L, and a configuration not served yet: a rectangular hole next to a
-// round one (corners on several loops and a corner-free loop) is refused with a status and says why.
+// The default size on a flat L, and a configuration not served: four cornered loops (a plate with
+// three rectangular holes; 2^4 taggings) are refused with a status that says why.
 BOOST_AUTO_TEST_CASE(entry_point_default_size_and_unsupported_configurations)
 {
   typedef fqm_test::Surface_mesh Mesh;
@@ -774,13 +781,14 @@ BOOST_AUTO_TEST_CASE(entry_point_default_size_and_unsupported_configurations)
   BOOST_REQUIRE_MESSAGE(r.ok(), FQM::status_name(r.status) << ": " << r.message);
   BOOST_CHECK(r.all_corners_preserved);
   BOOST_CHECK_EQUAL(r.number_of_singularities, 0u);
-  const Mesh holed = fqm_test::to_mesh<Mesh>(fqm_test::planar_domain(
-    {P(0, 0), P(4, 0), P(4, 2), P(0, 2)}, {{P(1, 0.5), P(1, 1.5), P(2, 1.5), P(2, 0.5)}, fqm_test::circle(3, 1, 0.3, 16)}, 0.15));
+  auto rect = [](double x) { return std::vector<P>{P(x, 0.5), P(x, 1.5), P(x + 1, 1.5), P(x + 1, 0.5)}; };
+  const Mesh holed = fqm_test::to_mesh<Mesh>(fqm_test::planar_domain({P(0, 0), P(7, 0), P(7, 2), P(0, 2)},
+                                                                     {rect(1), rect(3), rect(5)}, 0.2));
   Mesh out;
   const auto refused = CGAL::corner_preserving_foliation_quad_mesh(holed, out);
   BOOST_CHECK_MESSAGE(refused.status == FQM::Status::CONCAVE_CORNERS || refused.status == FQM::Status::SEVERAL_CORNERED_LOOPS,
                       FQM::status_name(refused.status));
-  BOOST_CHECK_MESSAGE(refused.message.find("hole without corners") != std::string::npos, refused.message);
+  BOOST_CHECK_MESSAGE(refused.message.find("at most 3") != std::string::npos, refused.message);
   BOOST_CHECK(CGAL::is_empty(out));
 }
 
@@ -788,7 +796,14 @@ namespace {
 
 // Rectilinear parts with a round hole (a corner-free loop: Q = -2, two interior zeros besides
 // the reflex corners): the outer polygon, the hole, and the number of reflex corners.
-struct Holed_shape { std::string name; std::vector<fqm_test::Point_2> outer; double cx, cy, r; std::size_t reflex; };
+struct Holed_shape
+{
+  std::string name;
+  std::vector<fqm_test::Point_2> outer;
+  double cx, cy, r;
+  std::size_t reflex;
+  std::vector<std::vector<fqm_test::Point_2> > other_holes = {};
+};
 std::vector<Holed_shape> holed_shapes()
 {
   typedef fqm_test::Point_2 P;
@@ -797,14 +812,24 @@ std::vector<Holed_shape> holed_shapes()
     {"T with a round hole", {P(1, 0), P(2, 0), P(2, 1), P(3, 1), P(3, 2), P(0, 2), P(0, 1), P(1, 1)}, 1.5, 1.5, 0.25, 2},
     {"U with a round hole", {P(0, 0), P(3, 0), P(3, 2), P(2, 2), P(2, 1), P(1, 1), P(1, 2), P(0, 2)}, 1.5, 0.5, 0.25, 2},
     {"staircase with a round hole", {P(0, 0), P(3, 0), P(3, 1), P(2, 1), P(2, 2), P(1, 2), P(1, 3), P(0, 3)}, 0.5, 0.5, 0.25, 2},
+    // corners on two loops (the rectangular hole's four corners are reflex) and a corner-free loop
+    {"plate with a rectangular and a round hole", {P(0, 0), P(4, 0), P(4, 2), P(0, 2)}, 3, 1, 0.3, 4,
+     {{P(1, 0.5), P(1, 1.5), P(2, 1.5), P(2, 0.5)}}},
   };
 }
 
 fqm_test::Soup holed_soup(const Holed_shape& shape, int surface)
 {
-  const fqm_test::Soup flat = fqm_test::planar_domain(shape.outer, {fqm_test::circle(shape.cx, shape.cy, shape.r, 24)}, 0.1);
+  std::vector<std::vector<fqm_test::Point_2> > holes = shape.other_holes;
+  holes.push_back(fqm_test::circle(shape.cx, shape.cy, shape.r, 24));
+  const fqm_test::Soup flat = fqm_test::planar_domain(shape.outer, holes, 0.1);
   if(surface == 1) return bent(flat, 1.5);
   if(surface == 2) return fqm_test::mapped(flat, [](const fqm_test::Point_3& p) { return fqm_test::on_saddle(p, 0.15, 1., 1.); });
+  if(surface == 3) return fqm_test::mapped(flat, [](const fqm_test::Point_3& p) { return fqm_test::on_sphere(p, 4., 1., 1.); });
+  if(surface == 4)
+    return fqm_test::mapped(flat, [](const fqm_test::Point_3& p) {
+      return fqm_test::Point_3(p.x(), p.y(), 0.12 * std::sin(2 * (p.x() - 1)) * std::sin(2 * (p.y() - 1)));
+    });
   return flat;
 }
 
@@ -876,33 +901,28 @@ BOOST_AUTO_TEST_CASE(tree_map_with_a_round_hole)
   }
 }
 
-// The entry point on the parts with a round hole (L, T, U, staircase), flat, bent onto a cylinder
-// and on a saddle, on both mesh types: status OK with the tree target, the output contract, every
+// The entry point on the parts with a round hole (L, T, U, staircase, a plate with a rectangular
+// hole next to the round one), flat, bent onto a cylinder, on a saddle, a sphere (radius 4) and a
+// wavy sheet z = 0.12 sin 2x sin 2y, on both mesh types: status OK with the tree target, the output contract, every
 // corner with its 2 - n quads (3 at each reflex corner), interior defects adding up to -2Q = 4
-// (two simple zeros: valence-6 vertices), c1 = 0, min scaled Jacobian >= 0.5, max aspect <= 4.
+// (two simple zeros: valence-6 vertices), c1 = 0 (least squares with the rectangular hole), min
+// scaled Jacobian >= 0.5, max aspect <= 4.
 BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_with_a_round_hole, Mesh, fqm_test::Mesh_types)
 {
   for(const Holed_shape& shape : holed_shapes())
-    for(int surface = 0; surface < 3; ++surface) {
-      const std::string label = shape.name + (surface == 0 ? " flat" : surface == 1 ? " on a cylinder" : " on a saddle");
+    for(int surface = 0; surface < 5; ++surface) {
+      const char* where[] = {" flat", " on a cylinder", " on a saddle", " on a sphere", " wavy"};
+      const std::string label = shape.name + where[surface];
       const Mesh m = fqm_test::to_mesh<Mesh>(holed_soup(shape, surface));
       Mesh quads;
       const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, quads);
       BOOST_REQUIRE_MESSAGE(r.ok(), label << ": " << FQM::status_name(r.status) << ": " << r.message);
-      BOOST_TEST_MESSAGE("ROW | " << label << " | tagging " << r.tagging << " | " << r.number_of_quads << " quads | "
-                         << r.number_of_singularities << " singular | min SJ " << r.min_scaled_jacobian << " | mean SJ "
-                         << r.mean_scaled_jacobian << " | edge CV " << FQM::edge_length_variation(quads) << " | max aspect "
-                         << r.max_aspect_ratio << " | |c1| " << r.tree_harmonic_map.initial_max_abs_c1 << " -> "
-                         << r.tree_harmonic_map.max_abs_c1 << " | " << r.timings.total << " s | " << r.target_graph);
+      print_row(label, r, quads);
       BOOST_CHECK(r.all_corners_preserved);
-      std::size_t reflex = 0;
-      for(const auto& c : r.corners)
-        if(c.target == -1) {
-          ++reflex;
-          BOOST_CHECK_EQUAL(c.quads, 3);
-        }
-      BOOST_CHECK_EQUAL(reflex, shape.reflex);
-      BOOST_CHECK_LE(r.tree_harmonic_map.max_abs_c1, 1e-9);
+      check_reflex_corners(r, shape);
+      // one cornered loop: as many conditions as unknowns, met exactly; with the rectangular hole two
+      // more conditions than unknowns (the cover has genus 1, periods not solved): least squares
+      BOOST_CHECK_LE(r.tree_harmonic_map.max_abs_c1, shape.other_holes.empty() ? 1e-9 : 0.05);
       BOOST_CHECK_GE(r.min_scaled_jacobian, 0.5);
       BOOST_CHECK_LE(r.max_aspect_ratio, 4.);
       const auto q = FQM::evaluate_quad_mesh_quality(quads, m, FQM::Method::CORNER_PRESERVING, CGAL::parameters::default_values(),

@@ -98,7 +98,8 @@ struct Tree_harmonic_map_report
   std::vector<double> boundary_heights;
   /// the fits at the reflex corners for the heights chosen
   std::vector<Reflex_corner_fit> corners;
-  /// the largest `|c1|` at the reflex corners for equally spaced heights in the same order (the "before" value)
+  /// the largest `|c1|` at the reflex corners for the first heights (the "before" value): equally spaced heights
+  /// in the order of the chosen ones, or, next to round holes, the heights solved with the holes free
   double initial_max_abs_c1 = std::numeric_limits<double>::quiet_NaN();
   /// the largest `|c1|` at the reflex corners for the heights chosen
   double max_abs_c1 = std::numeric_limits<double>::quiet_NaN();
@@ -1090,9 +1091,9 @@ Tree_harmonic_map_report compute_cover_tree_harmonic_map(const Partial_double_co
 
 /*!
   \ingroup PkgFoliationQuadMeshingRef
-  \brief chooses the target tree of a surface with reflex corners on its one cornered loop and
-  corner-free loops (round holes: `Q < 0`, interior zeros), and computes the harmonic map from
-  the partial double cover into it (steps 4 and 5 beyond the star).
+  \brief chooses the target tree of a surface with reflex corners and corner-free loops (round
+  holes: `Q < 0`, interior zeros), and computes the harmonic map from the partial double cover
+  into it (steps 4 and 5 beyond the star).
 
   A corner-free loop has two copies on the cover, swapped by the sheet swap; its leaves circle
   the hole, so the map is no longer the lift of one height on the sheet, and the height method
@@ -1116,11 +1117,13 @@ Tree_harmonic_map_report compute_cover_tree_harmonic_map(const Partial_double_co
   The tree is then `J` with the two legs subdivided at the boundaries' heights and the holes'
   legs; `cover_map` is the one-sheet map copied to both sheets, the holes' legs swapped on sheet
   `1`, as points of `tree`. `compute_cover_tree_foliation_structure()` reads it back as the star
-  centred at `J`.
+  centred at `J`. With corners on several loops (a rectangular hole next to a round one) the
+  graph of `compute_reflex_corner_foliation()` has cycles whose two strips span the same heights
+  (period 0); on the star they lie on one leg, so the tree returned is that graph with its
+  cycles folded, and step 6 separates the strips again (they are different cylinders).
 
   \param report the feasibility analysis (with `allow_concave_corners(true)`)
-  \param cover the partial double cover: one cornered loop, with reflex corners, and at least one
-     corner-free loop
+  \param cover the partial double cover: reflex corners, and at least one corner-free loop
   \param tree receives the tree
   \param cover_map receives the map, indexed by the vertices of `cover.mesh()`
   \param np optional named parameters: `reflex_fit_rings` and `reflex_level_tolerance` of
@@ -1143,7 +1146,6 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
   const auto t0 = std::chrono::steady_clock::now();
   Tree_harmonic_map_report r;
   if(cover.status() != Status::OK) { r.message = "the partial double cover is not usable: " + cover.message(); return r; }
-  if(cover.cornered_loops().size() != 1) { r.message = "reflex corners next to corner-free loops need exactly one cornered loop"; return r; }
   const double leg_factor = choose_parameter(get_parameter(np, fqm_np::hole_leg_length), 0.5);
   if(!(leg_factor > 0) || !(leg_factor < 1e3)) { r.message = "hole_leg_length must be in (0, 1000)"; return r; }
   const std::size_t N = cover.number_of_boundaries();
