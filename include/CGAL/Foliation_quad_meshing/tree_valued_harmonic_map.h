@@ -1161,7 +1161,12 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
   if(!internal::reflex_corner_heights(report, cover, np, hole, t0, H0, corners, charts, h, u0, r)) return r;
   const std::size_t R = corners.size();
   if(R == 0) { r.message = "no reflex corner"; return r; }
-  if(!H0.solve(h, u0)) { r.status = Status::SOLVER_FAILED; r.message = "a back substitution failed"; return r; } // at the scaled heights
+  // u0 at the scaled heights (reflex_corner_heights() returns it before the scaling)
+  if(!H0.solve(h, u0) || !std::all_of(h.begin(), h.end(), [](double x) { return (std::isfinite)(x); })) {
+    r.status = Status::SOLVER_FAILED;
+    r.message = "the first heights are not finite (numerically degenerate triangles)";
+    return r;
+  }
   std::vector<char> pinned(N, 0);
   for(const auto& c : corners) pinned[c[2]] = 1;
   double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
@@ -1178,6 +1183,7 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
     const int b = cover.sheet_boundary_of(v);
     if(b >= 0 && hole[std::size_t(b)]) { sum += u0[std::size_t(v)]; count += 1; }
   }
+  if(!(count > 0)) { r.status = Status::INVALID_PARAMETER; r.message = "no vertex of the sheet lies on a corner-free loop"; return r; }
   double hJ = sum / count;
   for(std::size_t b = 0; b < N; ++b)
     if(pinned[b] && std::abs(hJ - h[b]) < 0.02 * range) hJ = h[b] + (hJ >= h[b] ? 0.02 : -0.02) * range;
@@ -1265,6 +1271,7 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
   // (4) Gauss-Newton on the pinned heights
   Eigen::VectorXd c;
   if(!evaluate(x, state, c)) { r.status = last.status; r.message = "the star map: " + last.message; return r; }
+  if(!c.allFinite()) { r.status = Status::SOLVER_FAILED; r.message = "the fits at the reflex corners are not finite"; return r; }
   has_state = true;
   r.initial_max_abs_c1 = c.cwiseAbs().maxCoeff();
   const double step = 1e-4 * range;
@@ -1301,6 +1308,7 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
     internal::Star_map_state s = state;
     Eigen::VectorXd cf;
     if(!evaluate(x, s, cf)) { r.status = last.status; r.message = "the star map: " + last.message; return r; }
+    if(!cf.allFinite()) { r.status = Status::SOLVER_FAILED; r.message = "the fits at the reflex corners are not finite"; return r; }
     state = s;
   }
 
