@@ -315,8 +315,9 @@ int main(int argc, char** argv)
       std::vector<FQM::Tree_point> sheet_map, cover_map;
       std::vector<double> heights;
       // a corner-free loop (a round hole) has partnered legs: the map is solved on the star read off the tree
-      const bool holes = std::any_of(cover.boundaries().begin(), cover.boundaries().end(),
-                                     [&](const auto& b) { return b.partner != std::size_t(&b - &cover.boundaries()[0]); });
+      const bool holes = std::any_of(cover.boundaries().begin(), cover.boundaries().end(), [](const auto& b) {
+        return b.kind == FQM::Partial_double_cover<Mesh>::Boundary_kind::CORNER_FREE_LOOP;
+      });
       const auto tm = holes ? FQM::compute_reflex_corner_foliation_with_holes(report, cover, graph, cover_map)
                             : FQM::compute_reflex_corner_foliation(report, cover, graph, sheet_map);
       std::cout << "  metric graph: " << tm.message << "\n";

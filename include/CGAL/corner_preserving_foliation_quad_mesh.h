@@ -757,8 +757,7 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   Partial_double_cover<TriangleMesh, GT> cover;
   if(!ep_make_cover(tm, report, tagging, np, cover, run)) return;
   const auto cnp = ep_cover_parameters(cover, np);
-  bool with_holes = false;
-  for(std::size_t b = 0; b < cover.number_of_boundaries(); ++b) with_holes = with_holes || cover.boundaries()[b].partner != b;
+  const bool with_holes = internal::has_corner_free_loops(cover);
 
   // Steps 4 to 7, the boundary heights within `level_tolerance` of the height range grouped.
   auto attempt = [&](double level_tolerance, Ep_run<QuadMesh>& out) {

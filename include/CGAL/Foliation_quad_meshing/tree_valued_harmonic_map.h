@@ -579,16 +579,25 @@ inline double seconds_from(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// `true` iff the cover has a boundary that is a corner-free loop (a hole's copy on one sheet,
+// swapped with its partner), which the height method cannot describe.
+template <typename Cover>
+bool has_corner_free_loops(const Cover& cover)
+{
+  for(const auto& b : cover.boundaries())
+    if(b.kind == Cover::Boundary_kind::CORNER_FREE_LOOP) return true;
+  return false;
+}
+
 // Checks that the cover is in the class handled here: every boundary swap-invariant (no
 // corner-free loop), so the sheet swap acts trivially on the tree.
 template <typename Cover>
 std::string check_tree_cover(const Cover& cover)
 {
   if(cover.status() != Status::OK) return "the partial double cover is not usable: " + cover.message();
-  for(const auto& b : cover.boundaries())
-    if(b.partner != std::size_t(&b - &cover.boundaries()[0]))
-      return "the cover has corner-free loops (holes): their two copies need partnered legs, not supported by the tree "
-             "map yet";
+  if(has_corner_free_loops(cover))
+    return "the cover has corner-free loops (holes): their two copies need partnered legs, see "
+           "compute_reflex_corner_foliation_with_holes()";
   return "";
 }
 
@@ -645,14 +654,14 @@ Tree_harmonic_map_report one_sheet_tree_map(const Cover& cover, Sheet_height_pro
 // The boundary heights of compute_reflex_corner_foliation() (see there), for the boundaries of
 // the cover not marked in `neumann`; the marked ones (corner-free loops) are left free in `H`
 // and get height 0. Fills `H`, the reflex corners and their charts, `heights` (one per boundary
-// of the cover), the height `u` on S and, in `r`, the timings, the singular values of the
-// reduced conditions and the "before" c1. Returns false with r's status and message on failure.
+// of the cover) and, in `r`, the timings, the singular values of the reduced conditions and the
+// "before" c1. Returns false with r's status and message on failure.
 template <typename TriangleMesh, typename Cover, typename NamedParameters>
 bool reflex_corner_heights(const Feasibility_report<TriangleMesh>& report, const Cover& cover, const NamedParameters& np,
                            const std::vector<char>& neumann, std::chrono::steady_clock::time_point t0,
                            Sheet_height_problem& H, std::vector<std::array<std::size_t, 3> >& corners,
                            std::vector<Reflex_corner_chart>& charts, std::vector<double>& heights,
-                           std::vector<double>& u, Tree_harmonic_map_report& r)
+                           Tree_harmonic_map_report& r)
 {
   typedef typename Cover::Vertex Vertex;
   using parameters::choose_parameter;
@@ -752,7 +761,7 @@ bool reflex_corner_heights(const Feasibility_report<TriangleMesh>& report, const
   if(h[0] > mean) for(double& x : h) x = -x;
   const double hmin = *std::min_element(h.begin(), h.end());
   for(double& x : h) x -= hmin;
-  u.assign(H.n, 0.);
+  std::vector<double> u(H.n, 0.); // for the scale only
   for(std::size_t j = 0; j < N; ++j)
     for(std::size_t i = 0; i < H.n; ++i) u[i] += h[j] * phi[j][i];
   double area = 0;
@@ -955,7 +964,7 @@ Tree_harmonic_map_report compute_reflex_corner_foliation(const Feasibility_repor
   internal::Sheet_height_problem H;
   std::vector<internal::Reflex_corner_chart> charts;
   std::vector<double> h, u;
-  if(!internal::reflex_corner_heights(report, cover, np, std::vector<char>(), t0, H, corners, charts, h, u, r)) return r;
+  if(!internal::reflex_corner_heights(report, cover, np, std::vector<char>(), t0, H, corners, charts, h, r)) return r;
   const std::size_t R = corners.size();
 
   Tree_harmonic_map_report m = internal::one_sheet_tree_map(cover, H, h, u, tree, out);
@@ -1150,18 +1159,18 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
   if(!(leg_factor > 0) || !(leg_factor < 1e3)) { r.message = "hole_leg_length must be in (0, 1000)"; return r; }
   const std::size_t N = cover.number_of_boundaries();
   std::vector<char> hole(N, 0);
-  for(std::size_t b = 0; b < N; ++b) hole[b] = cover.boundaries()[b].partner != b ? 1 : 0;
-  if(std::find(hole.begin(), hole.end(), 1) == hole.end()) { r.message = "the cover has no corner-free loop"; return r; }
+  if(!internal::has_corner_free_loops(cover)) { r.message = "the cover has no corner-free loop"; return r; }
+  for(std::size_t b = 0; b < N; ++b) hole[b] = cover.boundaries()[b].kind == Cover::Boundary_kind::CORNER_FREE_LOOP;
 
   // (1) the cornered loop's heights, the holes free
   internal::Sheet_height_problem H0;
   std::vector<std::array<std::size_t, 3> > corners;
   std::vector<internal::Reflex_corner_chart> charts;
   std::vector<double> h, u0;
-  if(!internal::reflex_corner_heights(report, cover, np, hole, t0, H0, corners, charts, h, u0, r)) return r;
+  if(!internal::reflex_corner_heights(report, cover, np, hole, t0, H0, corners, charts, h, r)) return r;
   const std::size_t R = corners.size();
   if(R == 0) { r.message = "no reflex corner"; return r; }
-  // u0 at the scaled heights (reflex_corner_heights() returns it before the scaling)
+  // the first height, whose mean on the holes places the junction
   if(!H0.solve(h, u0) || !std::all_of(h.begin(), h.end(), [](double x) { return (std::isfinite)(x); })) {
     r.status = Status::SOLVER_FAILED;
     r.message = "the first heights are not finite (numerically degenerate triangles)";
@@ -1224,12 +1233,7 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
   }
   const Metric_star_graph star = make_metric_star_graph(partner_legs, parameters::boundary_weights(lengths));
   if(star.status != Status::OK) { r.status = Status::INVALID_PARAMETER; r.message = "the star: " + star.message; return r; }
-  internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > P;
-  internal::build_one_sheet_problem(cover, np, P);
-  std::vector<int> sheet_boundary(S.number_of_vertices(), -1);
-  for(Vertex v : vertices(S)) sheet_boundary[std::size_t(v)] = cover.sheet_boundary_of(v);
-
-  // the pinned groups (equal heights) and the evaluation of the conditions for their heights
+  // the pinned groups (equal heights): their heights `x` are the unknowns
   std::vector<std::size_t> group(N, std::size_t(-1));
   std::vector<double> x;
   for(std::size_t b = 0; b < N; ++b) {
@@ -1238,20 +1242,31 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
       if(pinned[a] && h[a] == h[b]) group[b] = group[a];
     if(group[b] == std::size_t(-1)) { group[b] = x.size(); x.push_back(h[b]); }
   }
+  auto boundary_height = [&](std::size_t b, const std::vector<double>& xs) {
+    return hole[b] ? hJ + leg_of_hole[b] : pinned[b] ? xs[group[b]] : h[b];
+  };
+  // the one-sheet problem with every boundary at its leg and distance from J; the pinned
+  // boundaries' vertices (sheet vertex, boundary) are moved by each evaluation
+  internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > P;
+  internal::build_one_sheet_problem(cover, np, P);
+  P.P.fixed_t.assign(P.P.fixed.size(), 0.);
+  std::vector<std::pair<std::size_t, std::size_t> > pinned_vertices;
+  for(Vertex v : vertices(S)) {
+    const int b = cover.sheet_boundary_of(v);
+    if(b < 0) continue;
+    const std::size_t i = std::size_t(v), bb = std::size_t(b);
+    P.P.fixed[i] = int(leg[bb]);
+    P.P.fixed_t[i] = hole[bb] ? leg_of_hole[bb] : std::abs(boundary_height(bb, x) - hJ);
+    if(pinned[bb]) pinned_vertices.emplace_back(i, bb);
+  }
+
+  // the conditions for the pinned heights `xs`, the map solved from `s`
   internal::Star_map_state state;
   bool has_state = false;
   Harmonic_map_report last;
   std::vector<double> u(S.number_of_vertices(), 0.);
   auto evaluate = [&](const std::vector<double>& xs, internal::Star_map_state& s, Eigen::VectorXd& c) {
-    P.P.fixed_t.assign(P.P.fixed.size(), 0.);
-    for(std::size_t i = 0; i < P.P.fixed.size(); ++i) {
-      const int b = sheet_boundary[i];
-      if(b < 0) continue;
-      const std::size_t bb = std::size_t(b);
-      const double hb = hole[bb] ? hJ + leg_of_hole[bb] : pinned[bb] ? xs[group[bb]] : h[bb];
-      P.P.fixed[i] = int(leg[bb]);
-      P.P.fixed_t[i] = hole[bb] ? leg_of_hole[bb] : std::abs(hb - hJ);
-    }
+    for(const auto& vb : pinned_vertices) P.P.fixed_t[vb.first] = std::abs(boundary_height(vb.second, xs) - hJ);
     const internal::Star_map_state start = s;
     last = P.solve(star, has_state, [&](std::size_t i) {
       Star_point q;
@@ -1324,7 +1339,7 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
     node[std::size_t(l)].push_back(J);
   }
   std::vector<double> hb(N);
-  for(std::size_t b = 0; b < N; ++b) hb[b] = hole[b] ? hJ + leg_of_hole[b] : pinned[b] ? x[group[b]] : h[b];
+  for(std::size_t b = 0; b < N; ++b) hb[b] = boundary_height(b, x);
   for(int l = 0; l < 2; ++l) {
     std::vector<double> d;
     for(std::size_t b = 0; b < N; ++b)
@@ -1338,19 +1353,17 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
       dist[std::size_t(l)].push_back(dd);
     }
   }
+  std::vector<std::size_t> tree_edge_of_leg(lengths.size(), 0); // for the holes' legs
   for(std::size_t b = 0; b < N; ++b) {
     if(hole[b]) {
       tree.boundary_node[b] = tree.add_node(hb[b]);
-      hole_leg[b] = tree.add_edge(J, tree.boundary_node[b]); // now the tree edge of the copy
+      tree_edge_of_leg[leg[b]] = tree.add_edge(J, tree.boundary_node[b]);
       continue;
     }
     const std::vector<double>& d = dist[leg[b]];
     const std::size_t k = std::size_t(std::find(d.begin(), d.end(), std::abs(hb[b] - hJ)) - d.begin());
     tree.boundary_node[b] = node[leg[b]][k];
   }
-  std::vector<std::size_t> tree_edge_of_leg(lengths.size(), 0);
-  for(std::size_t b = 0; b < N; ++b)
-    if(hole[b]) tree_edge_of_leg[leg[b]] = hole_leg[b];
   auto to_tree = [&](int label, double t) {
     Tree_point q;
     if(label < 0) { // the centre J: the lower end of leg 0's first edge
@@ -1382,12 +1395,10 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
   r.energy = 2 * last.energy;
   r.boundary_heights = hb;
   r.max_abs_c1 = 0;
-  r.corners.clear();
   for(std::size_t p = 0; p < R; ++p) {
     r.corners.push_back(charts[p].evaluate(u));
     r.max_abs_c1 = (std::max)(r.max_abs_c1, std::abs(r.corners.back().coefficients[0]));
   }
-  r.number_of_unresolved_vertices = 0;
   std::ostringstream msg;
   msg << "reflex-corner tree with holes' legs at a junction: " << tree.describe() << "; max |c1| " << r.max_abs_c1
       << " (first heights: " << r.initial_max_abs_c1 << "); energy " << r.energy << "; " << last.message;
