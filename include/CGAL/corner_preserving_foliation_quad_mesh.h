@@ -102,6 +102,9 @@ struct Tagging_candidate
   /// the star, also when it failed (`star_weights` then holds the heights of the cover's
   /// boundaries in the graph, or nothing if the graph could not be built)
   bool metric_tree = false;
+  /// for the metric tree or graph: the largest `|c1|` at the reflex corners of its map
+  /// (`Tree_harmonic_map_report::max_abs_c1`); NaN for the star
+  double max_abs_c1 = std::numeric_limits<double>::quiet_NaN();
   /// the star weights used, one per boundary of the surface foliated
   std::vector<double> star_weights;
   /// `true` iff the weights were chosen by `Foliation_quad_meshing::choose_star_weights()`
@@ -304,6 +307,13 @@ inline std::string ep_candidate_name(const Tagging_candidate& c)
   return (c.tagging >= 0 ? "tagging " + std::to_string(c.tagging) + " with " : std::string()) + weights;
 }
 
+// is_better_tagging(): `true` iff `c` is a metric-graph map whose reflex-corner conditions hold
+inline bool ep_exact_reflex_corners(const Tagging_candidate& c) { return c.metric_tree && c.max_abs_c1 <= 1e-9; }
+
+// is_better_tagging(): the shape targets a candidate's every quad should meet
+constexpr double ep_target_scaled_jacobian = 0.6;
+constexpr double ep_target_aspect_ratio = 3;
+
 } // namespace internal
 
 /*!
@@ -316,8 +326,18 @@ inline std::string ep_candidate_name(const Tagging_candidate& c)
   -# a candidate whose pipeline succeeded beats one that failed;
   -# a quad mesh that satisfies the output contract (`Quad_mesh_quality::satisfies_output_contract()`)
      beats one that does not;
+  -# for reflex corners, a map whose conditions at the reflex corners hold (`max_abs_c1` at most
+     `1e-9`) beats one that solves them in the least-squares sense only (a tagging that gives two
+     reflex corners of a T one pinned node, on a curved T: `|c1|` `5.6e-4`);
   -# one that meets the quality bar (`Tagging_candidate::meets_quality_bar()`: minimum scaled
      Jacobian at least `0.3`, maximum aspect ratio at most `4`) beats one that does not;
+  -# if both have a minimum scaled Jacobian of at least `0.5` and a maximum aspect ratio of at
+     most `4`, but only one has every quad within the shape targets (minimum scaled Jacobian at
+     least `0.6`, maximum aspect ratio at most `3`), that one, unless the other's edge-length
+     variation is lower by more than `0.1`: the trade of even sizes against a few bad quads
+     (measured on the bundled plate with two holes: tagging 1 has variation 0.267 and every quad
+     within the targets, tagging 2 has 0.240 and a ring of quads of aspect ratio 3.7 around the
+     round hole; the next rule alone would keep tagging 2);
   -# if both have a minimum scaled Jacobian of at least `0.5` and a maximum aspect ratio of at
      most `4` (good quads either way), the more even quad sizes: the lower coefficient of
      variation of the edge lengths, unless the two differ by at most `0.01` (measured on a plate
@@ -344,6 +364,10 @@ inline bool is_better_tagging(const Tagging_candidate& a, const Tagging_candidat
   const auto good = [](const Tagging_candidate& c) {
     return c.quality.min_scaled_jacobian >= 0.5 && c.quality.max_aspect_ratio <= 4;
   };
+  const auto on_target = [](const Tagging_candidate& c) {
+    return c.quality.min_scaled_jacobian >= internal::ep_target_scaled_jacobian &&
+           c.quality.max_aspect_ratio <= internal::ep_target_aspect_ratio;
+  };
   if(a.ok() != b.ok()) {
     decide(a.ok(), "only " + name(a.ok() ? a : b) + " succeeded");
   } else if(!a.ok()) {
@@ -351,9 +375,22 @@ inline bool is_better_tagging(const Tagging_candidate& a, const Tagging_candidat
   } else if(a.quality.satisfies_output_contract() != b.quality.satisfies_output_contract()) {
     decide(a.quality.satisfies_output_contract(), "only " + name(a.quality.satisfies_output_contract() ? a : b) +
                                                     " gives a quad mesh that passes the output contract");
+  } else if(internal::ep_exact_reflex_corners(a) != internal::ep_exact_reflex_corners(b)) {
+    decide(internal::ep_exact_reflex_corners(a), "only " + name(internal::ep_exact_reflex_corners(a) ? a : b) +
+                                                   " meets the conditions at the reflex corners (|c1| <= 1e-9)");
   } else if(a.meets_quality_bar() != b.meets_quality_bar()) {
     decide(a.meets_quality_bar(), "only " + name(a.meets_quality_bar() ? a : b) +
                                     " meets the quality bar (minimum scaled Jacobian >= 0.3, maximum aspect ratio <= 4)");
+  } else if(good(a) && good(b) && on_target(a) != on_target(b) &&
+            (on_target(a) ? a : b).edge_length_variation <= (on_target(a) ? b : a).edge_length_variation + 0.1) {
+    const bool ab = on_target(a);
+    std::ostringstream s;
+    s << "only " << name(ab ? a : b) << " has every quad within the shape targets (minimum scaled Jacobian "
+      << (ab ? a : b).quality.min_scaled_jacobian << " >= " << internal::ep_target_scaled_jacobian << ", maximum aspect ratio "
+      << (ab ? a : b).quality.max_aspect_ratio << " <= " << internal::ep_target_aspect_ratio
+      << "), at an edge-length variation at most 0.1 higher (" << (ab ? a : b).edge_length_variation << " vs "
+      << (ab ? b : a).edge_length_variation << ")";
+    decide(ab, s.str());
   } else if(good(a) && good(b) && std::abs(a.edge_length_variation - b.edge_length_variation) > 0.01) {
     const bool ab = a.edge_length_variation < b.edge_length_variation;
     std::ostringstream s;
@@ -437,6 +474,26 @@ struct Ep_run
   std::string target_graph;
   Tree_harmonic_map_report tree_harmonic_map;
 };
+
+// `true` iff the checks of the output contract that depend on the connectivity alone pass
+// (Quad_mesh_quality::is_structurally_valid() but for the inverted corners).
+inline bool ep_connectivity_passes(const Quad_mesh_quality& q)
+{
+  return q.pure_quads && q.manifold && q.number_of_components == 1 && q.euler_characteristic == q.input_euler_characteristic &&
+         q.number_of_boundary_loops == q.input_number_of_boundary_loops && q.odd_interior_vertices == 0 &&
+         q.interior_defect + q.boundary_defect == q.expected_defect && q.preserved_corners == q.number_of_corners;
+}
+
+// Forgets what steps 4 to 7 recorded in `run` (they append), before they run again on the same cover.
+template <typename QuadMesh>
+void ep_clear_steps(Ep_run<QuadMesh>& run)
+{
+  run.candidate.number_of_size_refinements = 0;
+  run.heights.clear();
+  run.circumferences.clear();
+  run.zero_orders.clear();
+  run.zeros_on_glued = 0;
+}
 
 template <typename Point_3, typename QuadMesh>
 void ep_record_foliation(const Foliation_structure<Point_3>& fs, Ep_run<QuadMesh>& run)
@@ -572,14 +629,25 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
     run.candidate.status = run.quad_extraction.status;
     run.candidate.message = run.quad_extraction.message;
     if(!run.quad_extraction.ok()) return false;
+    auto evaluate = [&]() {
+      t = std::chrono::steady_clock::now();
+      run.candidate.quality = evaluate_quad_mesh_quality_against(run.quads, tm, report, parameters::default_values(), np);
+      run.candidate.timings.quality += ep_seconds(t);
+    };
+    evaluate();
+    // The pass moves vertices only: a mesh whose connectivity fails the contract (valences,
+    // corners, topology) fails it after the pass too, and loses to any mesh that passes.
     if(parameters::choose_parameter(parameters::get_parameter(np, fqm_np::smooth_quad_mesh), true)) {
-      run.candidate.smoothing = smooth_quad_mesh(
-        run.quads, tm, parameters::quad_vertex_kind_map(boost::make_assoc_property_map(run.vertex_kind)), np);
-      run.candidate.timings.smoothing += run.candidate.smoothing.time;
+      if(ep_connectivity_passes(run.candidate.quality)) {
+        run.candidate.smoothing = smooth_quad_mesh(
+          run.quads, tm, parameters::quad_vertex_kind_map(boost::make_assoc_property_map(run.vertex_kind)), np);
+        run.candidate.timings.smoothing += run.candidate.smoothing.time;
+        evaluate();
+      } else {
+        run.candidate.smoothing = Quad_mesh_smoothing_report();
+        run.candidate.smoothing.message = "not smoothed: the connectivity fails the output contract";
+      }
     }
-    t = std::chrono::steady_clock::now();
-    run.candidate.quality = evaluate_quad_mesh_quality_against(run.quads, tm, report, parameters::default_values(), np);
-    run.candidate.timings.quality += ep_seconds(t);
     return true;
   };
   auto wants_finer = [&]() {
@@ -741,6 +809,12 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   ep_extract_on_cover(tm, report, input, report.number_of_concave_corners, cover, fs, np, cnp, run);
 }
 
+// ep_run_reflex_steps() lengthens the holes' legs once when the shortest is below this fraction of
+// the row height, to at most this factor of the holes' radii (measured: bundled plate with two
+// holes 0.51 -> 0.98, L bracket with a hole 0.43 -> 1.17)
+constexpr double ep_hole_leg_row_fraction = 0.75;
+constexpr double ep_hole_leg_max_factor = 2;
+
 // Steps 3 to 7 of the corner-preserving method on an input with reflex corners (n = -1) (user
 // manual, "Target graphs beyond the star"): the target is the metric tree or graph whose lengths
 // make every reflex corner's singular coefficient c1 vanish (next to round holes: the tree with
@@ -759,8 +833,10 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   const auto cnp = ep_cover_parameters(cover, np);
   const bool with_holes = internal::has_corner_free_loops(cover);
 
-  // Steps 4 to 7, the boundary heights within `level_tolerance` of the height range grouped.
-  auto attempt = [&](double level_tolerance, Ep_run<QuadMesh>& out) {
+  // Steps 4 to 7, the boundary heights within `level_tolerance` of the height range grouped, the
+  // holes' legs `leg_factor` times their radius.
+  auto attempt = [&](double level_tolerance, double leg_factor, Ep_run<QuadMesh>& out) {
+    out.candidate.metric_tree = true;
     // Steps 4 and 5: the graph and its lengths (the reflex-corner conditions), then the map on the cover.
     auto t = std::chrono::steady_clock::now();
     Metric_tree tree;
@@ -769,7 +845,8 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
     Tree_harmonic_map_report cover_report;
     if(with_holes) { // corner-free loops: the star solver with pinned boundaries, on both sheets at once
       out.tree_harmonic_map = compute_reflex_corner_foliation_with_holes(
-        report, cover, tree, cover_map, parameters::reflex_level_tolerance(np, level_tolerance));
+        report, cover, tree, cover_map,
+        parameters::hole_leg_length(parameters::reflex_level_tolerance(np, level_tolerance), leg_factor));
       cover_report = out.tree_harmonic_map;
     } else {
       out.tree_harmonic_map =
@@ -782,6 +859,7 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
     out.candidate.timings.harmonic_map += ep_seconds(t);
     if(!cover_report.ok()) return ep_fail(out, cover_report.status, "tree harmonic map", cover_report.message);
     out.target_graph = tree.describe();
+    out.candidate.max_abs_c1 = out.tree_harmonic_map.max_abs_c1;
     out.candidate.star_weights = out.tree_harmonic_map.boundary_heights;
     out.harmonic_map.status = Status::OK;
     out.harmonic_map.energy = cover_report.energy;
@@ -798,7 +876,8 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
     ep_extract_on_cover(tm, report, input, 0, cover, fs, np, cnp, out); // every corner exact: nothing tolerated
   };
   const double tolerance = choose_parameter(get_parameter(np, fqm_np::reflex_level_tolerance), 1e-3);
-  attempt(tolerance, run);
+  const double leg_factor = choose_parameter(get_parameter(np, fqm_np::hole_leg_length), 0.5);
+  attempt(tolerance, leg_factor, run);
 
   // Two pinned levels closer than half a row cannot both be kept by the quantisation: the layer
   // between them gets no row and the reflex corners on them lose a quad (on curved surfaces the
@@ -814,12 +893,35 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
       // passes the contract, rebuilt in `run` (deterministic)
       Ep_run<QuadMesh> snapped;
       snapped.candidate.tagging = tagging;
-      attempt(snap, snapped);
+      attempt(snap, leg_factor, snapped);
       if(snapped.candidate.quality.satisfies_output_contract()) {
-        run.candidate.number_of_size_refinements = 0;
-        attempt(snap, run);
+        ep_clear_steps(run);
+        attempt(snap, leg_factor, run);
         run.tree_harmonic_map.message += "; boundary heights within half a row grouped (reflex_level_tolerance " +
                                          std::to_string(snap) + ")";
+      }
+    }
+  }
+
+  // A hole's cylinder is as high as its leg, and gets at least one row: a leg much lower than the
+  // row height `delta` makes a ring of flat quads around the hole (on the bundled plate with two
+  // holes, legs of 0.51 delta gave aspect ratio 3.9). Once, the legs are then lengthened to one
+  // row, and that map is kept if `is_better_tagging()` prefers it. (The row height grows with the
+  // legs, through the flat area, so the ring gets nearer to one row, not exactly one.)
+  if(with_holes && run.candidate.ok() && parameters::is_default_parameter<NamedParameters, fqm_np::hole_leg_length_t>::value) {
+    const std::vector<double>& legs = run.tree_harmonic_map.hole_leg_lengths;
+    double shortest = std::numeric_limits<double>::infinity();
+    for(double e : legs) if(e > 0) shortest = (std::min)(shortest, e);
+    const double delta = run.quad_extraction.delta;
+    if(std::isfinite(shortest) && delta > 0 && shortest < ep_hole_leg_row_fraction * delta) {
+      const double longer = (std::min)(leg_factor * delta / shortest, ep_hole_leg_max_factor);
+      Ep_run<QuadMesh> lengthened;
+      lengthened.candidate.tagging = tagging;
+      attempt(tolerance, longer, lengthened);
+      if(is_better_tagging(lengthened.candidate, run.candidate)) {
+        ep_clear_steps(run);
+        attempt(tolerance, longer, run);
+        run.tree_harmonic_map.message += "; holes' legs lengthened to one row (hole_leg_length " + std::to_string(longer) + ")";
       }
     }
   }
@@ -1314,9 +1416,10 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
       \cgalParamDefault{`0.45`}
     \cgalParamNEnd
     \cgalParamNBegin{smooth_quad_mesh}
-      \cgalParamDescription{if `true`, every quad mesh made is smoothed by `Foliation_quad_meshing::smooth_quad_mesh()`
-        (same connectivity, corners and zeros fixed, no quad made worse than scaled Jacobian `0.9`) before it is
-        measured and ranked; `Foliation_quad_mesh_result::smoothing` reports the measures before and after}
+      \cgalParamDescription{if `true`, every quad mesh made whose connectivity passes the output contract is
+        smoothed by `Foliation_quad_meshing::smooth_quad_mesh()` (same connectivity, corners and zeros fixed, no quad
+        made worse than scaled Jacobian `0.9` or more elongated than aspect ratio `2`) before it is measured and
+        ranked; `Foliation_quad_mesh_result::smoothing` reports the measures before and after}
       \cgalParamType{`bool`}
       \cgalParamDefault{`true`}
     \cgalParamNEnd

@@ -438,6 +438,43 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(concave_corners_opt_in, Mesh, fqm_test::Mesh_types
                                                  << r.max_aspect_ratio);
 }
 
+// The ranking's documented trade: a candidate with every quad within the shape targets (min SJ
+// >= 0.6, max aspect <= 3) beats one with more even sizes but bad quads, unless the other's
+// edge-length variation is lower by more than 0.1; among candidates on target, the variation decides.
+BOOST_AUTO_TEST_CASE(ranking_trades_even_sizes_against_bad_quads)
+{
+  auto candidate = [](double sj, double aspect, double cv) {
+    FQM::Tagging_candidate c;
+    c.status = FQM::Status::OK;
+    FQM::Quad_mesh_quality& q = c.quality;
+    q.number_of_faces = q.number_of_vertices = 100;
+    q.pure_quads = q.manifold = true;
+    q.number_of_components = 1;
+    q.number_of_boundary_loops = q.input_number_of_boundary_loops = 2;
+    q.number_of_corners = q.preserved_corners = 4;
+    q.min_scaled_jacobian = sj;
+    q.max_aspect_ratio = aspect;
+    c.edge_length_variation = cv;
+    c.number_of_quads = 100;
+    return c;
+  };
+  const auto on_target = candidate(0.74, 2.86, 0.267), ring = candidate(0.69, 3.73, 0.240); // the bundled plate's two taggings
+  BOOST_REQUIRE(on_target.quality.satisfies_output_contract() && ring.quality.satisfies_output_contract());
+  std::string why;
+  BOOST_TEST(FQM::is_better_tagging(on_target, ring, &why));
+  BOOST_TEST(!FQM::is_better_tagging(ring, on_target));
+  BOOST_TEST(why.find("shape targets") != std::string::npos);
+  // beyond the trade (variation 0.1 higher), the even sizes win
+  const auto uneven = candidate(0.74, 2.86, 0.345);
+  BOOST_TEST(FQM::is_better_tagging(ring, uneven));
+  BOOST_TEST(!FQM::is_better_tagging(uneven, ring));
+  // both on target: the variation decides; within 0.01, the scaled Jacobian
+  BOOST_TEST(FQM::is_better_tagging(candidate(0.65, 2.9, 0.20), candidate(0.95, 1.2, 0.25)));
+  BOOST_TEST(FQM::is_better_tagging(candidate(0.95, 1.2, 0.205), candidate(0.65, 2.9, 0.20)));
+  // below the "good" bar (min SJ 0.5) neither the trade nor the variation applies: the scaled Jacobian decides
+  BOOST_TEST(FQM::is_better_tagging(candidate(0.7, 2.5, 0.30), candidate(0.45, 2.0, 0.10)));
+}
+
 // The default tagging is the better one by the documented criterion; a forced one is used.
 BOOST_AUTO_TEST_CASE(default_tagging_is_the_better_one)
 {

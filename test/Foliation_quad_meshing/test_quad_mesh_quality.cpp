@@ -225,6 +225,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(smoothing_evens_a_perturbed_grid, P, Pairs)
   BOOST_TEST(r.mean_scaled_jacobian_after > r.mean_scaled_jacobian_before);
   BOOST_TEST(r.max_aspect_ratio_after < r.max_aspect_ratio_before);
   BOOST_TEST(std::abs(r.edge_length_variation_after - FQM::edge_length_variation(quads)) < 1e-15);
+  BOOST_TEST(r.max_aspect_ratio_after <= (std::max)(r.max_aspect_ratio_before, 2.) + 1e-12);
 
   // the structure: byte-identical connectivity, the same valences, the corners where they were
   BOOST_TEST(face_vertex_indices(quads) == connectivity);
@@ -283,6 +284,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(smoothing_on_a_cylinder, Mesh, Mesh_types)
   BOOST_TEST(r.edge_length_variation_after < 0.7 * r.edge_length_variation_before);
   BOOST_TEST(r.min_scaled_jacobian_after >= 0.9);
   BOOST_TEST(r.max_distance_to_surface <= 1e-9);
+  // no quad gets more elongated than the worst one before, or than aspect ratio 2
+  BOOST_TEST(r.max_aspect_ratio_after <= (std::max)(r.max_aspect_ratio_before, 2.) + 1e-12);
   const auto q1 = FQM::evaluate_quad_mesh_quality(quads, tris);
   BOOST_TEST(q1.is_structurally_valid());
   BOOST_TEST(q1.interior_valences == q0.interior_valences);

@@ -23,6 +23,7 @@
 #include <CGAL/property_map.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -57,7 +58,8 @@ struct Quad_mesh_smoothing_report
   bool ran = false;
   /// why the pass did not run (empty if it ran)
   std::string message;
-  /// the number of sweeps over the vertices (each visits the vertices whose neighbourhood changed)
+  /// the number of sweeps over the vertices (each visits the vertices whose neighbourhood changed;
+  /// see `smooth_quad_mesh()` for when they stop)
   std::size_t iterations = 0;
   /// interior vertices that relax on the surface (valence 4, not constrained)
   std::size_t number_of_free_vertices = 0;
@@ -97,8 +99,12 @@ struct Quad_mesh_smoothing_report
 
 namespace internal {
 
-// see smooth_quad_mesh(): a move may lower the worst scaled Jacobian around a vertex down to this value
+// see smooth_quad_mesh(): a move may lower the worst scaled Jacobian around a vertex down to this
+// value, and raise the worst aspect ratio up to this one
 constexpr double smoothing_scaled_jacobian_floor = 0.9;
+constexpr double smoothing_aspect_ratio_ceiling = 2;
+// see smooth_quad_mesh(): the sweeps stop when one improves no measure by this much (relative)
+constexpr double smoothing_relative_progress = 2e-3;
 
 // The border loops of the input as closed polylines parametrised by arc length, and the point
 // and the parameter of any point on them: boundary vertices slide in this parameter.
@@ -220,17 +226,28 @@ private:
   - the smallest scaled Jacobian (as in `evaluate_quad_mesh_quality()`) of the quads around the
     vertex does not decrease, or stays at least `0.9` (quads that good may trade some of their
     angle for even sizes: on a graded grid of rectangles, whose scaled Jacobians are all `1`,
-    every single move lowers one), and
+    every single move lowers one),
+  - the largest aspect ratio of the quads around the vertex does not increase, or stays at most
+    `2` (without this rule the pass made the worst quad of a plate with a hole more elongated,
+    1.75 -> 1.89, while evening the sizes), and
   - the lengths of the edges at the vertex get more even (their squared deviations from their
-    mean sum to no more than before), unless a quad around it is below `0.9` and the move raises
-    the smallest scaled Jacobian there (on a curved input the centroid only approximates the
-    even position: without this rule an exact grid bent onto a cylinder drifted by 2%);
+    mean sum to no more than before), unless the move repairs a bad quad: a quad around it is
+    below `0.9` and the move raises the smallest scaled Jacobian there, or above aspect ratio `2`
+    and the move lowers the largest aspect ratio there (on a curved input the centroid only
+    approximates the even position: without this rule an exact grid bent onto a cylinder
+    drifted by 2%);
 
-  otherwise half the step, then a quarter, are tried, and the vertex stays if neither is accepted. Hence no quad gets inverted and the minimum scaled
-  Jacobian of the mesh never decreases below the smaller of its value before the pass and `0.9`. The sweeps stop after
-  `number_of_iterations`, or when no vertex moved by more than `1e-4` times the mean edge length;
-  after the first sweep, only the vertices that moved in the previous sweep and their neighbours
-  are visited.
+  otherwise half the step, then a quarter, are tried, and the vertex stays if neither is accepted.
+  Hence no quad gets inverted, the minimum scaled Jacobian of the mesh never decreases below the
+  smaller of its value before the pass and `0.9`, and the maximum aspect ratio never increases
+  above the larger of its value before and `2`. After the first sweep, only the vertices that
+  moved (by more than `1e-4` times the mean edge length) in the previous sweep and their
+  neighbours are visited. The sweeps stop after `number_of_iterations`, when no vertex moved, or
+  when a sweep improved no measure by more than `0.2%`: the edge-length variation and the
+  maximum aspect ratio (relative), the minimum scaled Jacobian (by `0.002`). The sweeps converge
+  slowly: on a plate with a hole the edge-length variation went from 0.240 to 0.227 in the
+  5 sweeps this rule runs, and to 0.226 in the 31 sweeps until no vertex moved, at six times
+  the cost.
 
   The centroid of the neighbours is the position that evens the lengths of the edges at the
   vertex: the edge length variation and the aspect ratios go down where the quantisation made
@@ -350,28 +367,33 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
   auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), quads);
   typedef typename Surface::Face_tree::Point_and_primitive_id Nearest;
   std::vector<Vector_3> face_normal;
-  std::vector<double> face_min;
+  std::vector<double> face_min, face_aspect;
   std::vector<Nearest> face_nearest; // the input point nearest to the quad's centroid
   std::vector<Point_3> corners;
-  // adds `f` to `s` with the input's normal at its centroid (found from `hint` if not null)
-  auto add = [&](face_descriptor f, internal::Polygon_shape& s, Nearest& nearest, Vector_3& normal, const Nearest* hint) {
+  // the smallest scaled Jacobian and the aspect ratio of `f`, with the input's normal at its
+  // centroid (found from `hint` if not null); `f` is also added to `all` if not null
+  auto shape = [&](face_descriptor f, Nearest& nearest, Vector_3& normal, const Nearest* hint, internal::Polygon_shape* all) {
     corners.clear();
     for(vertex_descriptor w : vertices_around_face(halfedge(f, quads), quads)) corners.push_back(point(w));
     const Point_3 c = internal::polygon_centroid(corners);
     nearest = hint ? surface.face_tree.closest_point_and_primitive(c, *hint) : surface.face_tree.closest_point_and_primitive(c);
     normal = surface.normal_of(nearest.second);
-    return s.add(corners, normal);
+    internal::Polygon_shape s;
+    const double sj = s.add(corners, normal);
+    if(all) all->add(corners, normal);
+    return std::make_pair(sj, s.max_aspect_ratio);
   };
   auto measure = [&]() {
     internal::Polygon_shape all;
     const std::size_t n = faces(quads).size();
     face_normal.resize(n);
     face_min.resize(n);
+    face_aspect.resize(n);
     face_nearest.resize(n);
     std::size_t k = 0;
     for(face_descriptor f : faces(quads)) {
       put(face_index, f, k);
-      face_min[k] = add(f, all, face_nearest[k], face_normal[k], nullptr);
+      std::tie(face_min[k], face_aspect[k]) = shape(f, face_nearest[k], face_normal[k], nullptr, &all);
       ++k;
     }
     return all;
@@ -390,7 +412,7 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
   };
   std::vector<face_descriptor> around;
   std::vector<Vector_3> trial_normal;
-  std::vector<double> trial_min;
+  std::vector<double> trial_min, trial_aspect;
   std::vector<Nearest> trial_nearest;
   {
     const internal::Polygon_shape s = measure();
@@ -403,6 +425,22 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
   for(auto e : edges(quads))
     mean_edge += std::sqrt(CGAL::to_double(CGAL::squared_distance(point(source(e, quads)), point(target(e, quads)))));
   mean_edge /= double(edges(quads).size());
+
+  // The measures the stopping rule watches: edge-length variation, worst scaled Jacobian and
+  // aspect ratio of the current positions.
+  auto progress = [&]() {
+    double sum = 0, sum2 = 0;
+    for(auto e : edges(quads)) {
+      const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(point(source(e, quads)), point(target(e, quads)))));
+      sum += l;
+      sum2 += l * l;
+    }
+    const double n = double(edges(quads).size()), mean = sum / n;
+    return std::array<double, 3>{{std::sqrt((std::max)(0., sum2 / n - mean * mean)) / mean,
+                                  *std::min_element(face_min.begin(), face_min.end()),
+                                  *std::max_element(face_aspect.begin(), face_aspect.end())}};
+  };
+  std::array<double, 3> last = progress();
 
   // A sweep visits the vertices that moved in the previous one and their neighbours only: around
   // the others nothing moved by more than the stopping tolerance.
@@ -453,9 +491,14 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
       }
       // quads at least this good may trade their angles for even sizes (a graded grid of
       // rectangles has scaled Jacobian 1 everywhere: no move of one vertex keeps that)
-      double worst = std::numeric_limits<double>::infinity();
-      for(face_descriptor f : around) worst = (std::min)(worst, face_min[get(face_index, f)]);
+      double worst = std::numeric_limits<double>::infinity(), worst_aspect = 0;
+      for(face_descriptor f : around) {
+        worst = (std::min)(worst, face_min[get(face_index, f)]);
+        worst_aspect = (std::max)(worst_aspect, face_aspect[get(face_index, f)]);
+      }
       const double floor = (std::min)(worst, internal::smoothing_scaled_jacobian_floor);
+      // and quads at most this elongated may get more elongated, up to the ceiling
+      const double ceiling = (std::max)(worst_aspect, internal::smoothing_aspect_ratio_ceiling);
       const double spread = edge_spread(v);
       bool accepted = false;
       for(double lambda : {1., 0.5, 0.25}) {
@@ -463,18 +506,21 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
         else pos[i] = boundary.point(loop[i], from + s_now + lambda * (s_goal - s_now));
         trial_normal.resize(around.size());
         trial_min.resize(around.size());
+        trial_aspect.resize(around.size());
         trial_nearest.resize(around.size());
         for(std::size_t k = 0; k < around.size(); ++k) {
-          internal::Polygon_shape s;
           const std::size_t fk = get(face_index, around[k]);
-          trial_min[k] = add(around[k], s, trial_nearest[k], trial_normal[k], &face_nearest[fk]);
+          std::tie(trial_min[k], trial_aspect[k]) = shape(around[k], trial_nearest[k], trial_normal[k], &face_nearest[fk], nullptr);
         }
-        // kept if no quad around drops below the floor, and the edges at the vertex get more even
-        // (or, for bad quads, the worst one gets better): the centroid is only an approximation of
-        // the even position on a curved, faceted input, and an exact grid of it must not drift
+        // kept if no quad around drops below the floor or rises above the ceiling, and the edges
+        // at the vertex get more even (or, for bad quads, the worst one gets better): the centroid
+        // is only an approximation of the even position on a curved, faceted input, and an exact
+        // grid of it must not drift
         const double trial_worst = *std::min_element(trial_min.begin(), trial_min.end());
-        if(trial_worst >= floor &&
-           (edge_spread(v) <= spread || (worst < internal::smoothing_scaled_jacobian_floor && trial_worst > worst))) {
+        const double trial_worst_aspect = *std::max_element(trial_aspect.begin(), trial_aspect.end());
+        const bool repairs = (worst < internal::smoothing_scaled_jacobian_floor && trial_worst > worst) ||
+                             (worst_aspect > internal::smoothing_aspect_ratio_ceiling && trial_worst_aspect < worst_aspect);
+        if(trial_worst >= floor && trial_worst_aspect <= ceiling && (edge_spread(v) <= spread || repairs)) {
           accepted = true;
           if(lambda == 1.) ++r.accepted_moves;
           else ++r.shortened_moves;
@@ -483,6 +529,7 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
             const std::size_t fk = get(face_index, around[k]);
             face_normal[fk] = trial_normal[k];
             face_min[fk] = trial_min[k];
+            face_aspect[fk] = trial_aspect[k];
             face_nearest[fk] = trial_nearest[k];
           }
           if(std::sqrt(CGAL::to_double(CGAL::squared_distance(p, pos[i]))) > still) {
@@ -499,6 +546,14 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
       }
     }
     if(!moved) break;
+    // The sweeps converge slowly (on a plate with a hole: edge-length variation 0.240 -> 0.227
+    // in 5 sweeps, -> 0.226 in 31), so they stop once one improves no measure noticeably.
+    const std::array<double, 3> now = progress();
+    const bool improved = now[0] < (1 - internal::smoothing_relative_progress) * last[0] ||
+                          now[1] > last[1] + internal::smoothing_relative_progress ||
+                          now[2] < (1 - internal::smoothing_relative_progress) * last[2];
+    last = now;
+    if(!improved) break;
     active.swap(next_active);
     std::fill(next_active.begin(), next_active.end(), 0);
   }

@@ -96,6 +96,9 @@ struct Tree_harmonic_map_report
   double energy = std::numeric_limits<double>::quiet_NaN();
   /// the height of every boundary of the cover
   std::vector<double> boundary_heights;
+  /// next to round holes (`compute_reflex_corner_foliation_with_holes()`): the length of the leg of
+  /// every boundary of the cover on a corner-free loop, `0` for the other boundaries (empty otherwise)
+  std::vector<double> hole_leg_lengths;
   /// the fits at the reflex corners for the heights chosen
   std::vector<Reflex_corner_fit> corners;
   /// the largest `|c1|` at the reflex corners for the first heights (the "before" value): equally spaced heights
@@ -1394,6 +1397,7 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
   r.status = last.status;
   r.energy = 2 * last.energy;
   r.boundary_heights = hb;
+  r.hole_leg_lengths = leg_of_hole;
   r.max_abs_c1 = 0;
   for(std::size_t p = 0; p < R; ++p) {
     r.corners.push_back(charts[p].evaluate(u));
