@@ -13,6 +13,7 @@
 #include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
+#include <CGAL/Foliation_quad_meshing/internal/indexed_union_find.h>
 #include <CGAL/Foliation_quad_meshing/internal/quadratic_differential_cylinders.h>
 #include <CGAL/Foliation_quad_meshing/internal/quadratic_differential_refinement.h>
 
@@ -339,7 +340,7 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
   for(std::size_t j = 0; j < levels.size(); ++j) {
     const int a = levels[j].first;
     const double s = levels[j].second;
-    Union_find uf(nv);
+    Indexed_union_find uf(nv);
     std::vector<std::size_t> cand;
     for(auto e : edges(R)) {
       if(is_border(e, R)) continue;
@@ -379,8 +380,8 @@ void build_foliation_structure(Refined_foliation<Point_3>& W, const Metric_star_
     }
 
   // ---- (4) cylinders: faces connected across non-critical edges; vertex copies per face fan
-  Union_find fuf(nf);
-  Union_find corner(R.number_of_halfedges());
+  Indexed_union_find fuf(nf);
+  Indexed_union_find corner(R.number_of_halfedges());
   for(auto e : edges(R)) {
     if(is_border(e, R) || critical[std::size_t(e)]) continue;
     const Halfedge h = halfedge(e, R), o = opposite(h, R);
@@ -914,7 +915,7 @@ compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, 
   std::vector<long> branch(ne_tree, -1);
   std::vector<double> branch_length;
   auto read_as_star = [&](std::size_t c) {
-    internal::Union_find uf(ne_tree); // the edges, joined at every node but c
+    internal::Indexed_union_find uf(ne_tree); // the edges, joined at every node but c
     for(std::size_t a = 0; a < nn_tree; ++a) {
       if(a == c) continue;
       long first = -1;

@@ -14,6 +14,7 @@
 #include <CGAL/Foliation_quad_meshing/metric_tree.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
+#include <CGAL/Foliation_quad_meshing/internal/indexed_union_find.h>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
@@ -421,12 +422,10 @@ void leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const std::ve
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for(double h : boundary_height) { lo = (std::min)(lo, h); hi = (std::max)(hi, h); }
   const double eps = 1e-9 * (hi > lo ? hi - lo : 1.);
-  std::vector<std::size_t> parent(nb);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&parent](std::size_t x) {
-    while(parent[x] != x) { parent[x] = parent[parent[x]]; x = parent[x]; }
-    return x;
-  };
+  // classes of boundaries joined by a critical level; a class's node takes the height of its
+  // representative, which join() keeps as the set joined to (the heights within a class
+  // differ by up to eps, so the choice shows in the tree)
+  Indexed_union_find level_classes(nb);
   std::vector<long> on_node(nv, -1); // the boundary whose node a vertex sits on
   for(std::size_t i = 0; i < nv; ++i)
     if(fixed[i] >= 0) on_node[i] = fixed[i];
@@ -448,9 +447,9 @@ void leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const std::ve
       for(H g : CGAL::halfedges_around_face(halfedge(f, S), S)) {
         const std::size_t a = std::size_t(source(g, S)), c = std::size_t(target(g, S));
         if(std::abs(u[c] - h) <= eps) {
-          if(fixed[c] >= 0) { if(std::abs(boundary_height[std::size_t(fixed[c])] - h) <= eps) parent[find(std::size_t(fixed[c]))] = find(b); }
+          if(fixed[c] >= 0) { if(std::abs(boundary_height[std::size_t(fixed[c])] - h) <= eps) level_classes.join(std::size_t(fixed[c]), b); }
           else if(on_node[c] < 0) on_node[c] = long(b);
-          else parent[find(std::size_t(on_node[c]))] = find(b);
+          else level_classes.join(std::size_t(on_node[c]), b);
         }
         if(!straddles(u[a], u[c], h)) continue;
         {
@@ -499,7 +498,7 @@ void leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const std::ve
   tree = Metric_tree();
   std::vector<std::size_t> node_of(nb, std::size_t(-1));
   auto node = [&](std::size_t b) {
-    const std::size_t root = find(b);
+    const std::size_t root = level_classes.find(b);
     if(node_of[root] == std::size_t(-1)) node_of[root] = tree.add_node(boundary_height[root]);
     return node_of[root];
   };

@@ -8,6 +8,7 @@
 #define CGAL_FOLIATION_QUAD_MESHING_INTERNAL_QUAD_EXTRACTION_BUILDER_H
 
 #include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
+#include <CGAL/Foliation_quad_meshing/internal/indexed_union_find.h>
 #include <CGAL/Foliation_quad_meshing/internal/quad_extraction_locator.h>
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -30,22 +31,6 @@
 namespace CGAL {
 namespace Foliation_quad_meshing {
 namespace internal {
-
-struct Qx_union_find
-{
-  std::vector<std::size_t> p;
-  explicit Qx_union_find(std::size_t n = 0) : p(n) { std::iota(p.begin(), p.end(), std::size_t(0)); }
-  std::size_t find(std::size_t x)
-  {
-    while(p[x] != x) { p[x] = p[p[x]]; x = p[x]; }
-    return x;
-  }
-  void unite(std::size_t a, std::size_t b)
-  {
-    a = find(a); b = find(b);
-    if(a != b) p[(std::max)(a, b)] = (std::min)(a, b);
-  }
-};
 
 // The kinds of quad mesh vertices (the values of the public Quad_vertex_kind).
 enum : unsigned char { QX_REGULAR = 0, QX_ZERO = 1, QX_CORNER = 2, QX_BOUNDARY = 3 };
@@ -172,7 +157,7 @@ private:
   std::vector<double> loop_phase;          // closed loop of the plain method: U of its first node
   std::vector<std::size_t> rows;           // rows per cylinder
   std::vector<std::size_t> cyl_swap;       // swap of cylinders
-  mutable Qx_union_find zuf;               // clusters of zeros
+  Indexed_union_find zuf;                  // clusters of zeros, each represented by its smallest zero
   static constexpr const char* layers_not_mergeable = "merged layers make a non-manifold mesh";
 
   // quad vertices
@@ -489,7 +474,7 @@ private:
     // columns, merges
     m.assign(ne, 1);
     std::vector<double> raw(ne, 0.);
-    zuf = Qx_union_find(fs.zeros.size());
+    zuf.reset(fs.zeros.size());
     for(std::size_t e = 0; e < ne; ++e) {
       if(edge_class(e) != e) continue;
       double l = prof[e].length;
@@ -1001,7 +986,7 @@ private:
   // together) and renumbers the quads; `false` if the result is not a manifold quad soup.
   bool merge_layers()
   {
-    Qx_union_find uf(nodes.size());
+    Indexed_union_find uf(nodes.size()); // a merged node takes the data of its smallest member
     for(const Layer_merge& lm : layer_merges) uf.unite(lm.a, lm.b);
     auto rank = [](unsigned char k) { return k == QX_CORNER ? 3 : k == QX_ZERO ? 2 : k == QX_BOUNDARY ? 1 : 0; };
     std::vector<std::size_t> id(nodes.size(), std::size_t(-1));

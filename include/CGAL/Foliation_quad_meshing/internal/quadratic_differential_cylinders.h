@@ -32,7 +32,6 @@
 #include <cstddef>
 #include <deque>
 #include <map>
-#include <numeric>
 #include <set>
 #include <sstream>
 #include <string>
@@ -41,22 +40,6 @@
 namespace CGAL {
 namespace Foliation_quad_meshing {
 namespace internal {
-
-struct Union_find
-{
-  std::vector<std::size_t> p;
-  explicit Union_find(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), std::size_t(0)); }
-  std::size_t find(std::size_t x)
-  {
-    while(p[x] != x) { p[x] = p[p[x]]; x = p[x]; }
-    return x;
-  }
-  void unite(std::size_t a, std::size_t b)
-  {
-    a = find(a); b = find(b);
-    if(a != b) p[(std::max)(a, b)] = (std::min)(a, b);
-  }
-};
 
 // Per-face 2D-free geometry: the gradients of the three barycentric functions, the area and
 // the unit normal of a triangle in 3D.
