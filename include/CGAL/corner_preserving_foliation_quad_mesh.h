@@ -52,11 +52,13 @@ namespace Foliation_quad_meshing {
 
 namespace fqm_np {
 enum memory_limit_t { memory_limit };
+enum candidate_ranking_t { candidate_ranking };
 } // namespace fqm_np
 
 namespace parameters {
 #ifndef DOXYGEN_RUNNING
 CGAL_FQM_ADD_NAMED_PARAMETER(memory_limit, memory_limit)
+CGAL_FQM_ADD_NAMED_PARAMETER(candidate_ranking, candidate_ranking)
 #endif
 } // namespace parameters
 
@@ -426,6 +428,32 @@ inline bool is_better_tagging(const Tagging_candidate& a, const Tagging_candidat
   if(reason) *reason = why.str();
   return better;
 }
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief the default of the named parameter `candidate_ranking` of the entry points: `is_better_tagging()`.
+
+  A replacement is any object `f` with `bool f(const Tagging_candidate& a, const Tagging_candidate& b,
+  std::string* reason)` that returns `true` iff `a` is better than `b`, writes a sentence into
+  `*reason` when `reason` is not null, and is a strict weak order (the entry points keep the
+  first candidate that no later one beats).
+*/
+struct Default_candidate_ranking
+{
+  bool operator()(const Tagging_candidate& a, const Tagging_candidate& b, std::string* reason) const
+  {
+    return is_better_tagging(a, b, reason);
+  }
+};
+
+namespace internal {
+// The ranking of the candidates: the named parameter `candidate_ranking`, or is_better_tagging().
+template <typename NamedParameters>
+auto ep_ranking(const NamedParameters& np)
+{
+  return parameters::choose_parameter(parameters::get_parameter(np, fqm_np::candidate_ranking), Default_candidate_ranking());
+}
+} // namespace internal
 
 namespace internal {
 
@@ -906,7 +934,7 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   // A hole's cylinder is as high as its leg, and gets at least one row: a leg much lower than the
   // row height `delta` makes a ring of flat quads around the hole (on the bundled plate with two
   // holes, legs of 0.51 delta gave aspect ratio 3.9). Once, the legs are then lengthened to one
-  // row, and that map is kept if `is_better_tagging()` prefers it. (The row height grows with the
+  // row, and that map is kept if the ranking (`is_better_tagging()` by default) prefers it. (The row height grows with the
   // legs, through the flat area, so the ring gets nearer to one row, not exactly one.)
   if(with_holes && run.candidate.ok() && parameters::is_default_parameter<NamedParameters, fqm_np::hole_leg_length_t>::value) {
     const std::vector<double>& legs = run.tree_harmonic_map.hole_leg_lengths;
@@ -918,7 +946,7 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
       Ep_run<QuadMesh> lengthened;
       lengthened.candidate.tagging = tagging;
       attempt(tolerance, longer, lengthened);
-      if(is_better_tagging(lengthened.candidate, run.candidate)) {
+      if(ep_ranking(np)(lengthened.candidate, run.candidate, nullptr)) {
         ep_clear_steps(run);
         attempt(tolerance, longer, run);
         run.tree_harmonic_map.message += "; holes' legs lengthened to one row (hole_leg_length " + std::to_string(longer) + ")";
@@ -1086,19 +1114,19 @@ void ep_finish(Ep_run<QuadMesh>& run, const Ep_input& input, Foliation_quad_mesh
   }
 }
 
-// The best run by is_better_tagging() (the first one on ties), and why, against each other run.
-template <typename QuadMesh>
-std::size_t ep_pick(const std::deque<Ep_run<QuadMesh> >& runs, std::string& reason)
+// The best run by the ranking (the first one on ties), and why, against each other run.
+template <typename QuadMesh, typename Ranking>
+std::size_t ep_pick(const std::deque<Ep_run<QuadMesh> >& runs, const Ranking& better, std::string& reason)
 {
   std::size_t best = 0;
   for(std::size_t i = 1; i < runs.size(); ++i)
-    if(is_better_tagging(runs[i].candidate, runs[best].candidate)) best = i;
+    if(better(runs[i].candidate, runs[best].candidate, nullptr)) best = i;
   std::ostringstream why;
   why << ep_candidate_name(runs[best].candidate) << " kept";
   for(std::size_t i = 0; i < runs.size(); ++i) {
     if(i == best) continue;
     std::string w;
-    is_better_tagging(runs[best].candidate, runs[i].candidate, &w);
+    better(runs[best].candidate, runs[i].candidate, &w);
     why << (i == 0 || (i == 1 && best == 0) ? ": " : "; ") << "over " << ep_candidate_name(runs[i].candidate) << ", " << w;
   }
   reason = why.str();
@@ -1241,7 +1269,7 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
     FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, &w, input, snp, runs.back());
   }
   for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
-  const std::size_t kept = FQM::internal::ep_pick(runs, r.tagging_reason);
+  const std::size_t kept = FQM::internal::ep_pick(runs, FQM::internal::ep_ranking(np), r.tagging_reason);
   FQM::internal::ep_finish(runs[kept], input, r, quad_mesh, np);
   if(r.ok()) {
     std::ostringstream msg;
@@ -1436,6 +1464,13 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
                      as key type and `Foliation_quad_meshing::Quad_vertex_kind` as value type}
       \cgalParamDefault{unused}
     \cgalParamNEnd
+    \cgalParamNBegin{candidate_ranking}
+      \cgalParamDescription{the order by which the configurations tried (taggings, weights, the holes' legs
+        lengthened) are ranked: `f(a, b, reason)` returns `true` iff candidate `a` is better than `b` (see
+        `Foliation_quad_meshing::Default_candidate_ranking`)}
+      \cgalParamType{a class model of that call}
+      \cgalParamDefault{`Foliation_quad_meshing::Default_candidate_ranking` (`Foliation_quad_meshing::is_better_tagging()`)}
+    \cgalParamNEnd
     \cgalParamNBegin{memory_limit}
       \cgalParamDescription{the most memory, in bytes, the run may need by the estimate made before any
         allocation (2 KiB per input triangle plus 1 KiB per quad asked for; see the user manual)}
@@ -1540,7 +1575,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
 
   // The choice of the configuration.
-  const std::size_t kept = FQM::internal::ep_pick(runs, r.tagging_reason);
+  const std::size_t kept = FQM::internal::ep_pick(runs, FQM::internal::ep_ranking(np), r.tagging_reason);
   if(r.tagging_forced) r.tagging_reason = "tagging forced by the named parameter tagging; " + r.tagging_reason;
   r.tagging = runs[kept].candidate.tagging;
   FQM::internal::ep_finish(runs[kept], input, r, quad_mesh, np);

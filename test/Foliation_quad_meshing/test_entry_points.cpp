@@ -475,6 +475,31 @@ BOOST_AUTO_TEST_CASE(ranking_trades_even_sizes_against_bad_quads)
   BOOST_TEST(FQM::is_better_tagging(candidate(0.7, 2.5, 0.30), candidate(0.45, 2.0, 0.10)));
 }
 
+// The ranking is a policy: a user's order (here: the most quads among the OK candidates) picks
+// the configuration kept, and the reason comes from it.
+BOOST_AUTO_TEST_CASE(candidate_ranking_is_replaceable)
+{
+  struct Most_quads
+  {
+    bool operator()(const FQM::Tagging_candidate& a, const FQM::Tagging_candidate& b, std::string* reason) const
+    {
+      if(reason) *reason = "more quads";
+      if(a.ok() != b.ok()) return a.ok();
+      return a.number_of_quads > b.number_of_quads;
+    }
+  };
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(two_holes());
+  Surface_mesh out;
+  const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, out, FQMP::candidate_ranking(Most_quads()));
+  BOOST_REQUIRE(r.ok());
+  BOOST_REQUIRE(r.tagging_candidates.size() >= 2u);
+  std::size_t most = 0;
+  for(const auto& c : r.tagging_candidates)
+    if(c.ok()) most = (std::max)(most, c.number_of_quads);
+  BOOST_TEST(r.number_of_quads == most);
+  BOOST_TEST(r.tagging_reason.find("more quads") != std::string::npos);
+}
+
 // The default tagging is the better one by the documented criterion; a forced one is used.
 BOOST_AUTO_TEST_CASE(default_tagging_is_the_better_one)
 {
