@@ -4,8 +4,8 @@
 // Benchmark of the smoothing post-pass (issue 16): the entry points at their defaults with
 // smooth_quad_mesh(false) and with the pass (the default), side by side, on plates with holes
 // (generated flat and curved, and the bundled files). Time = the whole call, the faster of two.
-// Usage: benchmark_smoothing [file.off ...]   (files meshed by the plain method when the
-// corner-preserving one refuses them)
+// Usage: benchmark_smoothing [file.off|.stl ...]   (files meshed by the plain method when the
+// corner-preserving one refuses them; data/*.geo are Gmsh plates: gmsh -2 F.geo -format stl -o F.stl)
 
 #include <CGAL/corner_preserving_foliation_quad_mesh.h>
 #include <CGAL/Foliation_quad_meshing/IO/read_triangle_mesh.h>
@@ -61,7 +61,8 @@ Result run(const Surface_mesh& m, Call call, bool smooth, double& distance)
 // kept mesh, and the time of the pass (all candidates) against the whole call.
 void row(const std::string& name, const Surface_mesh& m)
 {
-  const bool plain = !FQM::analyze_corner_preserving_feasibility(m).ok();
+  Surface_mesh probe; // the corner-preserving method when it serves the input (reflex corners included)
+  const bool plain = !CGAL::corner_preserving_foliation_quad_mesh(m, probe).ok();
   const auto call = [&](Surface_mesh& q, const auto& np) {
     return plain ? CGAL::foliation_quad_mesh(m, q, np) : CGAL::corner_preserving_foliation_quad_mesh(m, q, np);
   };

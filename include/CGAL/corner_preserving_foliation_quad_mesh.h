@@ -440,6 +440,7 @@ inline bool is_better_tagging(const Tagging_candidate& a, const Tagging_candidat
 */
 struct Default_candidate_ranking
 {
+  /// returns `is_better_tagging(a, b, reason)`
   bool operator()(const Tagging_candidate& a, const Tagging_candidate& b, std::string* reason) const
   {
     return is_better_tagging(a, b, reason);
