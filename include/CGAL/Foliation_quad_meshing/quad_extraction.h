@@ -368,17 +368,14 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
     \cgalParamNEnd
     \cgalParamNBegin{merge_threshold}
       \cgalParamDescription{in units of `delta`: a critical edge whose flat length is smaller gets no column,
-        its end zeros being merged. `0.35` was measured as the best compromise on plates with holes: `0.5`
-        merges chains of zeros `0.38-0.47 delta` apart into badly shaped vertices, while not merging leaves
-        slivers}
+        its end zeros being merged (the default is the compromise measured in the user manual, section
+        "The Quad Mesh: Quantisation and Construction")}
       \cgalParamType{`double` in `[0, 1)`}
       \cgalParamDefault{`0.35`}
     \cgalParamNEnd
     \cgalParamNBegin{layer_merge_threshold}
-      \cgalParamDescription{in units of `delta`: a bridge cylinder whose height is smaller gets no row. Measured on
-        a plate with two holes whose saddle level approaches the centre: one row of height `0.14 / 0.28 / 0.39 delta`
-        has max aspect ratio `14.2 / 7.6 / 5.4` (and inverted corners at `0.14`), the merged layer `3.6 / 3.6 / 4.0`;
-        at `0.49 / 0.58 delta` the row is better (`4.4 / 3.8` against `6.6 / 6.8` merged)}
+      \cgalParamDescription{in units of `delta`: a bridge cylinder whose height is smaller gets no row (the
+        default is measured in the user manual, section "The Quad Mesh: Quantisation and Construction")}
       \cgalParamType{`double` in `[0, 1)`}
       \cgalParamDefault{`0.45`}
     \cgalParamNEnd
