@@ -504,15 +504,6 @@ struct Ep_run
   Tree_harmonic_map_report tree_harmonic_map;
 };
 
-// `true` iff the checks of the output contract that depend on the connectivity alone pass
-// (Quad_mesh_quality::is_structurally_valid() but for the inverted corners).
-inline bool ep_connectivity_passes(const Quad_mesh_quality& q)
-{
-  return q.pure_quads && q.manifold && q.number_of_components == 1 && q.euler_characteristic == q.input_euler_characteristic &&
-         q.number_of_boundary_loops == q.input_number_of_boundary_loops && q.odd_interior_vertices == 0 &&
-         q.interior_defect + q.boundary_defect == q.expected_defect && q.preserved_corners == q.number_of_corners;
-}
-
 // Forgets what steps 4 to 7 recorded in `run` (they append), before they run again on the same cover.
 template <typename QuadMesh>
 void ep_clear_steps(Ep_run<QuadMesh>& run)
@@ -667,7 +658,7 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
     // The pass moves vertices only: a mesh whose connectivity fails the contract (valences,
     // corners, topology) fails it after the pass too, and loses to any mesh that passes.
     if(parameters::choose_parameter(parameters::get_parameter(np, fqm_np::smooth_quad_mesh), true)) {
-      if(ep_connectivity_passes(run.candidate.quality)) {
+      if(run.candidate.quality.has_valid_connectivity()) {
         run.candidate.smoothing = smooth_quad_mesh(
           run.quads, tm, parameters::quad_vertex_kind_map(boost::make_assoc_property_map(run.vertex_kind)), np);
         run.candidate.timings.smoothing += run.candidate.smoothing.time;
@@ -908,6 +899,18 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   const double leg_factor = choose_parameter(get_parameter(np, fqm_np::hole_leg_length), 0.5);
   attempt(tolerance, leg_factor, run);
 
+  // A second attempt, tried aside first (the meshes' descriptors do not survive a copy of a run)
+  // and, if `adopt(aside)`, rebuilt in `run` (deterministic), its `note` added to the message.
+  auto retry = [&](double level_tolerance, double legs, auto adopt, const std::string& note) {
+    Ep_run<QuadMesh> aside;
+    aside.candidate.tagging = tagging;
+    attempt(level_tolerance, legs, aside);
+    if(!adopt(aside)) return;
+    ep_clear_steps(run);
+    attempt(level_tolerance, legs, run);
+    run.tree_harmonic_map.message += note;
+  };
+
   // Two pinned levels closer than half a row cannot both be kept by the quantisation: the layer
   // between them gets no row and the reflex corners on them lose a quad (on curved surfaces the
   // exact conditions put the two reflex levels of a T, or of holes side by side, 0.1-2% of the
@@ -917,19 +920,9 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
     const std::vector<double>& h = run.tree_harmonic_map.boundary_heights;
     const double range = h.empty() ? 0. : *std::max_element(h.begin(), h.end()) - *std::min_element(h.begin(), h.end());
     const double snap = range > 0 ? 0.5 * run.quad_extraction.target_edge_length / range : 0.;
-    if(snap > tolerance && snap < 0.5) {
-      // tried aside first (the meshes' descriptors do not survive a copy of a run), then, if it
-      // passes the contract, rebuilt in `run` (deterministic)
-      Ep_run<QuadMesh> snapped;
-      snapped.candidate.tagging = tagging;
-      attempt(snap, leg_factor, snapped);
-      if(snapped.candidate.quality.satisfies_output_contract()) {
-        ep_clear_steps(run);
-        attempt(snap, leg_factor, run);
-        run.tree_harmonic_map.message += "; boundary heights within half a row grouped (reflex_level_tolerance " +
-                                         std::to_string(snap) + ")";
-      }
-    }
+    if(snap > tolerance && snap < 0.5)
+      retry(snap, leg_factor, [](const Ep_run<QuadMesh>& snapped) { return snapped.candidate.quality.satisfies_output_contract(); },
+            "; boundary heights within half a row grouped (reflex_level_tolerance " + std::to_string(snap) + ")");
   }
 
   // A hole's cylinder is as high as its leg, and gets at least one row: a leg much lower than the
@@ -944,14 +937,9 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
     const double delta = run.quad_extraction.delta;
     if(std::isfinite(shortest) && delta > 0 && shortest < ep_hole_leg_row_fraction * delta) {
       const double longer = (std::min)(leg_factor * delta / shortest, ep_hole_leg_max_factor);
-      Ep_run<QuadMesh> lengthened;
-      lengthened.candidate.tagging = tagging;
-      attempt(tolerance, longer, lengthened);
-      if(ep_ranking(np)(lengthened.candidate, run.candidate, nullptr)) {
-        ep_clear_steps(run);
-        attempt(tolerance, longer, run);
-        run.tree_harmonic_map.message += "; holes' legs lengthened to one row (hole_leg_length " + std::to_string(longer) + ")";
-      }
+      retry(tolerance, longer,
+            [&](const Ep_run<QuadMesh>& lengthened) { return ep_ranking(np)(lengthened.candidate, run.candidate, nullptr); },
+            "; holes' legs lengthened to one row (hole_leg_length " + std::to_string(longer) + ")");
     }
   }
 }

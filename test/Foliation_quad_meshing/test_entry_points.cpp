@@ -477,7 +477,7 @@ BOOST_AUTO_TEST_CASE(ranking_trades_even_sizes_against_bad_quads)
 
 // The ranking is a policy: a user's order (here: the most quads among the OK candidates) picks
 // the configuration kept, and the reason comes from it.
-BOOST_AUTO_TEST_CASE(candidate_ranking_is_replaceable)
+BOOST_AUTO_TEST_CASE_TEMPLATE(candidate_ranking_is_replaceable, Mesh, fqm_test::Mesh_types)
 {
   struct Most_quads
   {
@@ -488,8 +488,8 @@ BOOST_AUTO_TEST_CASE(candidate_ranking_is_replaceable)
       return a.number_of_quads > b.number_of_quads;
     }
   };
-  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(two_holes());
-  Surface_mesh out;
+  const Mesh m = fqm_test::to_mesh<Mesh>(two_holes());
+  Mesh out;
   const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, out, FQMP::candidate_ranking(Most_quads()));
   BOOST_REQUIRE(r.ok());
   BOOST_REQUIRE(r.tagging_candidates.size() >= 2u);

@@ -866,6 +866,25 @@ BOOST_AUTO_TEST_CASE(tree_map_with_a_round_hole)
     BOOST_CHECK_SMALL(r.max_abs_c1, 1e-9);
     BOOST_CHECK_GT(r.initial_max_abs_c1, 1e3 * r.max_abs_c1);
     const auto& cover = s.cover;
+    // the reported legs: the holes' copies (and only they) at the junction's height plus their leg,
+    // of hole_leg_length 0.5 times the hole's perimeter on D over 2 pi, the two copies alike
+    double hJ = 0;
+    for(std::size_t a = 0; a < tree.number_of_nodes(); ++a)
+      if(tree.degree(a) == 4) hJ = tree.node_height[a];
+    BOOST_REQUIRE_EQUAL(r.hole_leg_lengths.size(), cover.number_of_boundaries());
+    for(std::size_t b = 0; b < cover.number_of_boundaries(); ++b) {
+      const auto& B = cover.boundaries()[b];
+      if(B.kind != FQM::Partial_double_cover<Mesh>::Boundary_kind::CORNER_FREE_LOOP) {
+        BOOST_CHECK_EQUAL(r.hole_leg_lengths[b], 0.);
+        continue;
+      }
+      double perimeter = 0;
+      for(auto h : B.halfedges) perimeter += std::sqrt(CGAL::squared_distance(cover.mesh().point(source(h, cover.mesh())),
+                                                                             cover.mesh().point(target(h, cover.mesh()))));
+      BOOST_CHECK_CLOSE(r.hole_leg_lengths[b], 0.5 * perimeter / (2 * 3.14159265358979323846), 1e-9);
+      BOOST_CHECK_EQUAL(r.hole_leg_lengths[b], r.hole_leg_lengths[B.partner]);
+      BOOST_CHECK_CLOSE(r.boundary_heights[b], hJ + r.hole_leg_lengths[b], 1e-9);
+    }
     const auto& D = cover.mesh();
     // the boundary at each node (the hole copies' nodes are leaves of their own)
     const std::size_t N = cover.number_of_boundaries();

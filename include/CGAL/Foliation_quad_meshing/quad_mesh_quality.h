@@ -92,16 +92,19 @@ struct Quad_mesh_quality
   /// largest distance of a boundary vertex of the quad mesh to the input boundary
   double max_boundary_distance = 0;
 
-  /// `true` iff the structural checks hold: pure quads, manifold, one component, the input's
-  /// Euler characteristic and boundary loop count, no odd interior valence, defects summing to
-  /// `expected_defect`, every corner preserved, no inverted corner
-  bool is_structurally_valid() const
+  /// `true` iff the structural checks that depend on the connectivity alone hold (moving vertices
+  /// changes none of them): pure quads, manifold, one component, the input's Euler characteristic
+  /// and boundary loop count, no odd interior valence, defects summing to `expected_defect`,
+  /// every corner preserved
+  bool has_valid_connectivity() const
   {
     return pure_quads && manifold && number_of_components == 1 && euler_characteristic == input_euler_characteristic &&
            number_of_boundary_loops == input_number_of_boundary_loops && odd_interior_vertices == 0 &&
-           interior_defect + boundary_defect == expected_defect && preserved_corners == number_of_corners &&
-           inverted_corners == 0;
+           interior_defect + boundary_defect == expected_defect && preserved_corners == number_of_corners;
   }
+
+  /// `true` iff the structural checks hold: `has_valid_connectivity()` and no inverted corner
+  bool is_structurally_valid() const { return has_valid_connectivity() && inverted_corners == 0; }
 
   /// the largest distance, relative to the input's bounding box diagonal, at which a quad mesh
   /// vertex still counts as on the input surface (and a boundary vertex as on its boundary)

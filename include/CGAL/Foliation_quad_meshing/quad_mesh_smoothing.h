@@ -421,14 +421,8 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
     r.max_aspect_ratio_before = s.max_aspect_ratio;
     r.edge_length_variation_before = edge_length_variation(quads, np_quads);
   }
-  double mean_edge = 0;
-  for(auto e : edges(quads))
-    mean_edge += std::sqrt(CGAL::to_double(CGAL::squared_distance(point(source(e, quads)), point(target(e, quads)))));
-  mean_edge /= double(edges(quads).size());
-
-  // The measures the stopping rule watches: edge-length variation, worst scaled Jacobian and
-  // aspect ratio of the current positions.
-  auto progress = [&]() {
+  // The mean and the coefficient of variation of the edge lengths, for the current positions.
+  auto edge_lengths = [&]() {
     double sum = 0, sum2 = 0;
     for(auto e : edges(quads)) {
       const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(point(source(e, quads)), point(target(e, quads)))));
@@ -436,8 +430,12 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
       sum2 += l * l;
     }
     const double n = double(edges(quads).size()), mean = sum / n;
-    return std::array<double, 3>{{std::sqrt((std::max)(0., sum2 / n - mean * mean)) / mean,
-                                  *std::min_element(face_min.begin(), face_min.end()),
+    return std::make_pair(mean, std::sqrt((std::max)(0., sum2 / n - mean * mean)) / mean);
+  };
+  const double mean_edge = edge_lengths().first;
+  // The measures the stopping rule watches: edge-length variation, worst scaled Jacobian and aspect ratio.
+  auto progress = [&]() {
+    return std::array<double, 3>{{edge_lengths().second, *std::min_element(face_min.begin(), face_min.end()),
                                   *std::max_element(face_aspect.begin(), face_aspect.end())}};
   };
   std::array<double, 3> last = progress();
