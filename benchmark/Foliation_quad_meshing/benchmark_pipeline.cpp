@@ -7,9 +7,9 @@
 // each case (its own child process), and the ratio of the whole call to one factorisation +
 // solve of the input's own Laplacian measured in the same process. The weight searches are
 // then run once more on their own to count their maps, factorisations, back substitutions and
-// sweeps (the entry point's report counts the evaluations only), with a map per evaluation (the
-// default) and with the superposition of basis solutions tried first
-// (weight_search_superposition(true)), and the chosen weights compared.
+// sweeps (the entry point's report counts the evaluations only), on linear models of superposed
+// basis solutions (the default) and with a map per evaluation (weight_search_superposition(false)),
+// and the chosen weights and objectives compared.
 //
 //   benchmark_pipeline [max_triangles] [quads]      (defaults 1e6 and 2000)
 
@@ -32,21 +32,20 @@ namespace {
 
 void print_search(const char* what, const FQM::Star_weight_choice& w)
 {
-  std::printf("  search %s: %.3f s, %zu evaluations (%zu maps, %zu superpositions, %zu rejected), %zu factorisations, "
+  std::printf("  search %s: %.3f s, %zu evaluations (%zu maps, %zu superpositions of %zu models), %zu factorisations, "
               "%zu solves, %zu sweeps, objective %.9f, weights",
-              what, w.time, w.number_of_evaluations, w.number_of_evaluations - w.number_of_superpositions,
-              w.number_of_superpositions, w.number_of_rejected_superpositions, w.number_of_factorizations,
-              w.number_of_solves, w.number_of_sweeps, w.objective);
+              what, w.time, w.number_of_evaluations, w.number_of_maps, w.number_of_superpositions, w.number_of_models,
+              w.number_of_factorizations, w.number_of_solves, w.number_of_sweeps, w.objective);
   for(double x : w.weights) std::printf(" %.6f", x);
   std::printf("\n");
 }
 
-// Both searches: the default (a map per evaluation) and with the superposition of the last
-// labelling's basis solutions tried first; the largest relative difference of the chosen weights.
+// Both searches: the default (linear models) and a map per evaluation; the largest relative
+// difference of the chosen weights, and the objectives' (positive: the models' choice is worse).
 void compare_searches(const char* what, const FQM::Star_weight_choice& a, const FQM::Star_weight_choice& b)
 {
   print_search(what, a);
-  print_search("  (superposition)", b);
+  print_search("  (a map per evaluation)", b);
   double d = a.weights.size() == b.weights.size() ? 0 : 1;
   for(std::size_t i = 0; i < a.weights.size() && i < b.weights.size(); ++i)
     d = (std::max)(d, std::abs(a.weights[i] - b.weights[i]) / b.weights[i]);
@@ -82,11 +81,11 @@ void run_case(const std::string& method, double triangles, double quads)
       FQM::Partial_double_cover<Mesh> cover;
       if(FQM::make_partial_double_cover(mesh, r.feasibility, cover, FQM::parameters::tagging(tagging)) != FQM::Status::OK) continue;
       compare_searches(tagging == 0 ? "tagging 0" : "tagging 1", FQM::choose_star_weights(cover),
-                       FQM::choose_star_weights(cover, FQM::parameters::weight_search_superposition(true)));
+                       FQM::choose_star_weights(cover, FQM::parameters::weight_search_superposition(false)));
     }
   } else
     compare_searches("plain", FQM::choose_plain_star_weights(mesh, r.feasibility),
-                     FQM::choose_plain_star_weights(mesh, r.feasibility, FQM::parameters::weight_search_superposition(true)));
+                     FQM::choose_plain_star_weights(mesh, r.feasibility, FQM::parameters::weight_search_superposition(false)));
 }
 
 } // namespace

@@ -793,11 +793,13 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   // The star weights: the automatic choice (the weights that make the quad sizes most even),
   // equal weights, or the user's.
   std::vector<double> weights(cover.number_of_boundaries(), 1.);
+  std::vector<Star_point> searched; // the search's map at the chosen weights, on the sheet
   if(mode == Ep_weights::AUTOMATIC) {
     t = std::chrono::steady_clock::now();
-    const Star_weight_choice w = choose_star_weights(cover, np);
+    Star_weight_choice w = choose_star_weights(cover, np);
     if(!ep_record_weight_choice(w, ep_seconds(t), run)) return;
     weights = w.weights;
+    searched.swap(w.harmonic_map);
   }
 
   // Step 4: the metric star graph, one edge per boundary of the cover.
@@ -812,7 +814,12 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   // Step 5: the graph-valued harmonic map from the cover to the star.
   t = std::chrono::steady_clock::now();
   std::vector<Star_point> phi(cover.mesh().number_of_vertices());
-  run.harmonic_map = compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi), cnp);
+  // (warm-started from the search's map when there is one: the same minimiser, fewer factorisations)
+  run.harmonic_map =
+    searched.size() == cover.sheet().number_of_vertices()
+      ? compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi),
+                                   parameters::initial_harmonic_map(cnp, CGAL::make_property_map(searched)))
+      : compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi), cnp);
   run.candidate.timings.harmonic_map = ep_seconds(t);
   if(!run.harmonic_map.ok()) return ep_fail(run, run.harmonic_map.status, "harmonic map", run.harmonic_map.message);
   if(mode != Ep_weights::AUTOMATIC)
@@ -1000,7 +1007,14 @@ void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<Triangl
   // Step 5: the graph-valued harmonic map from the input to the star.
   t = std::chrono::steady_clock::now();
   auto phi = get(CGAL::dynamic_vertex_property_t<Star_point>(), tm);
-  run.harmonic_map = compute_plain_harmonic_map(tm, report, star, phi, np);
+  if(mode == Ep_weights::AUTOMATIC && automatic->harmonic_map.size() == std::size_t(num_vertices(tm))) {
+    // warm-started from the search's map (in the order of vertices(tm)): fewer factorisations
+    auto searched = get(CGAL::dynamic_vertex_property_t<Star_point>(), tm);
+    std::size_t i = 0;
+    for(auto v : vertices(tm)) put(searched, v, automatic->harmonic_map[i++]);
+    run.harmonic_map = compute_plain_harmonic_map(tm, report, star, phi, parameters::initial_harmonic_map(np, searched));
+  } else
+    run.harmonic_map = compute_plain_harmonic_map(tm, report, star, phi, np);
   run.candidate.timings.harmonic_map = ep_seconds(t);
   if(!run.harmonic_map.ok()) return ep_fail(run, run.harmonic_map.status, "harmonic map", run.harmonic_map.message);
   if(mode != Ep_weights::AUTOMATIC) run.candidate.objective = evaluate_star_weight_objective(tm, phi, np);

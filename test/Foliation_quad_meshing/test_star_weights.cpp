@@ -153,38 +153,83 @@ BOOST_AUTO_TEST_CASE(search_respects_the_sheet_swap_and_improves)
   BOOST_CHECK(FQM::choose_star_weights(cover, FQMP::weight_ratio_range(0.5)).status == FQM::Status::INVALID_PARAMETER);
 }
 
-// The superposition of the last labelling's basis solutions (optional) chooses the weights that
-// a harmonic map per evaluation (the default) chooses, along the same search path.
-BOOST_AUTO_TEST_CASE(superposition_keeps_the_choice)
+// The linear model of the weight search (internal::Sw_evaluator::linearised) against the maps it
+// stands for, on the plain problem of a plate with two holes (three free weights):
+// - at the weights of the map that set its labelling, it is that map (to the solver tolerance);
+// - it is linear in the weights, so scaling all weights leaves its objective unchanged (as for
+//   the map: scale invariance of log|grad f|'s variance);
+// - near those weights (a 2% change of one weight) it agrees with a new map to first order.
+BOOST_AUTO_TEST_CASE(linear_model_is_the_map_at_its_labelling)
+{
+  const Surface_mesh p = fqm_test::to_mesh<Surface_mesh>(two_holes());
+  const auto rep = FQM::analyze_plain_foliation_feasibility(p);
+  BOOST_REQUIRE(rep.ok());
+  typedef boost::graph_traits<Surface_mesh>::vertex_descriptor vertex_descriptor;
+  const auto np = FQMP::default_values();
+  typedef FQM::internal::Harmonic_map_solver_traits<decltype(np)> Solver_traits;
+  std::vector<std::size_t> partner(rep.boundary_loops.size());
+  for(std::size_t i = 0; i < partner.size(); ++i) partner[i] = i;
+  BOOST_REQUIRE_EQUAL(partner.size(), 3u);
+  FQM::internal::Reusable_star_map_problem<Solver_traits> R;
+  std::vector<vertex_descriptor> vd;
+  BOOST_REQUIRE(FQM::internal::build_graph_valued_problem(p, partner.size(), FQM::internal::plain_fixed_map(p, rep), np, vd, R).empty());
+  std::vector<std::size_t> index(p.number_of_vertices());
+  for(std::size_t i = 0; i < vd.size(); ++i) index[std::size_t(vd[i])] = i;
+  const auto G = FQM::internal::sw_geometry(p, p.points(), [&](vertex_descriptor v) { return index[std::size_t(v)]; });
+  FQM::internal::Sw_evaluator<Solver_traits, decltype(np)> E(R, G, partner, FQM::internal::sw_map_tolerance, np);
+  double map = 0, model = 0, scaled = 0;
+  std::size_t floored = 0;
+  BOOST_CHECK(!E.linearised({1., 1., 1.}, model, floored)); // no map yet: no labelling to model
+  const std::vector<double> w = {1., 0.6, 1.5};
+  BOOST_REQUIRE(E(w, map, floored) == FQM::Status::OK);
+  BOOST_REQUIRE(E.linearised(w, model, floored));
+  BOOST_TEST_MESSAGE("objective: map " << map << ", model " << model);
+  BOOST_CHECK_SMALL(model - map, 1e-5);
+  BOOST_REQUIRE(E.linearised({3., 1.8, 4.5}, scaled, floored));
+  BOOST_CHECK_SMALL(scaled - model, 1e-12);
+  const std::vector<double> w2 = {1., 0.6 * 1.02, 1.5};
+  double model2 = 0, map2 = 0;
+  BOOST_REQUIRE(E.linearised(w2, model2, floored));
+  BOOST_REQUIRE(E(w2, map2, floored) == FQM::Status::OK);
+  BOOST_TEST_MESSAGE("after a 2% change: map " << map2 << " (change " << map2 - map << "), model " << model2 << " (change "
+                     << model2 - map << ")");
+  BOOST_CHECK_LT(std::abs(model2 - map2), 0.1 * std::abs(map2 - map) + 1e-5);
+}
+
+// The search on linear models (the default) against a map per evaluation: at most
+// 1 + sw_max_models maps, an objective never above the equal-weight one, and on this plate
+// (two holes; both taggings and the plain method) no worse than the map-per-evaluation search
+// by more than 0.01 (measured: see the benchmark notes, issue 13).
+BOOST_AUTO_TEST_CASE(search_on_linear_models)
 {
   const Surface_mesh p = fqm_test::to_mesh<Surface_mesh>(two_holes());
   const auto compare = [](const std::string& what, const FQM::Star_weight_choice& a, const FQM::Star_weight_choice& b) {
     BOOST_TEST_INFO(what);
     BOOST_REQUIRE_MESSAGE(a.ok(), a.message);
     BOOST_REQUIRE_MESSAGE(b.ok(), b.message);
-    BOOST_TEST_MESSAGE(what << ": " << a.number_of_evaluations << " evaluations, " << a.number_of_superpositions
-                       << " superposed (" << a.number_of_rejected_superpositions << " rejected), " << a.number_of_factorizations
-                       << " factorisations, " << a.number_of_solves << " solves, " << a.number_of_sweeps << " sweeps, "
-                       << a.time << " s; a map per evaluation: " << b.number_of_factorizations << " factorisations, "
-                       << b.number_of_solves << " solves, " << b.number_of_sweeps << " sweeps, " << b.time << " s");
+    BOOST_TEST_MESSAGE(what << ": linear models " << a.objective << " (" << a.number_of_maps << " maps, "
+                       << a.number_of_superpositions << " superpositions, " << a.number_of_factorizations
+                       << " factorisations, " << a.time << " s); a map per evaluation " << b.objective << " ("
+                       << b.number_of_maps << " maps, " << b.number_of_factorizations << " factorisations, " << b.time
+                       << " s); equal weights " << a.equal_weights_objective);
     BOOST_CHECK_EQUAL(b.number_of_superpositions, 0u);
-    BOOST_CHECK_EQUAL(a.number_of_evaluations, b.number_of_evaluations);
-    BOOST_REQUIRE_EQUAL(a.weights.size(), b.weights.size());
-    for(std::size_t i = 0; i < a.weights.size(); ++i) BOOST_CHECK_CLOSE(a.weights[i], b.weights[i], 1e-6);
-    BOOST_CHECK_CLOSE(a.objective, b.objective, 1e-4);
+    BOOST_CHECK_EQUAL(b.number_of_maps, b.number_of_evaluations);
+    BOOST_CHECK_LE(a.number_of_maps, 1 + FQM::internal::sw_max_models);
+    BOOST_CHECK_EQUAL(a.number_of_maps + a.number_of_superpositions, a.number_of_evaluations);
+    BOOST_CHECK_LE(a.objective, a.equal_weights_objective);
+    BOOST_CHECK_LE(a.objective, b.objective + 0.01);
   };
+  const auto off = FQMP::weight_search_superposition(false);
   const auto rep = FQM::analyze_corner_preserving_feasibility(p);
   BOOST_REQUIRE(rep.ok());
   for(int t = 0; t < 2; ++t) {
     FQM::Partial_double_cover<Surface_mesh> cover;
     BOOST_REQUIRE(FQM::make_partial_double_cover(p, rep, cover, FQMP::tagging(t)) == FQM::Status::OK);
-    compare("tagging " + std::to_string(t), FQM::choose_star_weights(cover, FQMP::weight_search_superposition(true)),
-            FQM::choose_star_weights(cover));
+    compare("tagging " + std::to_string(t), FQM::choose_star_weights(cover), FQM::choose_star_weights(cover, off));
   }
   const auto prep = FQM::analyze_plain_foliation_feasibility(p);
   BOOST_REQUIRE(prep.ok());
-  compare("plain", FQM::choose_plain_star_weights(p, prep, FQMP::weight_search_superposition(true)),
-          FQM::choose_plain_star_weights(p, prep));
+  compare("plain", FQM::choose_plain_star_weights(p, prep), FQM::choose_plain_star_weights(p, prep, off));
 }
 
 // The entry points' default (automatic weights) against equal weights, at the same quad count

@@ -83,34 +83,31 @@ CGAL_FQM_ADD_NAMED_PARAMETER(weight_search_superposition, weight_search_superpos
      without progress); in the first pass the hole orbits stay within one grid step of the scan's
      optimum, the others search their whole safe interval.
 
-  <b>Cost.</b> Each evaluation is one harmonic map (for the corner-preserving method the
+  <b>Linear models (the default).</b> For a fixed labelling (the leg of each vertex and the set
+  at the centre) the signed system of the map is linear in the leg lengths, so the map at
+  weights `w` is `sum_o w_o x_o`, one basis solution `x_o` per weight orbit `o` (a back
+  substitution with the factorisation the last map left). That superposition, its signed heights
+  taken as they come (a vertex whose combination is negative sits on the other side of the
+  centre, as in the signed system), is the search's model of the objective: both stages above
+  run on the model of the equal-weight map's labelling, then one map is solved at the model's
+  optimum; it is kept if its objective improves on the best map, and its labelling gives the next
+  model, searched within a trust radius of the best weights (one grid step after an
+  improvement, half the last move otherwise), for at most 3 models. So a search costs at most 4
+  maps, against 16 to 30 with a map per evaluation (`weight_search_superposition(false)`), and
+  the objective returned is always that of a map. Measured on the benchmark's plates with two and
+  three holes (10,000 and 100,000 triangles, both taggings and the plain method): the models'
+  choice had an objective lower than the map-per-evaluation search's in 6 cases of 7 and equal
+  (to 2e-4) in the last, at 3 to 5 times less time (see the benchmark notes, issue 13). With the
+  reference solver (no factorisation) every evaluation is a map.
+
+  <b>Cost of a map.</b> Each map is one harmonic map (for the corner-preserving method the
   one-sheet map, whose objective equals that on the cover by the sheet-swap symmetry) of one
   problem built once: the intrinsic Delaunay Laplacian is computed and the sparse pattern
   analysed once per search, and each map is warm-started from the last one with each leg
   rescaled, so that it costs one to five numeric factorisations (none when its labelling is the
   one already factorised); it is solved to tolerance `1e-7` instead of the default `1e-10` (the
-  objective needs far less); no quad extraction. With the defaults (5 scan points, 1 pass,
-  tolerance 0.35) a cover with `k` free orbits of which `g` are holes costs about
-  `5 + 6 g + 8 (k - g)` evaluations (measured: 16 to 18 per tagging on plates with one hole,
-  20 to 27 with two holes, about 10 ms each at 10,000 triangles). A star with two legs costs one
-  evaluation: the weights only scale the map, so the objective does not depend on them.
-  (The scan on 7 points and tolerance 0.2 gave the same edge-length variation to 0.004 on the
-  benchmark's plates, with 20% more evaluations.)
-
-  <b>Superposition (optional, off by default).</b> For a fixed labelling (the leg of each vertex
-  and the set at the centre) the signed system of the map is linear in the weights. With
-  `weight_search_superposition(true)` the search first tries the last map's labelling: one basis
-  solution per weight orbit (a back substitution with the factorisation held, once per
-  labelling), their combination with the new weights, and the check that the labelling is
-  consistent (every labelled vertex at `t > 0` on its leg, and the exact one-vertex update moving
-  no vertex by more than the map tolerance times the longest leg, the solver's own stopping
-  rule). If it passes, that is the map (no factorisation, no sweep); otherwise the warm-started
-  map above is solved, and its labelling is the next one tried. Measured on the benchmark's
-  plates (10,000 triangles, one to three holes, both methods), no superposition passed: the
-  search's steps change a log-weight by about 0.08 or more (the golden-section tolerance is
-  0.35), which moves the zero set across vertices, so every check failed and the basis solutions
-  were extra back substitutions (62 -> 142 on the two-hole plate, tagging 0, same weights; see
-  the benchmark notes, issue 13).
+  objective needs far less); no quad extraction. A star with two legs costs one evaluation: the
+  weights only scale the map, so the objective does not depend on them.
 */
 struct Star_weight_choice
 {
@@ -132,13 +129,15 @@ struct Star_weight_choice
   double equal_weights_objective = std::numeric_limits<double>::infinity();
   /// the number of faces at the gradient floor for the chosen weights
   std::size_t number_of_floored_faces = 0;
-  /// the number of objective evaluations, the equal-weight one included: harmonic maps, and
-  /// superpositions of the last map's labelling accepted instead (`number_of_superpositions`)
+  /// the number of objective evaluations, the equal-weight one included: harmonic maps
+  /// (`number_of_maps`) and evaluations of a linear model (`number_of_superpositions`)
   std::size_t number_of_evaluations = 0;
-  /// the evaluations that were a superposition of basis solutions (no harmonic map solved)
+  /// the harmonic maps solved
+  std::size_t number_of_maps = 0;
+  /// the evaluations of a linear model: a superposition of basis solutions, no map solved
   std::size_t number_of_superpositions = 0;
-  /// the superpositions tried and rejected (labelling inconsistent), each followed by a map
-  std::size_t number_of_rejected_superpositions = 0;
+  /// the linear models searched (one labelling's basis solutions each)
+  std::size_t number_of_models = 0;
   /// the numeric factorisations of the sparse system over all evaluations (the pattern is
   /// analysed once per search)
   std::size_t number_of_factorizations = 0;
@@ -146,6 +145,12 @@ struct Star_weight_choice
   std::size_t number_of_solves = 0;
   /// the exact one-vertex (Gauss-Seidel) sweeps over all evaluations
   std::size_t number_of_sweeps = 0;
+  /// the harmonic map at the chosen weights, the one the search solved there (to its tolerance
+  /// `1e-7`), at the vertices of the surface foliated in the order of `vertices()`: the cover's
+  /// sheet (`cover.sheet()`) or the input mesh; empty if the search failed. The entry points pass
+  /// it as `initial_harmonic_map` to the final map at these weights, which then starts converged
+  /// to the search's tolerance.
+  std::vector<Star_point> harmonic_map;
   /// seconds spent
   double time = 0;
   /// `true` iff `status == Status::OK`
@@ -224,8 +229,12 @@ struct Sw_options
   std::size_t passes = 1;
   double tolerance = 0.35;
   std::size_t scan_points = 5;
+  bool superposition = true;
   std::string error;
 };
+
+// The linear models of the search (with superposition): at most this many, each followed by one map.
+constexpr std::size_t sw_max_models = 3;
 
 template <typename NamedParameters>
 Sw_options sw_options(const NamedParameters& np)
@@ -237,15 +246,19 @@ Sw_options sw_options(const NamedParameters& np)
   o.passes = std::size_t(choose_parameter(get_parameter(np, fqm_np::weight_search_passes), std::size_t(1)));
   o.tolerance = choose_parameter(get_parameter(np, fqm_np::weight_search_tolerance), 0.35);
   o.scan_points = std::size_t(choose_parameter(get_parameter(np, fqm_np::weight_scan_points), std::size_t(5)));
+  o.superposition = choose_parameter(get_parameter(np, fqm_np::weight_search_superposition), true);
   if(!(R >= 1) || !std::isfinite(R)) o.error = "weight_ratio_range must be finite and at least 1";
   else if(!(o.tolerance > 0)) o.error = "weight_search_tolerance must be positive";
   o.log_range = std::log(R);
   return o;
 }
 
-// The search shared by both methods. `evaluate(weights, objective&, floored&)` returns the map's status.
+// The search shared by both methods. `evaluate(weights, objective&, floored&)` solves a map and
+// returns its status; `model(weights, objective&, floored&)` evaluates the linear model of the
+// last map's labelling, false if there is none (then every evaluation is a map).
 inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, const std::vector<bool>& in_group, const Sw_options& o,
-                                    const std::function<Status(const std::vector<double>&, double&, std::size_t&)>& evaluate)
+                                    const std::function<Status(const std::vector<double>&, double&, std::size_t&)>& evaluate,
+                                    const std::function<bool(const std::vector<double>&, double&, std::size_t&)>& model)
 {
   const auto t0 = std::chrono::steady_clock::now();
   Star_weight_choice c;
@@ -298,18 +311,52 @@ inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, con
     if(v < best_seen) { best_seen = v; c.number_of_floored_faces = fl; }
     return v;
   };
+  const std::function<double(const std::vector<double>&)> fm = [&](const std::vector<double>& y) {
+    double v = std::numeric_limits<double>::infinity();
+    std::size_t fl = 0;
+    if(!model(weights_of(y), v, fl)) return std::numeric_limits<double>::infinity();
+    ++c.number_of_evaluations;
+    return std::isfinite(v) ? v : std::numeric_limits<double>::infinity();
+  };
   // stage A: one common factor on the group's orbits (the holes), on a coarse grid
   std::vector<std::size_t> group;
   for(std::size_t k = 1; k < c.number_of_orbits; ++k)
     if(in_group[orbit_root[k]]) group.push_back(k);
   double best = c.equal_weights_objective;
   const double step = o.scan_points > 1 ? 2 * o.log_range / double(o.scan_points - 1) : std::numeric_limits<double>::infinity();
-  if(o.scan_points > 1) best = sw_group_scan(x, group, o.log_range, o.scan_points, f, best);
   // stage B: coordinate descent; in its first pass the group's orbits stay within one grid step
   std::vector<double> half_width(c.number_of_orbits, std::numeric_limits<double>::infinity());
   if(o.scan_points > 1)
     for(std::size_t k : group) half_width[k] = step;
-  best = sw_coordinate_search(x, o.log_range, o.passes, o.tolerance, f, best, half_width);
+  double probe = 0;
+  std::size_t probe_floored = 0;
+  if(o.superposition && model(c.weights, probe, probe_floored)) {
+    ++c.number_of_evaluations;
+    // Both stages on the linear model of the last map's labelling, then one map at the model's
+    // optimum: kept if it improves on the best map. From the second model on, every coordinate
+    // stays within a trust radius of the best weights: one grid step after an improvement, half
+    // the last move after a map that did not improve (the model then is that of the rejected
+    // map's labelling).
+    double radius = step;
+    for(std::size_t it = 0; it < sw_max_models; ++it) {
+      std::vector<double> y = x;
+      double m = it == 0 ? probe : fm(y);
+      if(it == 0 && o.scan_points > 1) m = sw_group_scan(y, group, o.log_range, o.scan_points, fm, m);
+      std::vector<double> hw = half_width;
+      if(it > 0) hw.assign(c.number_of_orbits, radius);
+      sw_coordinate_search(y, o.log_range, o.passes, o.tolerance, fm, m, hw);
+      ++c.number_of_models;
+      double moved = 0;
+      for(std::size_t k = 0; k < y.size(); ++k) moved = (std::max)(moved, std::abs(y[k] - x[k]));
+      if(!(moved > 0)) break; // the model sees no better weights
+      const double v = f(y);
+      if(sw_improves(v, best)) { best = v; x = y; radius = step; }
+      else radius = moved / 2;
+    }
+  } else {
+    if(o.scan_points > 1) best = sw_group_scan(x, group, o.log_range, o.scan_points, f, best);
+    best = sw_coordinate_search(x, o.log_range, o.passes, o.tolerance, f, best, half_width);
+  }
   c.weights = weights_of(x);
   c.objective = best;
   std::ostringstream msg;
@@ -322,16 +369,13 @@ inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, con
   return c;
 }
 
-// The objective as a function of the weights: one harmonic map of the reusable problem per
-// call, warm-started from the previous call's map with each leg rescaled to the new weights
-// (t on leg e times w_new[e] / w_old[e]), solved to `tolerance`. With
-// weight_search_superposition(true), tried first: for a fixed labelling (leg per vertex, centre
-// set) the signed system is linear in the leg lengths, so the map of the last map's labelling at
-// weights w is sum_o w_o x_o, one basis solution x_o per weight orbit o (a back substitution
-// with the factorisation held, computed once per labelling). It is accepted as the map if it is
-// consistent: every labelled vertex at t > 0 on its leg, and the exact one-vertex update moving
-// no vertex by more than `tolerance` times the longest leg (the solver's own stopping rule, so
-// an accepted superposition is a map the solver could have returned).
+// The objective as a function of the weights, two ways. operator(): one harmonic map of the
+// reusable problem, warm-started from the previous map with each leg rescaled to the new weights
+// (t on leg e times w_new[e] / w_old[e]), solved to `tolerance`; it also sets the labelling of
+// the linear model. linearised(): for that fixed labelling (leg per vertex, centre set) the
+// signed system is linear in the leg lengths, so the map at weights w is modelled by
+// sum_o w_o x_o, one basis solution x_o per weight orbit o (a back substitution with the
+// factorisation held, computed once per labelling); no solve per evaluation.
 template <typename SolverTraits, typename NamedParameters>
 class Sw_evaluator
 {
@@ -342,8 +386,6 @@ public:
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
-    superposition_ = choose_parameter(get_parameter(np, fqm_np::weight_search_superposition), false) &&
-                     !choose_parameter(get_parameter(np, fqm_np::use_reference_solver), false);
     center_threshold_ = choose_parameter(get_parameter(np, fqm_np::center_threshold), 1e-12);
     root_.resize(partner_.size());
     for(std::size_t e = 0; e < partner_.size(); ++e) root_[e] = (std::min)(e, partner_[e] < partner_.size() ? partner_[e] : e);
@@ -353,7 +395,6 @@ public:
   {
     const Metric_star_graph star = make_metric_star_graph(partner_, parameters::boundary_weights(w));
     if(star.status != Status::OK) return star.status;
-    if(superpose(star, w, value, floored)) return Status::OK;
     const bool warm = !last_w_.empty();
     const auto initial = [&](std::size_t i) {
       Star_point p = phi_[i];
@@ -365,7 +406,8 @@ public:
     factorizations += r.factorizations;
     solves += r.solves;
     sweeps += r.sweeps;
-    if(r.status != Status::OK && r.status != Status::NOT_CONVERGED) { last_w_.clear(); label_.clear(); return r.status; }
+    ++maps;
+    if(r.status != Status::OK && r.status != Status::NOT_CONVERGED) { last_w_.clear(); label_.clear(); basis_.clear(); return r.status; }
     for(std::size_t i = 0; i < R.P.n; ++i) {
       phi_[i] = Star_point();
       if(s.label[i] >= 0) { phi_[i].edge = std::size_t(s.label[i]); phi_[i].t = s.t[i]; }
@@ -373,94 +415,111 @@ public:
     if(s.label != label_) { label_.swap(s.label); basis_.clear(); }
     last_w_ = w;
     value = G.objective(phi_, floored);
+    if(value < best_value_) { best_value_ = value; best_w_ = w; best_phi_ = phi_; }
     return r.status;
+  }
+
+  // The linear model of the objective at the last map's labelling: the map at weights `w` taken
+  // as sum_o w_o x_o (see the documentation of Star_weight_choice), a labelled vertex whose
+  // combination is not above the centre threshold counted at the centre. False if there is no
+  // usable labelling (no map solved yet, or its factorisation failed).
+  bool linearised(const std::vector<double>& w, double& value, std::size_t& floored)
+  {
+    if(!ensure_basis()) return false;
+    const Metric_star_graph star = make_metric_star_graph(partner_, parameters::boundary_weights(w));
+    if(star.status != Status::OK) return false;
+    Star_map_problem& P = R.P;
+    fill_legs(star, P);
+    const Signed_laplacian<typename SolverTraits::Solver>& L = *R.L;
+    const Star_map_solver S(P, center_threshold_);
+    Star_map_state s;
+    s.label = label_;
+    s.t.assign(P.n, 0.);
+    S.set_fixed(s);
+    for(std::size_t c = 0; c < L.size(); ++c) {
+      const std::size_t i = L.vertex[c];
+      if(label_[i] < 0) continue;
+      double t = 0;
+      for(const auto& bo : basis_) t += P.leg_length[bo.first] * bo.second[Eigen::Index(c)];
+      s.t[i] = (std::min)(t, P.leg_length[std::size_t(label_[i])]);
+    }
+    model_.assign(P.n, Star_point());
+    for(std::size_t i = 0; i < P.n; ++i)
+      if(s.label[i] >= 0) { model_[i].edge = std::size_t(s.label[i]); model_[i].t = s.t[i]; }
+    ++superposed;
+    value = G.objective(model_, floored);
+    return true;
+  }
+
+  // linearised() as the search's `model`
+  std::function<bool(const std::vector<double>&, double&, std::size_t&)> model()
+  {
+    return [this](const std::vector<double>& w, double& value, std::size_t& floored) { return linearised(w, value, floored); };
   }
 
   // `c` with the counters of all the evaluations
   Star_weight_choice record(Star_weight_choice c) const
   {
+    c.number_of_maps = maps;
+    c.number_of_superpositions = superposed;
     c.number_of_factorizations = factorizations;
     c.number_of_solves = solves;
     c.number_of_sweeps = sweeps;
-    c.number_of_superpositions = superposed;
-    c.number_of_rejected_superpositions = rejected;
+    if(c.ok() && best_w_ == c.weights) c.harmonic_map = best_phi_;
     return c;
   }
 
 private:
-  // The superposition of the last labelling's basis solutions at the weights of `star`, into
-  // phi_ and `value` if consistent (see above); false (nothing changed) otherwise.
-  bool superpose(const Metric_star_graph& star, const std::vector<double>& w, double& value, std::size_t& floored)
+  // The basis solutions x_o of the last map's labelling, one per weight orbit o: the signed
+  // system with the leg lengths of orbit o at 1 and the others at 0 (a back substitution each,
+  // with the factorisation the map left, refactorised only if it is of another labelling).
+  bool ensure_basis()
   {
-    if(!superposition_ || label_.empty() || R.degenerate_weights > 0 || !R.L) return false;
-    Star_map_problem& P = R.P;
-    fill_legs(star, P);
-    if(P.leg_length.size() != root_.size()) return false;
-    for(std::size_t e = 0; e < root_.size(); ++e)
-      if(P.leg_length[e] != P.leg_length[root_[e]]) return false; // not constant on the orbits
+    if(label_.empty() || R.degenerate_weights > 0 || !R.L) return false;
+    if(!basis_.empty()) return true;
+    const Star_map_problem& P = R.P;
     Signed_laplacian<typename SolverTraits::Solver>& L = *R.L;
     const std::size_t m = L.size();
-    if(basis_.empty()) {
-      const int f = L.factorize_for(label_, true);
-      if(f == 1) ++factorizations;
-      if(f == 0) { label_.clear(); return false; }
-      Eigen::VectorXd b, x;
-      for(std::size_t o = 0; o < root_.size(); ++o) {
-        if(root_[o] != o) continue;
-        b.setZero(Eigen::Index(m));
-        bool any = false;
-        for(std::size_t c = 0; c < m; ++c) {
-          const std::size_t i = L.vertex[c];
-          if(label_[i] < 0) continue;
-          double r = 0;
-          for(std::size_t k = P.offset[i]; k < P.offset[i + 1]; ++k) {
-            const int lj = P.fixed[P.nbr[k]];
-            if(lj < 0 || root_[std::size_t(lj)] != o) continue;
-            r += (lj == label_[i] ? 1. : -1.) * P.w[k];
-          }
-          b[Eigen::Index(c)] = r;
-          any = any || r != 0;
+    const int f = L.factorize_for(label_, true);
+    if(f == 1) ++factorizations;
+    if(f == 0) { label_.clear(); return false; }
+    Eigen::VectorXd b, x;
+    for(std::size_t o = 0; o < root_.size(); ++o) {
+      if(root_[o] != o) continue;
+      b.setZero(Eigen::Index(m));
+      bool any = false;
+      for(std::size_t c = 0; c < m; ++c) {
+        const std::size_t i = L.vertex[c];
+        if(label_[i] < 0) continue;
+        double r = 0;
+        for(std::size_t k = P.offset[i]; k < P.offset[i + 1]; ++k) {
+          const int lj = P.fixed[P.nbr[k]];
+          if(lj < 0 || root_[std::size_t(lj)] != o) continue;
+          r += (lj == label_[i] ? 1. : -1.) * P.w[k];
         }
-        if(!any) continue;
-        ++solves;
-        if(!L.solve(b, x)) { basis_.clear(); label_.clear(); return false; }
-        basis_.emplace_back(o, x);
+        b[Eigen::Index(c)] = r;
+        any = any || r != 0;
       }
-      if(basis_.empty()) { label_.clear(); return false; }
+      if(!any) continue;
+      ++solves;
+      if(!L.solve(b, x)) { basis_.clear(); label_.clear(); return false; }
+      basis_.emplace_back(o, x);
     }
-    Star_map_solver S(P, center_threshold_);
-    Star_map_state s;
-    s.label = label_;
-    s.t.assign(P.n, 0.);
-    S.set_fixed(s);
-    for(std::size_t c = 0; c < m; ++c) {
-      const std::size_t i = L.vertex[c];
-      if(label_[i] < 0) continue;
-      double t = 0;
-      for(const auto& bo : basis_) t += P.leg_length[bo.first] * bo.second[Eigen::Index(c)];
-      if(!(t > S.center_eps)) { ++rejected; return false; } // the labelling changes: a map is needed
-      s.t[i] = (std::min)(t, P.leg_length[std::size_t(label_[i])]);
-    }
-    if(!(S.residual(s) <= tolerance_)) { ++rejected; return false; }
-    for(std::size_t i = 0; i < P.n; ++i) {
-      phi_[i] = Star_point();
-      if(s.label[i] >= 0) { phi_[i].edge = std::size_t(s.label[i]); phi_[i].t = s.t[i]; }
-    }
-    last_w_ = w;
-    ++superposed;
-    value = G.objective(phi_, floored);
+    if(basis_.empty()) { label_.clear(); return false; }
     return true;
   }
 
-  std::size_t factorizations = 0, solves = 0, sweeps = 0, superposed = 0, rejected = 0;
+  std::size_t maps = 0, factorizations = 0, solves = 0, sweeps = 0, superposed = 0;
   Reusable_star_map_problem<SolverTraits>& R;
   const Sw_geometry& G;
   std::vector<std::size_t> partner_;
   double tolerance_;
   const NamedParameters& np_;
-  std::vector<Star_point> phi_;
+  std::vector<Star_point> phi_, model_;
   std::vector<double> last_w_;
-  bool superposition_ = false;
+  double best_value_ = std::numeric_limits<double>::infinity(); // the best map so far: objective, weights, map
+  std::vector<double> best_w_;
+  std::vector<Star_point> best_phi_;
   double center_threshold_ = 1e-12;
   std::vector<std::size_t> root_;      // per leg: the smallest leg of its orbit
   std::vector<int> label_;             // the labelling of the last map (empty: none usable)
@@ -497,9 +556,9 @@ private:
       \cgalParamDefault{`5`}
     \cgalParamNEnd
     \cgalParamNBegin{weight_search_superposition}
-      \cgalParamDescription{whether an evaluation first tries the superposition of the last labelling's basis solutions (see `Star_weight_choice`)}
+      \cgalParamDescription{whether the search runs on linear models of superposed basis solutions, with one map per model (`true`), or solves a map per evaluation (`false`); see `Star_weight_choice`}
       \cgalParamType{`bool`}
-      \cgalParamDefault{`false` (measured: never accepted on the benchmark's plates, see `Star_weight_choice`)}
+      \cgalParamDefault{`true`}
     \cgalParamNEnd
     \cgalParamNBegin{weight_search_tolerance}
       \cgalParamDescription{the golden-section tolerance, in log-weight}
@@ -531,7 +590,7 @@ Star_weight_choice choose_star_weights(const Partial_double_cover<TriangleMesh, 
   std::vector<bool> hole(partner.size(), false);
   for(std::size_t i = 0; i < partner.size(); ++i)
     hole[i] = cover.boundaries()[i].kind == Partial_double_cover<TriangleMesh, GeomTraits>::Boundary_kind::CORNER_FREE_LOOP;
-  return evaluate.record(internal::sw_search(partner, hole, internal::sw_options(np), std::ref(evaluate)));
+  return evaluate.record(internal::sw_search(partner, hole, internal::sw_options(np), std::ref(evaluate), evaluate.model()));
 }
 
 /*!
@@ -573,7 +632,7 @@ Star_weight_choice choose_plain_star_weights(const TriangleMesh& tm, const Feasi
   internal::Sw_evaluator<internal::Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(
     R, G, partner, internal::sw_map_tolerance, np);
   return evaluate.record(
-    internal::sw_search(partner, std::vector<bool>(partner.size(), true), internal::sw_options(np), std::ref(evaluate)));
+    internal::sw_search(partner, std::vector<bool>(partner.size(), true), internal::sw_options(np), std::ref(evaluate), evaluate.model()));
 }
 
 } // namespace Foliation_quad_meshing
