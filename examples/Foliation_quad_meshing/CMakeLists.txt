@@ -89,6 +89,20 @@ if(FQM_BUILD_TESTS)
                    -DEXPECT_RC=0 -DEXPECT_FILE=cli_no_smoothing.json "-DEXPECT_FILE_REGEX=\"smoothing\": {\"ran\": false, \"sweeps\": 0,"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
   set_tests_properties(cli_smoothing_json cli_no_smoothing_json PROPERTIES LABELS fast TIMEOUT 60)
+  # The progress line (the entry points' visitor): on stderr once the run has lasted a second,
+  # a line per stage when stderr is not a terminal; --quiet turns it off. 40000 quads on the
+  # plate take about 6 s (the first line at 3 s), 20000 about 3 s: long enough to print.
+  # (check_run.cmake matches stdout followed by stderr)
+  set(FQM_PROGRESS_LINE "\\[ *[0-9]+\\.[0-9] s\\] ")
+  add_test(NAME cli_progress
+           COMMAND ${FQM_CHECK_RUN} "-DARGS=${FQM_PLATE}|cli_progress.off|--quads|40000" -DEXPECT_RC=0
+                   "-DEXPECT_REGEX=output: +cli_progress.off.*${FQM_PROGRESS_LINE}tagging [01]: [a-z]"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
+  add_test(NAME cli_quiet
+           COMMAND ${FQM_CHECK_RUN} "-DARGS=${FQM_PLATE}|cli_quiet.off|--quads|20000|--quiet" -DEXPECT_RC=0
+                   "-DEXPECT_REGEX=output: +cli_quiet.off" "-DEXPECT_NO_REGEX=${FQM_PROGRESS_LINE}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
+  set_tests_properties(cli_progress cli_quiet PROPERTIES LABELS fast TIMEOUT 60)
   set_tests_properties(${FQM_CLI_TESTS} PROPERTIES LABELS fast)
 endif()
 

@@ -4,8 +4,9 @@
 # Runs a program and checks its exit code, its output and the files it writes (ctest's
 # PASS_REGULAR_EXPRESSION ignores the exit code).
 #   cmake -DPROGRAM=... -DARGS="a|b" (arguments separated by |) -DEXPECT_RC=2 [-DEXPECT_REGEX=...] [-DEXPECT_FILE=...]
-#         [-DEXPECT_FILE_REGEX=...] [-DWORKDIR=...] -P check_run.cmake
+#         [-DEXPECT_FILE_REGEX=...] [-DEXPECT_NO_REGEX=...] [-DWORKDIR=...] -P check_run.cmake
 # EXPECT_FILE_REGEX: a regular expression the contents of EXPECT_FILE must match.
+# EXPECT_NO_REGEX: a regular expression the output must not match.
 if(NOT WORKDIR)
   set(WORKDIR ".")
 endif()
@@ -21,6 +22,9 @@ if(NOT "${rc}" STREQUAL "${EXPECT_RC}")
 endif()
 if(EXPECT_REGEX AND NOT "${out}${err}" MATCHES "${EXPECT_REGEX}")
   message(FATAL_ERROR "the output does not match '${EXPECT_REGEX}'")
+endif()
+if(EXPECT_NO_REGEX AND "${out}${err}" MATCHES "${EXPECT_NO_REGEX}")
+  message(FATAL_ERROR "the output matches '${EXPECT_NO_REGEX}'")
 endif()
 if(EXPECT_FILE AND NOT EXISTS "${WORKDIR}/${EXPECT_FILE}")
   message(FATAL_ERROR "${EXPECT_FILE} was not written")

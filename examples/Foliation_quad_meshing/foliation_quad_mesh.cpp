@@ -8,6 +8,8 @@
 //   2  the input was refused, or the mesh failed the contract (one line on stderr with the
 //      status and the reason; a mesh that failed its check is still written, for inspection);
 //   1  unreadable input, unwritable output, or a bad argument (one line on stderr: why).
+// A run that lasts more than a second shows the stage it is in on stderr (not with --quiet);
+// stdout carries the summary only.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -22,10 +24,12 @@
 
 #include <array>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -33,6 +37,14 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#ifdef _WIN32
+#include <io.h>
+#define FQM_ISATTY _isatty
+#else
+#include <unistd.h>
+#define FQM_ISATTY isatty
+#endif
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -51,14 +63,14 @@ struct Options
   double edge_length = 0;
   double quads = 0;
   double memory_limit_mib = 8192;
-  bool plain = false, allow_concave = false, equal_weights = false, msh22 = false, no_smoothing = false;
+  bool plain = false, allow_concave = false, equal_weights = false, msh22 = false, no_smoothing = false, quiet = false;
   int tagging = -1;
 };
 
 const char* synopsis =
   " [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain] [--tagging T] [--equal-weights]"
   " [--no-smoothing]"
-  " [--allow-concave] [--memory-limit MIB] [--msh22] [--report FILE.json] [--svg FILE.svg] [--help]";
+  " [--allow-concave] [--memory-limit MIB] [--msh22] [--report FILE.json] [--svg FILE.svg] [--quiet] [--help]";
 
 void help(const char* program)
 {
@@ -79,7 +91,9 @@ void help(const char* program)
             << "  --memory-limit M  refuse a run whose memory estimate exceeds M MiB (default 8192)\n"
             << "  --msh22           write .msh in Gmsh format 2.2 instead of 4.1\n"
             << "  --report F.json   write every number of the run to F.json\n"
-            << "  --svg F.svg       the picture's file (default: OUTPUT's name with .svg)\n\n"
+            << "  --svg F.svg       the picture's file (default: OUTPUT's name with .svg)\n"
+            << "  --quiet           no progress on stderr (by default a run that lasts more than 1 s shows\n"
+            << "                    its current stage: one line overwritten on a terminal, else a line per stage)\n\n"
             << "Exit status: 0 a quad mesh that passes the output contract (pure quads, manifold, the input's\n"
             << "topology, every corner with its 2 - n quads, no inverted quad, vertices on the input) was\n"
             << "written; 2 the input was refused or the mesh failed the contract (the status and the reason on\n"
@@ -300,6 +314,48 @@ bool write_json(const std::string& file, const Options& opt, const Result& r)
 
 // ---- the run -----------------------------------------------------------------------------
 
+// The entry points' visitor (FoliationQuadMeshVisitor): once the run has lasted a second, the
+// stage that starts, on stderr, so that a long run does not look hung; quick runs print nothing.
+// On a terminal one line is overwritten ('\r'), elsewhere (a log) each stage gets its own line.
+class Progress
+{
+public:
+  Progress(bool enabled, bool terminal) : enabled_(enabled), terminal_(terminal) {}
+  void stage_started(FQM::Stage s, int tagging)
+  {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if(!enabled_ || t <= 1) return;
+    std::ostringstream line;
+    line << "[" << std::fixed << std::setprecision(1) << std::setw(5) << t << " s] ";
+    if(tagging >= 0) line << "tagging " << tagging << ": ";
+    line << FQM::stage_name(s);
+    if(terminal_) {
+      std::string text = line.str();
+      const std::size_t length = text.size();
+      if(text.size() < width_) text.append(width_ - text.size(), ' '); // blank out a longer previous line
+      width_ = length;
+      std::cerr << '\r' << text << std::flush;
+      open_line_ = true;
+    } else {
+      std::cerr << line.str() << std::endl;
+    }
+  }
+  void stage_finished(FQM::Stage, int, double) {}
+  void candidate_finished(const FQM::Tagging_candidate&) {}
+  // ends the overwritten line, before anything else goes to stderr
+  void finish()
+  {
+    if(open_line_) std::cerr << '\n' << std::flush;
+    open_line_ = false;
+  }
+
+private:
+  bool enabled_, terminal_;
+  bool open_line_ = false;
+  std::size_t width_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
 // Calls the entry point with the size parameter the user chose (each choice is a different
 // parameter pack type).
 template <typename NP>
@@ -443,6 +499,7 @@ int main(int argc, char** argv)
     else if(a == "--equal-weights") opt.equal_weights = true;
     else if(a == "--no-smoothing") opt.no_smoothing = true;
     else if(a == "--msh22") opt.msh22 = true;
+    else if(a == "--quiet") opt.quiet = true;
     else if(a == "--tagging" || a == "--edge-length" || a == "--quads" || a == "--report" || a == "--svg" ||
             a == "--memory-limit") {
       const char* v = value(i, a);
@@ -507,13 +564,18 @@ int main(int argc, char** argv)
   std::map<Mesh::Vertex_index, FQM::Quad_vertex_kind> kind;
   const auto maps = FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind)),
                                             boost::make_assoc_property_map(cylinder));
-  const auto base = FQMP::combine(
-    maps, FQMP::smooth_quad_mesh(
-            FQMP::memory_limit(FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights),
-                               opt.memory_limit_mib * 1024. * 1024.),
-            !opt.no_smoothing));
+  // (with --quiet the visitor is passed anyway, disabled: one parameter pack type, one pipeline compiled)
+  Progress progress(!opt.quiet, FQM_ISATTY(2) != 0);
+  const auto base = FQMP::visitor(
+    FQMP::combine(
+      maps, FQMP::smooth_quad_mesh(
+              FQMP::memory_limit(FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights),
+                                 opt.memory_limit_mib * 1024. * 1024.),
+              !opt.no_smoothing)),
+    std::ref(progress));
   const Result r = opt.tagging >= 0 ? run_with_size(mesh, quads, opt, FQMP::tagging(base, opt.tagging))
                                     : run_with_size(mesh, quads, opt, base);
+  progress.finish();
   print_summary(opt, r);
 
   if(!opt.report.empty() && !write_json(opt.report, opt, r)) {

@@ -40,6 +40,7 @@
 #include <cmath>
 #include <cstddef>
 #include <deque>
+#include <functional>
 #include <unordered_map>
 #include <utility>
 #include <limits>
@@ -53,12 +54,14 @@ namespace Foliation_quad_meshing {
 namespace fqm_np {
 enum memory_limit_t { memory_limit };
 enum candidate_ranking_t { candidate_ranking };
+enum visitor_t { visitor };
 } // namespace fqm_np
 
 namespace parameters {
 #ifndef DOXYGEN_RUNNING
 CGAL_FQM_ADD_NAMED_PARAMETER(memory_limit, memory_limit)
 CGAL_FQM_ADD_NAMED_PARAMETER(candidate_ranking, candidate_ranking)
+CGAL_FQM_ADD_NAMED_PARAMETER(visitor, visitor)
 #endif
 } // namespace parameters
 
@@ -152,6 +155,76 @@ struct Tagging_candidate
            quality.max_aspect_ratio <= 4;
   }
 };
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief the stages of the pipeline that the entry points report to their visitor (named
+  parameter `visitor`, concept `FoliationQuadMeshVisitor`), in pipeline order; each is timed by
+  the field of `Foliation_quad_mesh_timings` of the same name.
+*/
+enum class Stage
+{
+  FEASIBILITY,     ///< steps 1 and 2: corners and feasibility
+  COVER,           ///< step 3: the partial double cover (corner-preserving method only)
+  STAR_WEIGHTS,    ///< the automatic choice of the star weights
+  STAR_GRAPH,      ///< step 4: the metric star graph (not for reflex corners: their graph is made with the map)
+  HARMONIC_MAP,    ///< step 5: the graph-valued harmonic map (for reflex corners: the metric graph and its map)
+  FOLIATION,       ///< step 6: the quadratic differential (zeros, critical graph, cylinders)
+  QUAD_EXTRACTION, ///< step 7: the quad extraction
+  SMOOTHING,       ///< the smoothing post-pass
+  QUALITY          ///< the quality evaluation of a quad mesh
+};
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief a few words naming `s`, for progress messages: "feasibility", "partial double cover",
+  "star weights", "star graph", "harmonic map", "foliation", "quad extraction", "smoothing", "quality".
+*/
+inline const char* stage_name(Stage s)
+{
+  switch(s) {
+    case Stage::FEASIBILITY: return "feasibility";
+    case Stage::COVER: return "partial double cover";
+    case Stage::STAR_WEIGHTS: return "star weights";
+    case Stage::STAR_GRAPH: return "star graph";
+    case Stage::HARMONIC_MAP: return "harmonic map";
+    case Stage::FOLIATION: return "foliation";
+    case Stage::QUAD_EXTRACTION: return "quad extraction";
+    case Stage::SMOOTHING: return "smoothing";
+    case Stage::QUALITY: return "quality";
+  }
+  return "unknown stage";
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief the default of the named parameter `visitor` of the entry points: does nothing.
+
+  \cgalModels `FoliationQuadMeshVisitor`
+
+  A visitor that reacts to only some calls can derive from it and hide the others.
+*/
+struct Default_foliation_quad_mesh_visitor
+{
+  /// called when stage `s` starts, for configuration `tagging` (`-1` for the plain method and
+  /// for the stages not tied to a tagging)
+  void stage_started(Stage /*s*/, int /*tagging*/) {}
+  /// called when stage `s` ends, with the seconds it took: those added to its
+  /// `Foliation_quad_mesh_timings` field
+  void stage_finished(Stage /*s*/, int /*tagging*/, double /*seconds*/) {}
+  /// called when a configuration has run, with what it gave (the entry of
+  /// `Foliation_quad_mesh_result::tagging_candidates` it becomes)
+  void candidate_finished(const Tagging_candidate& /*candidate*/) {}
+};
+
+namespace internal {
+// The visitor of the named parameter `visitor` (a copy of it, taken once per call) or the one
+// its `std::reference_wrapper` refers to.
+template <typename Visitor>
+Visitor& ep_visitor_ref(Visitor& v) { return v; }
+template <typename Visitor>
+Visitor& ep_visitor_ref(std::reference_wrapper<Visitor>& v) { return v.get(); }
+} // namespace internal
 
 /*!
   \ingroup PkgFoliationQuadMeshingRef
@@ -633,35 +706,45 @@ bool ep_check_size(const TriangleMesh& tm, const Ep_input& in, const NamedParame
 // scaled Jacobian higher by 0.02); a refinement that is not is undone. The `tolerated` inverted
 // corners are those a concave input corner in one quad makes anyway; with such corners the
 // quality bar is out of reach and only inverted corners count.
-template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Extract>
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Extract, typename Visitor>
 void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, const Ep_input& input,
-                             std::size_t tolerated, const NamedParameters& np, Extract extract, Ep_run<QuadMesh>& run)
+                             std::size_t tolerated, const NamedParameters& np, Extract extract, Ep_run<QuadMesh>& run,
+                             Visitor& vis)
 {
+  const int tagging = run.candidate.tagging;
   const bool default_size = parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value &&
                             parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value;
   auto run_at = [&](double h) {
+    vis.stage_started(Stage::QUAD_EXTRACTION, tagging);
     auto t = std::chrono::steady_clock::now();
     CGAL::clear(run.quads);
     run.quad_cylinder.clear();
     run.vertex_kind.clear();
     run.quad_extraction = extract(run.quads, h);
-    run.candidate.timings.quad_extraction += ep_seconds(t);
+    const double extraction_seconds = ep_seconds(t);
+    run.candidate.timings.quad_extraction += extraction_seconds;
+    vis.stage_finished(Stage::QUAD_EXTRACTION, tagging, extraction_seconds);
     run.candidate.status = run.quad_extraction.status;
     run.candidate.message = run.quad_extraction.message;
     if(!run.quad_extraction.ok()) return false;
     auto evaluate = [&]() {
+      vis.stage_started(Stage::QUALITY, tagging);
       t = std::chrono::steady_clock::now();
       run.candidate.quality = evaluate_quad_mesh_quality_against(run.quads, tm, report, parameters::default_values(), np);
-      run.candidate.timings.quality += ep_seconds(t);
+      const double quality_seconds = ep_seconds(t);
+      run.candidate.timings.quality += quality_seconds;
+      vis.stage_finished(Stage::QUALITY, tagging, quality_seconds);
     };
     evaluate();
     // The pass moves vertices only: a mesh whose connectivity fails the contract (valences,
     // corners, topology) fails it after the pass too, and loses to any mesh that passes.
     if(parameters::choose_parameter(parameters::get_parameter(np, fqm_np::smooth_quad_mesh), true)) {
       if(run.candidate.quality.has_valid_connectivity()) {
+        vis.stage_started(Stage::SMOOTHING, tagging);
         run.candidate.smoothing = smooth_quad_mesh(
           run.quads, tm, parameters::quad_vertex_kind_map(boost::make_assoc_property_map(run.vertex_kind)), np);
         run.candidate.timings.smoothing += run.candidate.smoothing.time;
+        vis.stage_finished(Stage::SMOOTHING, tagging, run.candidate.smoothing.time);
         evaluate();
       } else {
         run.candidate.smoothing = Quad_mesh_smoothing_report();
@@ -735,14 +818,16 @@ void ep_fail(Ep_run<QuadMesh>& run, Status status, const std::string& stage, con
 
 // Step 3: the partial double cover for `tagging` (the last `tagging` in a pack wins); false
 // (the run failed) if it could not be built.
-template <typename TriangleMesh, typename Cover, typename QuadMesh, typename NamedParameters>
+template <typename TriangleMesh, typename Cover, typename QuadMesh, typename NamedParameters, typename Visitor>
 bool ep_make_cover(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, int tagging,
-                   const NamedParameters& np, Cover& cover, Ep_run<QuadMesh>& run)
+                   const NamedParameters& np, Cover& cover, Ep_run<QuadMesh>& run, Visitor& vis)
 {
   run.candidate.tagging = tagging;
+  vis.stage_started(Stage::COVER, tagging);
   const auto t = std::chrono::steady_clock::now();
   const Status cs = make_partial_double_cover(tm, report, cover, parameters::tagging(np, tagging));
   run.candidate.timings.cover = ep_seconds(t);
+  vis.stage_finished(Stage::COVER, tagging, run.candidate.timings.cover);
   run.candidate.status = cs;
   run.candidate.message = cover.message();
   if(cs != Status::OK) {
@@ -764,10 +849,10 @@ auto ep_cover_parameters(const Cover& cover, const NamedParameters& np)
 // Step 7 on the cover: the trajectories traced into quads, the half on the input's sheet kept.
 // (`np` is the input's pack: the evaluation reads the input's points from it; `cnp` the cover's.)
 template <typename TriangleMesh, typename Cover, typename Foliation, typename NamedParameters, typename CoverParameters,
-          typename QuadMesh>
+          typename QuadMesh, typename Visitor>
 void ep_extract_on_cover(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, const Ep_input& input,
                          std::size_t tolerated, const Cover& cover, const Foliation& fs, const NamedParameters& np,
-                         const CoverParameters& cnp, Ep_run<QuadMesh>& run)
+                         const CoverParameters& cnp, Ep_run<QuadMesh>& run, Visitor& vis)
 {
   ep_extract_and_evaluate(tm, report, input, tolerated, np,
                           [&](QuadMesh& out, double h) {
@@ -776,17 +861,18 @@ void ep_extract_on_cover(const TriangleMesh& tm, const Feasibility_report<Triang
                                                                                parameters::target_edge_length(onp, h))
                                          : extract_corner_preserving_quad_mesh(cover, fs, out, onp);
                           },
-                          run);
+                          run, vis);
 }
 
 // Steps 3 to 7 of the corner-preserving method for one tagging, with the weights of `mode`.
-template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Visitor>
 void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, int tagging,
-                         Ep_weights mode, const Ep_input& input, const NamedParameters& np, Ep_run<QuadMesh>& run)
+                         Ep_weights mode, const Ep_input& input, const NamedParameters& np, Ep_run<QuadMesh>& run,
+                         Visitor& vis)
 {
   typedef typename Get_traits<TriangleMesh, NamedParameters>::type GT;
   Partial_double_cover<TriangleMesh, GT> cover;
-  if(!ep_make_cover(tm, report, tagging, np, cover, run)) return;
+  if(!ep_make_cover(tm, report, tagging, np, cover, run, vis)) return;
   const auto cnp = ep_cover_parameters(cover, np);
   auto t = std::chrono::steady_clock::now();
 
@@ -794,39 +880,48 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   // equal weights, or the user's.
   std::vector<double> weights(cover.number_of_boundaries(), 1.);
   if(mode == Ep_weights::AUTOMATIC) {
+    vis.stage_started(Stage::STAR_WEIGHTS, tagging);
     t = std::chrono::steady_clock::now();
     const Star_weight_choice w = choose_star_weights(cover, np);
-    if(!ep_record_weight_choice(w, ep_seconds(t), run)) return;
+    const double seconds = ep_seconds(t);
+    vis.stage_finished(Stage::STAR_WEIGHTS, tagging, seconds);
+    if(!ep_record_weight_choice(w, seconds, run)) return;
     weights = w.weights;
   }
 
   // Step 4: the metric star graph, one edge per boundary of the cover.
+  vis.stage_started(Stage::STAR_GRAPH, tagging);
   t = std::chrono::steady_clock::now();
   const Metric_star_graph star = mode == Ep_weights::GIVEN
                                    ? make_metric_star_graph(cover, np)
                                    : make_metric_star_graph(cover, parameters::boundary_weights(weights));
   run.candidate.timings.star_graph = ep_seconds(t);
+  vis.stage_finished(Stage::STAR_GRAPH, tagging, run.candidate.timings.star_graph);
   if(star.status != Status::OK) return ep_fail(run, star.status, "metric star graph", star.message);
   for(std::size_t i = 0; i < star.number_of_edges(); ++i) run.candidate.star_weights.push_back(star.weight(i));
 
   // Step 5: the graph-valued harmonic map from the cover to the star.
+  vis.stage_started(Stage::HARMONIC_MAP, tagging);
   t = std::chrono::steady_clock::now();
   std::vector<Star_point> phi(cover.mesh().number_of_vertices());
   run.harmonic_map = compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi), cnp);
   run.candidate.timings.harmonic_map = ep_seconds(t);
+  vis.stage_finished(Stage::HARMONIC_MAP, tagging, run.candidate.timings.harmonic_map);
   if(!run.harmonic_map.ok()) return ep_fail(run, run.harmonic_map.status, "harmonic map", run.harmonic_map.message);
   if(mode != Ep_weights::AUTOMATIC)
     run.candidate.objective = evaluate_star_weight_objective(cover.mesh(), CGAL::make_property_map(phi));
 
   // Step 6: the holomorphic quadratic differential: zeros, critical graph, cylinders.
+  vis.stage_started(Stage::FOLIATION, tagging);
   t = std::chrono::steady_clock::now();
   const auto fs = compute_cover_foliation_structure(cover, star, CGAL::make_property_map(phi), cnp);
   run.candidate.timings.foliation = ep_seconds(t);
+  vis.stage_finished(Stage::FOLIATION, tagging, run.candidate.timings.foliation);
   ep_record_foliation(fs, run);
   if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
 
   // Step 7 (a concave corner in one quad makes inverted corners anyway: tolerated)
-  ep_extract_on_cover(tm, report, input, report.number_of_concave_corners, cover, fs, np, cnp, run);
+  ep_extract_on_cover(tm, report, input, report.number_of_concave_corners, cover, fs, np, cnp, run, vis);
 }
 
 // ep_run_reflex_steps() lengthens the holes' legs once when the shortest is below this fraction of
@@ -840,16 +935,16 @@ constexpr double ep_hole_leg_max_factor = 2;
 // make every reflex corner's singular coefficient c1 vanish (next to round holes: the tree with
 // the holes' legs at a junction, "Reflex Corners next to Round Holes"), so there are no weights
 // to search; steps 6 and 7 are those of the star, on the graph's foliation.
-template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Visitor>
 void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, int tagging,
-                         const Ep_input& input, const NamedParameters& np, Ep_run<QuadMesh>& run)
+                         const Ep_input& input, const NamedParameters& np, Ep_run<QuadMesh>& run, Visitor& vis)
 {
   typedef typename Get_traits<TriangleMesh, NamedParameters>::type GT;
   using parameters::choose_parameter;
   using parameters::get_parameter;
   run.candidate.metric_tree = true; // also on failure, so that the candidate is named by its method
   Partial_double_cover<TriangleMesh, GT> cover;
-  if(!ep_make_cover(tm, report, tagging, np, cover, run)) return;
+  if(!ep_make_cover(tm, report, tagging, np, cover, run, vis)) return;
   const auto cnp = ep_cover_parameters(cover, np);
   const bool with_holes = internal::has_corner_free_loops(cover);
 
@@ -858,6 +953,7 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   auto attempt = [&](double level_tolerance, double leg_factor, Ep_run<QuadMesh>& out) {
     out.candidate.metric_tree = true;
     // Steps 4 and 5: the graph and its lengths (the reflex-corner conditions), then the map on the cover.
+    vis.stage_started(Stage::HARMONIC_MAP, tagging);
     auto t = std::chrono::steady_clock::now();
     Metric_tree tree;
     std::vector<Tree_point> sheet_map, cover_map;
@@ -874,9 +970,12 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
       if(out.tree_harmonic_map.ok())
         cover_report = compute_cover_tree_harmonic_map(cover, tree, sheet_map, cover_map, heights, np);
     }
+    // (a failed graph is not added to the timings; the visitor still sees the stage end)
+    const double map_seconds = ep_seconds(t);
+    vis.stage_finished(Stage::HARMONIC_MAP, tagging, map_seconds);
     if(!out.tree_harmonic_map.ok())
       return ep_fail(out, out.tree_harmonic_map.status, "reflex-corner foliation", out.tree_harmonic_map.message);
-    out.candidate.timings.harmonic_map += ep_seconds(t);
+    out.candidate.timings.harmonic_map += map_seconds;
     if(!cover_report.ok()) return ep_fail(out, cover_report.status, "tree harmonic map", cover_report.message);
     out.target_graph = tree.describe();
     out.candidate.max_abs_c1 = out.tree_harmonic_map.max_abs_c1;
@@ -888,12 +987,15 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
     out.harmonic_map.message = out.tree_harmonic_map.message;
 
     // Step 6 on the graph, step 7 unchanged.
+    vis.stage_started(Stage::FOLIATION, tagging);
     t = std::chrono::steady_clock::now();
     const auto fs = compute_cover_tree_foliation_structure(cover, tree, cover_map, cnp);
-    out.candidate.timings.foliation += ep_seconds(t);
+    const double foliation_seconds = ep_seconds(t);
+    out.candidate.timings.foliation += foliation_seconds;
+    vis.stage_finished(Stage::FOLIATION, tagging, foliation_seconds);
     ep_record_foliation(fs, out);
     if(!fs.ok()) return ep_fail(out, fs.status, "foliation", fs.message);
-    ep_extract_on_cover(tm, report, input, 0, cover, fs, np, cnp, out); // every corner exact: nothing tolerated
+    ep_extract_on_cover(tm, report, input, 0, cover, fs, np, cnp, out, vis); // every corner exact: nothing tolerated
   };
   const double tolerance = choose_parameter(get_parameter(np, fqm_np::reflex_level_tolerance), 1e-3);
   const double leg_factor = choose_parameter(get_parameter(np, fqm_np::hole_leg_length), 0.5);
@@ -976,10 +1078,10 @@ bool ep_reflex_corners_supported(const Feasibility_report<TriangleMesh>& f, std:
 
 // Steps 4 to 7 of the plain method (there is no step 3), with the weights of `mode`
 // (`automatic`, for Ep_weights::AUTOMATIC, is the choice already made).
-template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Visitor>
 void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, Ep_weights mode,
                         const Star_weight_choice* automatic, const Ep_input& input, const NamedParameters& np,
-                        Ep_run<QuadMesh>& run)
+                        Ep_run<QuadMesh>& run, Visitor& vis)
 {
   run.candidate.tagging = -1;
   std::vector<double> weights(report.boundary_loops.size(), 1.);
@@ -989,26 +1091,32 @@ void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<Triangl
   }
 
   // Step 4: the metric star graph, one edge per boundary loop.
+  vis.stage_started(Stage::STAR_GRAPH, -1);
   auto t = std::chrono::steady_clock::now();
   const Metric_star_graph star = mode == Ep_weights::GIVEN
                                    ? make_plain_metric_star_graph(report, np)
                                    : make_plain_metric_star_graph(report, parameters::boundary_weights(weights));
   run.candidate.timings.star_graph = ep_seconds(t);
+  vis.stage_finished(Stage::STAR_GRAPH, -1, run.candidate.timings.star_graph);
   if(star.status != Status::OK) return ep_fail(run, star.status, "metric star graph", star.message);
   for(std::size_t i = 0; i < star.number_of_edges(); ++i) run.candidate.star_weights.push_back(star.weight(i));
 
   // Step 5: the graph-valued harmonic map from the input to the star.
+  vis.stage_started(Stage::HARMONIC_MAP, -1);
   t = std::chrono::steady_clock::now();
   auto phi = get(CGAL::dynamic_vertex_property_t<Star_point>(), tm);
   run.harmonic_map = compute_plain_harmonic_map(tm, report, star, phi, np);
   run.candidate.timings.harmonic_map = ep_seconds(t);
+  vis.stage_finished(Stage::HARMONIC_MAP, -1, run.candidate.timings.harmonic_map);
   if(!run.harmonic_map.ok()) return ep_fail(run, run.harmonic_map.status, "harmonic map", run.harmonic_map.message);
   if(mode != Ep_weights::AUTOMATIC) run.candidate.objective = evaluate_star_weight_objective(tm, phi, np);
 
   // Step 6: the holomorphic quadratic differential.
+  vis.stage_started(Stage::FOLIATION, -1);
   t = std::chrono::steady_clock::now();
   const auto fs = compute_foliation_structure(tm, star, phi, np);
   run.candidate.timings.foliation = ep_seconds(t);
+  vis.stage_finished(Stage::FOLIATION, -1, run.candidate.timings.foliation);
   ep_record_foliation(fs, run);
   if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
 
@@ -1019,7 +1127,7 @@ void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<Triangl
                             return h > 0 ? extract_quad_mesh(fs, out, parameters::target_edge_length(onp, h))
                                          : extract_quad_mesh(fs, out, onp);
                           },
-                          run);
+                          run, vis);
 }
 
 // Copies the kept run into the result and the output mesh, back in the user's coordinates
@@ -1182,6 +1290,75 @@ void ep_corner_outcomes(const TriangleMesh& tm, const QuadMesh& quads, const Nam
 } // namespace internal
 } // namespace Foliation_quad_meshing
 
+namespace Foliation_quad_meshing {
+namespace internal {
+// The body of CGAL::foliation_quad_mesh(), with its visitor already taken from `np` (the corner
+// entry point, on an input without corners, calls it with its own visitor).
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Visitor>
+Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
+                                                                const NamedParameters& np, Visitor& vis)
+{
+  namespace FQM = Foliation_quad_meshing;
+  typedef FQM::Stage Stage;
+  const auto t0 = std::chrono::steady_clock::now();
+  FQM::Foliation_quad_mesh_result<TriangleMesh> r;
+  r.method = FQM::Method::PLAIN;
+
+  // Every stage sees the points scaled by a power of two into the unit range (exact).
+  double scale = 1;
+  const auto snp = FQM::internal::with_normalised_points(tm, np, scale);
+
+  // Step 2 (there is no step 1: no corners): the topology, Q = 2 chi, and the conditions.
+  vis.stage_started(Stage::FEASIBILITY, -1);
+  r.feasibility = FQM::analyze_plain_foliation_feasibility(tm, snp);
+  r.timings.feasibility = FQM::internal::ep_seconds(t0);
+  vis.stage_finished(Stage::FEASIBILITY, -1, r.timings.feasibility);
+  if(!r.feasibility.ok()) {
+    r.status = r.feasibility.status;
+    r.message = r.feasibility.message;
+    r.timings.total = FQM::internal::ep_seconds(t0);
+    return r;
+  }
+  const FQM::internal::Ep_input input = FQM::internal::ep_input(tm, scale, snp);
+  if(!FQM::internal::ep_check_size(tm, input, snp, r)) {
+    r.timings.total = FQM::internal::ep_seconds(t0);
+    return r;
+  }
+
+  // Steps 4 to 7 (no step 3: the input itself is foliated), with the automatic weights by
+  // default; if they are not all equal, with equal weights as well, the better mesh kept.
+  const FQM::internal::Ep_weights mode = FQM::internal::ep_weight_mode(np);
+  FQM::Star_weight_choice w;
+  if(mode == FQM::internal::Ep_weights::AUTOMATIC) {
+    // the search times itself: its `time` is what the timings record
+    vis.stage_started(Stage::STAR_WEIGHTS, -1);
+    w = FQM::choose_plain_star_weights(tm, r.feasibility, snp);
+    vis.stage_finished(Stage::STAR_WEIGHTS, -1, w.time);
+  }
+  std::deque<FQM::internal::Ep_run<QuadMesh> > runs(1);
+  FQM::internal::ep_run_plain_steps(tm, r.feasibility, mode, &w, input, snp, runs[0], vis);
+  vis.candidate_finished(runs[0].candidate);
+  if(mode == FQM::internal::Ep_weights::AUTOMATIC &&
+     (!w.ok() || !FQM::internal::ep_all_weights_one(w.weights))) {
+    runs.emplace_back();
+    FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, &w, input, snp, runs.back(), vis);
+    vis.candidate_finished(runs.back().candidate);
+  }
+  for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
+  const std::size_t kept = FQM::internal::ep_pick(runs, FQM::internal::ep_ranking(np), r.tagging_reason);
+  FQM::internal::ep_finish(runs[kept], input, r, quad_mesh, np);
+  if(r.ok()) {
+    std::ostringstream msg;
+    msg << "plain foliation quad mesh: " << r.number_of_quads << " quads, " << r.number_of_singularities
+        << " singularities, " << r.zero_orders.size() << " zero(s)";
+    r.message = msg.str();
+  }
+  r.timings.total = FQM::internal::ep_seconds(t0);
+  return r;
+}
+} // namespace internal
+} // namespace Foliation_quad_meshing
+
 /*!
   \ingroup PkgFoliationQuadMeshingRef
   \brief meshes `tm` with quads by the plain foliation method (the paper's section 3.1): every
@@ -1212,7 +1389,8 @@ void ep_corner_outcomes(const TriangleMesh& tm, const QuadMesh& quads, const Nam
      `Status::OK` or `Status::QUAD_MESH_CHECK_FAILED` (see `CGAL::corner_preserving_foliation_quad_mesh()`);
      it is left untouched otherwise
   \param np the named parameters of `CGAL::corner_preserving_foliation_quad_mesh()` (those of
-     steps 1 and 3 are ignored)
+     steps 1 and 3 are ignored); the `visitor` sees the feasibility analysis, the weight search and,
+     for each configuration, steps 4 to 7, the smoothing and the evaluations, all with tagging `-1`
   \return the result; it never throws on bad input
 */
 template <typename TriangleMesh, typename QuadMesh,
@@ -1222,52 +1400,9 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
                     const NamedParameters& np = Foliation_quad_meshing::parameters::default_values())
 {
   namespace FQM = Foliation_quad_meshing;
-  const auto t0 = std::chrono::steady_clock::now();
-  FQM::Foliation_quad_mesh_result<TriangleMesh> r;
-  r.method = FQM::Method::PLAIN;
-
-  // Every stage sees the points scaled by a power of two into the unit range (exact).
-  double scale = 1;
-  const auto snp = FQM::internal::with_normalised_points(tm, np, scale);
-
-  // Step 2 (there is no step 1: no corners): the topology, Q = 2 chi, and the conditions.
-  r.feasibility = FQM::analyze_plain_foliation_feasibility(tm, snp);
-  r.timings.feasibility = FQM::internal::ep_seconds(t0);
-  if(!r.feasibility.ok()) {
-    r.status = r.feasibility.status;
-    r.message = r.feasibility.message;
-    r.timings.total = FQM::internal::ep_seconds(t0);
-    return r;
-  }
-  const FQM::internal::Ep_input input = FQM::internal::ep_input(tm, scale, snp);
-  if(!FQM::internal::ep_check_size(tm, input, snp, r)) {
-    r.timings.total = FQM::internal::ep_seconds(t0);
-    return r;
-  }
-
-  // Steps 4 to 7 (no step 3: the input itself is foliated), with the automatic weights by
-  // default; if they are not all equal, with equal weights as well, the better mesh kept.
-  const FQM::internal::Ep_weights mode = FQM::internal::ep_weight_mode(np);
-  FQM::Star_weight_choice w;
-  if(mode == FQM::internal::Ep_weights::AUTOMATIC) w = FQM::choose_plain_star_weights(tm, r.feasibility, snp);
-  std::deque<FQM::internal::Ep_run<QuadMesh> > runs(1);
-  FQM::internal::ep_run_plain_steps(tm, r.feasibility, mode, &w, input, snp, runs[0]);
-  if(mode == FQM::internal::Ep_weights::AUTOMATIC &&
-     (!w.ok() || !FQM::internal::ep_all_weights_one(w.weights))) {
-    runs.emplace_back();
-    FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, &w, input, snp, runs.back());
-  }
-  for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
-  const std::size_t kept = FQM::internal::ep_pick(runs, FQM::internal::ep_ranking(np), r.tagging_reason);
-  FQM::internal::ep_finish(runs[kept], input, r, quad_mesh, np);
-  if(r.ok()) {
-    std::ostringstream msg;
-    msg << "plain foliation quad mesh: " << r.number_of_quads << " quads, " << r.number_of_singularities
-        << " singularities, " << r.zero_orders.size() << " zero(s)";
-    r.message = msg.str();
-  }
-  r.timings.total = FQM::internal::ep_seconds(t0);
-  return r;
+  auto visitor = FQM::parameters::choose_parameter(FQM::parameters::get_parameter(np, FQM::fqm_np::visitor),
+                                                   FQM::Default_foliation_quad_mesh_visitor());
+  return FQM::internal::ep_foliation_quad_mesh(tm, quad_mesh, np, FQM::internal::ep_visitor_ref(visitor));
 }
 
 /*!
@@ -1307,6 +1442,18 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   <b>No corners.</b> If no boundary vertex of `tm` is a corner, the corner-preserving method has
   nothing to preserve and its cover does not exist; this function then runs
   `CGAL::foliation_quad_mesh()` and sets `ran_plain_method_without_corners`.
+
+  <b>Visitor.</b> The named parameter `visitor` sees the run as it goes (a progress display, a
+  profiler): `stage_started(s, t)` and `stage_finished(s, t, seconds)` in matched pairs around
+  each stage, `t` the tagging of the configuration (`-1` for the feasibility analysis). The
+  feasibility analysis comes first; then, per configuration, in pipeline order, the cover, the
+  weight search (automatic weights only), the star graph (not for reflex corners: the metric
+  graph is made with the map, under `Stage::HARMONIC_MAP`), the harmonic map, the foliation, and
+  the extraction, each extraction followed by the quality evaluation, the smoothing and the
+  evaluation again (the extraction repeats when the default size is refined, the map and the
+  later stages when the reflex-corner graph is tried again, sometimes aside, for a candidate that is
+  not kept). After each configuration, `candidate_finished()` gets its `Tagging_candidate`. On an
+  input without corners the plain method's calls (tagging `-1`) follow the feasibility pair.
 
   <b>The output contract.</b> The status is `Status::OK` only if the quad mesh passes the
   package's own independent check, `Quad_mesh_quality::satisfies_output_contract()`: pure quads,
@@ -1460,6 +1607,16 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
       \cgalParamType{a class model of that call}
       \cgalParamDefault{`Foliation_quad_meshing::Default_candidate_ranking` (`Foliation_quad_meshing::is_better_tagging()`)}
     \cgalParamNEnd
+    \cgalParamNBegin{visitor}
+      \cgalParamDescription{called at the start and the end of every stage (`Foliation_quad_meshing::Stage`), with
+        the seconds that go into `Foliation_quad_mesh_result::timings` or the candidate's, and once per entry of
+        `Foliation_quad_mesh_result::tagging_candidates` when it has run (see below); it does not change the
+        output. Set with `Foliation_quad_meshing::parameters::visitor()` (the member `.visitor()` of \cgal's own
+        packs sets another tag, which is ignored). The pack holds a copy: the entry point copies it once
+        more and calls that copy, so pass `std::ref(v)` for the calls to reach `v` itself}
+      \cgalParamType{a class model of `FoliationQuadMeshVisitor`, or a `std::reference_wrapper` to one}
+      \cgalParamDefault{`Foliation_quad_meshing::Default_foliation_quad_mesh_visitor` (does nothing)}
+    \cgalParamNEnd
     \cgalParamNBegin{memory_limit}
       \cgalParamDescription{the most memory, in bytes, the run may need by the estimate made before any
         allocation (2 KiB per input triangle plus 1 KiB per quad asked for; see the user manual)}
@@ -1483,9 +1640,14 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
 {
   namespace FQM = Foliation_quad_meshing;
   using FQM::internal::ep_seconds;
+  typedef FQM::Stage Stage;
   const auto t0 = std::chrono::steady_clock::now();
   FQM::Foliation_quad_mesh_result<TriangleMesh> r;
   r.method = FQM::Method::CORNER_PRESERVING;
+  // one copy of the visitor per call (or the user's own object, through a std::reference_wrapper)
+  auto visitor = FQM::parameters::choose_parameter(FQM::parameters::get_parameter(np, FQM::fqm_np::visitor),
+                                                   FQM::Default_foliation_quad_mesh_visitor());
+  auto& vis = FQM::internal::ep_visitor_ref(visitor);
 
   // Every stage sees the points scaled by a power of two into the unit range (exact).
   double scale = 1;
@@ -1493,8 +1655,10 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
 
   // Steps 1 and 2: the corner classes (curvature thresholds or the user's map), Q, and every
   // condition of the method; the analysis checks the mesh before classifying its corners.
+  vis.stage_started(Stage::FEASIBILITY, -1);
   r.feasibility = FQM::analyze_corner_preserving_feasibility(tm, snp);
   r.timings.feasibility = ep_seconds(t0);
+  vis.stage_finished(Stage::FEASIBILITY, -1, r.timings.feasibility);
 
   // No corner at all: nothing to preserve, so the plain method runs (documented above).
   const bool structurally_sound =
@@ -1506,7 +1670,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
                             r.feasibility.failed(FQM::Status::POSITIVE_GENUS) ||
                             r.feasibility.failed(FQM::Status::INVALID_PARAMETER));
   if(structurally_sound && r.feasibility.number_of_convex_corners + r.feasibility.number_of_concave_corners == 0) {
-    FQM::Foliation_quad_mesh_result<TriangleMesh> p = foliation_quad_mesh(tm, quad_mesh, np);
+    FQM::Foliation_quad_mesh_result<TriangleMesh> p = FQM::internal::ep_foliation_quad_mesh(tm, quad_mesh, np, vis);
     p.ran_plain_method_without_corners = true;
     p.message = "no corners: the plain method was run; " + p.message;
     p.timings.total = ep_seconds(t0);
@@ -1550,8 +1714,9 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   std::deque<FQM::internal::Ep_run<QuadMesh> > runs;
   for(int t : taggings) {
     runs.emplace_back();
-    if(r.reflex_corners) FQM::internal::ep_run_reflex_steps(tm, r.feasibility, t, input, snp, runs.back());
-    else FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, mode, input, snp, runs.back());
+    if(r.reflex_corners) FQM::internal::ep_run_reflex_steps(tm, r.feasibility, t, input, snp, runs.back(), vis);
+    else FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, mode, input, snp, runs.back(), vis);
+    vis.candidate_finished(runs.back().candidate);
   }
   if(!r.reflex_corners && mode == FQM::internal::Ep_weights::AUTOMATIC &&
      std::none_of(runs.begin(), runs.end(), [](const auto& run) { return run.candidate.meets_quality_bar(); }))
@@ -1559,7 +1724,8 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
       if(runs[i].candidate.ok() && FQM::internal::ep_all_weights_one(runs[i].candidate.star_weights)) continue; // already equal
       const int t = taggings[i];
       runs.emplace_back();
-      FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, FQM::internal::Ep_weights::EQUAL, input, snp, runs.back());
+      FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, FQM::internal::Ep_weights::EQUAL, input, snp, runs.back(), vis);
+      vis.candidate_finished(runs.back().candidate);
     }
   for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
 

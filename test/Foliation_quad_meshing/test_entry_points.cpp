@@ -23,6 +23,7 @@
 #include <cmath>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -869,3 +870,173 @@ BOOST_AUTO_TEST_CASE(exact_constructions_kernel)
   BOOST_CHECK_GT(er.min_scaled_jacobian, 0.8);
 }
 #endif // FQM_NO_EXACT_KERNEL_TEST
+
+namespace {
+
+// A visitor that records every call (passed with std::ref, so the test's object sees them).
+struct Recording_visitor
+{
+  struct Event
+  {
+    bool started;
+    FQM::Stage stage;
+    int tagging;
+    double seconds;
+  };
+  std::vector<Event> events;
+  std::vector<FQM::Tagging_candidate> candidates;
+  std::vector<std::size_t> candidate_ends; // events.size() at each candidate_finished()
+  void stage_started(FQM::Stage s, int t) { events.push_back({true, s, t, 0.}); }
+  void stage_finished(FQM::Stage s, int t, double seconds) { events.push_back({false, s, t, seconds}); }
+  void candidate_finished(const FQM::Tagging_candidate& c)
+  {
+    candidates.push_back(c);
+    candidate_ends.push_back(events.size());
+  }
+};
+
+double stage_seconds(const FQM::Foliation_quad_mesh_timings& t, FQM::Stage s)
+{
+  switch(s) {
+    case FQM::Stage::FEASIBILITY: return t.feasibility;
+    case FQM::Stage::COVER: return t.cover;
+    case FQM::Stage::STAR_WEIGHTS: return t.star_weights;
+    case FQM::Stage::STAR_GRAPH: return t.star_graph;
+    case FQM::Stage::HARMONIC_MAP: return t.harmonic_map;
+    case FQM::Stage::FOLIATION: return t.foliation;
+    case FQM::Stage::QUAD_EXTRACTION: return t.quad_extraction;
+    case FQM::Stage::SMOOTHING: return t.smoothing;
+    case FQM::Stage::QUALITY: return t.quality;
+  }
+  return -1;
+}
+
+// The calls a recording visitor received against the result of the run: matched pairs, the
+// feasibility first, each configuration's stages in pipeline order, one candidate_finished()
+// per candidate, and each candidate's timings the sums of its stages' seconds (not with
+// `exact_sums == false`: for reflex corners, retries tried aside are seen but not kept).
+void check_visits(const std::string& name, const Recording_visitor& v, const FQM::Foliation_quad_mesh_result<Surface_mesh>& r,
+                  bool corner, bool exact_sums = true)
+{
+  typedef FQM::Stage S;
+  const auto& e = v.events;
+  BOOST_REQUIRE_MESSAGE(e.size() >= 2 && e.size() % 2 == 0, name << ": " << e.size() << " calls");
+  // no stage nests in another: every start is followed by its end
+  for(std::size_t i = 0; i < e.size(); i += 2) {
+    BOOST_CHECK_MESSAGE(e[i].started && !e[i + 1].started && e[i].stage == e[i + 1].stage && e[i].tagging == e[i + 1].tagging,
+                        name << ": call " << i << " (" << FQM::stage_name(e[i].stage) << ") is not a matched pair");
+    BOOST_CHECK_GE(e[i + 1].seconds, 0.);
+  }
+  BOOST_CHECK(e[0].stage == S::FEASIBILITY && e[0].tagging == -1);
+  // the result keeps one value for the feasibility: the very seconds the visitor got
+  BOOST_CHECK_EQUAL(e[1].seconds, r.timings.feasibility);
+  for(std::size_t i = 2; i < e.size(); ++i) BOOST_CHECK(e[i].stage != S::FEASIBILITY);
+  // the configurations: one call per candidate, the same candidate as the result's
+  BOOST_REQUIRE_EQUAL(v.candidates.size(), r.tagging_candidates.size());
+  for(std::size_t c = 0; c < v.candidates.size(); ++c) {
+    const FQM::Tagging_candidate& a = v.candidates[c];
+    const FQM::Tagging_candidate& b = r.tagging_candidates[c];
+    BOOST_CHECK_EQUAL(a.tagging, b.tagging);
+    BOOST_CHECK(a.status == b.status);
+    BOOST_CHECK_EQUAL(a.number_of_quads, b.number_of_quads);
+    BOOST_CHECK(a.star_weights == b.star_weights);
+    // its stages: those since the previous candidate (the first one's also include the
+    // feasibility and, for the plain method, the weight search made before it)
+    const std::size_t from = c == 0 ? 2 : v.candidate_ends[c - 1], to = v.candidate_ends[c];
+    BOOST_CHECK_EQUAL(to % 2, 0u);
+    std::map<S, double> sum;
+    std::map<S, std::size_t> first;
+    for(std::size_t i = from; i < to; i += 2) {
+      BOOST_CHECK_EQUAL(e[i].tagging, b.tagging);
+      sum[e[i].stage] += e[i + 1].seconds; // in the order the entry point adds them
+      first.emplace(e[i].stage, i);
+    }
+    for(S s : {S::COVER, S::STAR_WEIGHTS, S::STAR_GRAPH, S::HARMONIC_MAP, S::FOLIATION, S::QUAD_EXTRACTION, S::SMOOTHING, S::QUALITY})
+      BOOST_CHECK_MESSAGE(!exact_sums || sum[s] == stage_seconds(b.timings, s),
+                          name << ", candidate " << c << ", " << FQM::stage_name(s) << ": visitor " << sum[s] << " s, timings "
+                               << stage_seconds(b.timings, s) << " s");
+    // pipeline order: each stage's first call after those of the stages before it
+    std::size_t last = 0;
+    for(S s : {S::COVER, S::STAR_WEIGHTS, S::STAR_GRAPH, S::HARMONIC_MAP, S::FOLIATION, S::QUAD_EXTRACTION, S::QUALITY}) {
+      if(!first.count(s)) continue;
+      BOOST_CHECK_MESSAGE(first[s] >= last, name << ", candidate " << c << ": " << FQM::stage_name(s) << " out of order");
+      last = first[s];
+    }
+    if(b.ok()) {
+      BOOST_CHECK(first.count(S::QUAD_EXTRACTION) && first.count(S::QUALITY));
+      BOOST_CHECK_EQUAL(first.count(S::COVER), corner ? 1u : 0u);
+      if(b.smoothing.ran) BOOST_CHECK(first.count(S::SMOOTHING) && first[S::SMOOTHING] > first[S::QUALITY]);
+    }
+  }
+  BOOST_CHECK_EQUAL(v.candidate_ends.back(), e.size()); // nothing runs after the last candidate
+  // the result's totals over every candidate
+  for(S s : {S::STAR_WEIGHTS, S::SMOOTHING, S::QUALITY}) {
+    if(!exact_sums) break;
+    double total = 0;
+    for(std::size_t i = 0; i < e.size(); i += 2)
+      if(e[i].stage == s) total += e[i + 1].seconds;
+    BOOST_CHECK_LE(std::abs(total - stage_seconds(r.timings, s)), 1e-12 * (1 + total));
+  }
+  std::set<int> taggings;
+  for(const auto& x : e) taggings.insert(x.tagging);
+  if(corner) BOOST_CHECK(taggings.count(0) && taggings.count(1));
+  else BOOST_CHECK(taggings == std::set<int>{-1});
+}
+
+bool same_mesh(const Surface_mesh& a, const Surface_mesh& b)
+{
+  if(a.number_of_vertices() != b.number_of_vertices() || a.number_of_faces() != b.number_of_faces()) return false;
+  for(auto v : vertices(a))
+    if(a.point(v) != b.point(Surface_mesh::Vertex_index{Surface_mesh::size_type(v)})) return false;
+  for(auto f : faces(a)) {
+    std::vector<std::size_t> fa, fb;
+    for(auto v : vertices_around_face(halfedge(f, a), a)) fa.push_back(std::size_t(v));
+    const Surface_mesh::Face_index g{Surface_mesh::size_type(f)};
+    for(auto v : vertices_around_face(halfedge(g, b), b)) fb.push_back(std::size_t(v));
+    if(fa != fb) return false;
+  }
+  return true;
+}
+
+} // namespace
+
+// The named parameter visitor on both entry points: the calls match the result, and the output
+// is the same as without a visitor.
+BOOST_AUTO_TEST_CASE(visitor_sees_every_stage)
+{
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(one_hole());
+  for(int corner = 0; corner < 2; ++corner) {
+    const std::string name = corner ? "corner" : "plain";
+    Recording_visitor v;
+    Surface_mesh with, without;
+    const auto np = FQMP::visitor(std::ref(v));
+    const auto r = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, with, np) : CGAL::foliation_quad_mesh(m, with, np);
+    const auto r0 = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, without) : CGAL::foliation_quad_mesh(m, without);
+    BOOST_REQUIRE_MESSAGE(r.ok() && r0.ok(), name << ": " << r.message << " / " << r0.message);
+    check_visits(name, v, r, corner == 1);
+    BOOST_CHECK_EQUAL(r.tagging, r0.tagging);
+    BOOST_CHECK_EQUAL(r.tagging_candidates.size(), r0.tagging_candidates.size());
+    BOOST_CHECK_MESSAGE(same_mesh(with, without), name << ": the visitor changed the output");
+    BOOST_TEST_MESSAGE(name << ": " << v.events.size() / 2 << " stages, " << v.candidates.size() << " candidates");
+  }
+  // reflex corners: the metric tree, no star graph, every tagging
+  {
+    const Surface_mesh l = fqm_test::to_mesh<Surface_mesh>(fqm_test::l_shape(0.08));
+    Recording_visitor v;
+    Surface_mesh out;
+    const auto r = CGAL::corner_preserving_foliation_quad_mesh(l, out, FQMP::visitor(std::ref(v)));
+    BOOST_REQUIRE_MESSAGE(r.ok() && r.reflex_corners, r.message);
+    check_visits("reflex", v, r, true, false);
+    for(const auto& x : v.events) BOOST_CHECK(x.stage != FQM::Stage::STAR_GRAPH);
+  }
+  // no corners: the corner entry point's feasibility, then the plain method's calls
+  const Surface_mesh annulus = fqm_test::to_mesh<Surface_mesh>(fqm_test::annulus(0.5, 1.5, 90, 0.08));
+  Recording_visitor v;
+  Surface_mesh out;
+  const auto r = CGAL::corner_preserving_foliation_quad_mesh(annulus, out, FQMP::visitor(std::ref(v)));
+  BOOST_REQUIRE_MESSAGE(r.ok() && r.ran_plain_method_without_corners, r.message);
+  BOOST_REQUIRE_GE(v.events.size(), 4u);
+  BOOST_CHECK(v.events[0].stage == FQM::Stage::FEASIBILITY && v.events[2].stage == FQM::Stage::FEASIBILITY);
+  BOOST_CHECK_EQUAL(v.candidates.size(), r.tagging_candidates.size());
+  for(const auto& x : v.events) BOOST_CHECK_EQUAL(x.tagging, -1);
+}

@@ -1,0 +1,70 @@
+// Copyright (c) 2026 The Foliation_quad_meshing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Documentation only: this file describes a concept for Doxygen and is never compiled
+// (doc/ is not on any include path; the class below exists only when DOXYGEN_RUNNING is
+// defined, as it is in Doxyfile.in).
+
+#ifdef DOXYGEN_RUNNING
+
+/*!
+\ingroup PkgFoliationQuadMeshingConcepts
+\cgalConcept
+
+The concept `FoliationQuadMeshVisitor` describes what the entry points
+`CGAL::corner_preserving_foliation_quad_mesh()` and `CGAL::foliation_quad_mesh()` tell the object
+passed with the named parameter `visitor` while they run: when each stage of the pipeline
+(`CGAL::Foliation_quad_meshing::Stage`) starts and ends, and what each configuration they try
+(a tagging and its star weights) gave. A visitor observes: nothing it does changes the output.
+
+The calls, in the order they come:
+- `stage_started(Stage::FEASIBILITY, -1)` and `stage_finished(Stage::FEASIBILITY, -1, s)` first;
+- for each configuration tried, its stages in pipeline order, each as a `stage_started()`,
+  `stage_finished()` pair (stages never nest): `Stage::COVER` (corner-preserving method only),
+  `Stage::STAR_WEIGHTS` (automatic weights only; for the plain method once, before the first
+  configuration), `Stage::STAR_GRAPH`, `Stage::HARMONIC_MAP`, `Stage::FOLIATION`, then
+  `Stage::QUAD_EXTRACTION` followed by `Stage::QUALITY`, `Stage::SMOOTHING` and `Stage::QUALITY`
+  again (no smoothing with `smooth_quad_mesh(false)`, or when the mesh's connectivity fails the
+  output contract), the extraction repeated when the
+  default quad size is refined; a configuration that fails stops after the failing stage;
+- `candidate_finished(c)` after each configuration, `c` the entry of
+  `Foliation_quad_mesh_result::tagging_candidates` it becomes, in the same order.
+
+With reflex corners there is no star graph: the metric graph is made with the map, under
+`Stage::HARMONIC_MAP`, and the graph's stages may run again (sometimes on a configuration tried
+aside and not kept) when the entry point retries it. On an input without corners, the
+corner-preserving entry point runs the plain method: its calls follow the first feasibility pair.
+
+The tagging is that of the configuration (`0`, `1`, or with `k` cornered loops up to `2^k - 1`),
+`-1` for the plain method and for the feasibility analysis. The seconds of `stage_finished()` are
+those added to the field of `Foliation_quad_mesh_timings` of the same name, in the result
+(`feasibility`) or in the configuration's `Tagging_candidate::timings` (except for a reflex-corner
+graph that could not be made: the timings leave it out).
+
+The entry point takes the visitor out of the named parameters once, by copy, and calls the copy;
+a `std::reference_wrapper` (`std::ref(v)`) makes the calls reach `v` itself.
+
+\cgalRefines `CopyConstructible`
+
+\cgalHasModel `CGAL::Foliation_quad_meshing::Default_foliation_quad_mesh_visitor`
+*/
+class FoliationQuadMeshVisitor
+{
+public:
+  /// \name Operations
+  /// @{
+
+  /// called when stage `s` of the configuration `tagging` starts
+  void stage_started(CGAL::Foliation_quad_meshing::Stage s, int tagging);
+
+  /// called when stage `s` of the configuration `tagging` ends (also when it failed), with the
+  /// seconds it took
+  void stage_finished(CGAL::Foliation_quad_meshing::Stage s, int tagging, double seconds);
+
+  /// called when a configuration has run, with what it gave
+  void candidate_finished(const CGAL::Foliation_quad_meshing::Tagging_candidate& c);
+
+  /// @}
+};
+
+#endif // DOXYGEN_RUNNING
