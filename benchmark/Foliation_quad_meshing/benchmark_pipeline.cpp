@@ -9,7 +9,7 @@
 // then run once more on their own to count their maps, factorisations, back substitutions and
 // sweeps (the entry point's report counts the evaluations only), on linear models of superposed
 // basis solutions (the default) and with a map per evaluation (weight_search_superposition(false)),
-// and the chosen weights and objectives compared.
+// and the chosen weights and objectives compared (up to 100k triangles).
 //
 //   benchmark_pipeline [max_triangles] [quads]      (defaults 1e6 and 2000)
 
@@ -74,8 +74,10 @@ void run_case(const std::string& method, double triangles, double quads)
   for(const auto& c : r.tagging_candidates) {
     std::printf("  candidate (tagging %d) weights", c.tagging);
     for(double w : c.star_weights) std::printf(" %.4f", w);
-    std::printf(" (%zu maps, objective %.6f)\n", c.number_of_weight_evaluations, c.objective);
+    std::printf(" (%zu evaluations, objective %.6f)\n", c.number_of_weight_evaluations, c.objective);
   }
+  // (the map-per-evaluation search takes about 30 maps per tagging: compared up to 100k triangles only)
+  if(mesh.number_of_faces() > 200000) return;
   if(method == "corner") {
     for(int tagging : {0, 1}) {
       FQM::Partial_double_cover<Mesh> cover;

@@ -248,7 +248,8 @@ bool write_json(const std::string& file, const Options& opt, const Result& r)
       << ", \"message\": " << js(c.message) << ", \"star_weights\": " << jarray(c.star_weights)
       << ", \"automatic_weights\": " << (c.automatic_weights ? "true" : "false") << ", \"objective\": " << jn(c.objective)
       << ", \"equal_weights_objective\": " << jn(c.equal_weights_objective)
-      << ", \"weight_search_maps\": " << c.number_of_weight_evaluations
+      << ", \"weight_search_evaluations\": " << c.number_of_weight_evaluations
+      << ", \"weight_search_maps\": " << c.number_of_weight_maps
       << ", \"size_refinements\": " << c.number_of_size_refinements
       << ", \"edge_length_variation\": " << jn(c.edge_length_variation) << ", \"quads\": " << c.number_of_quads
       << ", \"target_quads\": " << jn(c.target_number_of_quads) << ", \"quality\": " << jquality(c.quality) << "}";

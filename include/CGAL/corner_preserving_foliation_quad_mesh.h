@@ -120,8 +120,10 @@ struct Tagging_candidate
   /// for automatic weights: the objective at equal weights
   double equal_weights_objective = std::numeric_limits<double>::quiet_NaN();
   /// for automatic weights: the number of objective evaluations of the weight search (harmonic
-  /// maps, and superpositions accepted instead of a map; see `Foliation_quad_meshing::Star_weight_choice`)
+  /// maps, and superpositions of a linear model; see `Foliation_quad_meshing::Star_weight_choice`)
   std::size_t number_of_weight_evaluations = 0;
+  /// for automatic weights: the harmonic maps among those evaluations
+  std::size_t number_of_weight_maps = 0;
   /// the coefficient of variation of its quad edge lengths (`Foliation_quad_meshing::edge_length_variation()`)
   double edge_length_variation = std::numeric_limits<double>::quiet_NaN();
   /// the smoothing pass run on its quad mesh before the measures above (`Foliation_quad_meshing::smooth_quad_mesh()`;
@@ -802,6 +804,7 @@ bool ep_record_weight_choice(const Star_weight_choice& w, double seconds, Ep_run
   run.candidate.equal_weights_objective = w.equal_weights_objective;
   run.candidate.objective = w.objective;
   run.candidate.number_of_weight_evaluations = w.number_of_evaluations;
+  run.candidate.number_of_weight_maps = w.number_of_maps;
   if(w.ok()) return true;
   run.candidate.status = w.status;
   run.candidate.message = "star weights: " + w.message;
@@ -1450,8 +1453,9 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   `tagging` forces one tagging, `boundary_weights` gives the weights, and
   `automatic_star_weights(false)` uses equal weights. The result names the configuration kept,
   the reason, and every candidate's weights, objective and measures. Cost: the weight search
-  solves about 16 to 27 harmonic maps per tagging on a Laplacian built once (measured on plates
-  with holes: 2.6 to 3.6 times the run with equal weights, see the benchmark notes).
+  solves at most 8 harmonic maps per tagging on a Laplacian built once, the rest of its
+  evaluations being superpositions of basis solutions (`Foliation_quad_meshing::Star_weight_choice`),
+  and the final map starts from the search's (measured: see the benchmark notes, issue 13).
 
   <b>No corners.</b> If no boundary vertex of `tm` is a corner, the corner-preserving method has
   nothing to preserve and its cover does not exist; this function then runs

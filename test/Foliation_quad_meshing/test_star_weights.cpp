@@ -197,9 +197,9 @@ BOOST_AUTO_TEST_CASE(linear_model_is_the_map_at_its_labelling)
 }
 
 // The search on linear models (the default) against a map per evaluation: at most
-// 1 + sw_max_models maps, an objective never above the equal-weight one, and on this plate
-// (two holes; both taggings and the plain method) no worse than the map-per-evaluation search
-// by more than 0.01 (measured: see the benchmark notes, issue 13).
+// 5 + sw_max_models maps (equal weights, the scan, one per model), an objective never above the
+// equal-weight one, and on this plate (two holes; both taggings and the plain method) no worse
+// than the map-per-evaluation search by more than 0.01 (measured: see the benchmark notes, issue 13).
 BOOST_AUTO_TEST_CASE(search_on_linear_models)
 {
   const Surface_mesh p = fqm_test::to_mesh<Surface_mesh>(two_holes());
@@ -214,7 +214,7 @@ BOOST_AUTO_TEST_CASE(search_on_linear_models)
                        << " s); equal weights " << a.equal_weights_objective);
     BOOST_CHECK_EQUAL(b.number_of_superpositions, 0u);
     BOOST_CHECK_EQUAL(b.number_of_maps, b.number_of_evaluations);
-    BOOST_CHECK_LE(a.number_of_maps, 1 + FQM::internal::sw_max_models);
+    BOOST_CHECK_LE(a.number_of_maps, 5 + FQM::internal::sw_max_models); // equal weights, 4 scan points, the models
     BOOST_CHECK_EQUAL(a.number_of_maps + a.number_of_superpositions, a.number_of_evaluations);
     BOOST_CHECK_LE(a.objective, a.equal_weights_objective);
     BOOST_CHECK_LE(a.objective, b.objective + 0.01);
@@ -270,10 +270,13 @@ BOOST_AUTO_TEST_CASE(entry_points_even_out_quad_sizes)
     for(const auto& c : a.tagging_candidates) {
       BOOST_TEST_MESSAGE("  candidate " << FQM::internal::ep_candidate_name(c) << ": CV " << c.edge_length_variation
                          << ", min SJ " << c.quality.min_scaled_jacobian << ", objective " << c.objective << " (equal "
-                         << c.equal_weights_objective << "), " << c.number_of_weight_evaluations << " maps, "
+                         << c.equal_weights_objective << "), " << c.number_of_weight_evaluations << " evaluations ("
+                         << c.number_of_weight_maps << " maps), "
                          << c.timings.star_weights << " s");
       BOOST_CHECK(c.automatic_weights);
       BOOST_CHECK_GE(c.number_of_weight_evaluations, 1u);
+      // the equal-weight map, 4 more of the scan at the default 5 points, one per model
+      BOOST_CHECK_LE(c.number_of_weight_maps, 5 + FQM::internal::sw_max_models);
     }
 
     const auto pe = CGAL::foliation_quad_mesh(p, p_equal, FQMP::automatic_star_weights(np, false));

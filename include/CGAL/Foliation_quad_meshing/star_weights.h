@@ -86,28 +86,32 @@ CGAL_FQM_ADD_NAMED_PARAMETER(weight_search_superposition, weight_search_superpos
   <b>Linear models (the default).</b> For a fixed labelling (the leg of each vertex and the set
   at the centre) the signed system of the map is linear in the leg lengths, so the map at
   weights `w` is `sum_o w_o x_o`, one basis solution `x_o` per weight orbit `o` (a back
-  substitution with the factorisation the last map left). That superposition, its signed heights
+  substitution with a factorisation of that labelling). That superposition, its signed heights
   taken as they come (a vertex whose combination is negative sits on the other side of the
-  centre, as in the signed system), is the search's model of the objective: both stages above
-  run on the model of the equal-weight map's labelling, then one map is solved at the model's
-  optimum; it is kept if its objective improves on the best map, and its labelling gives the next
-  model, searched within a trust radius of the best weights (one grid step after an
-  improvement, half the last move otherwise), for at most 3 models. So a search costs at most 4
-  maps, against 16 to 30 with a map per evaluation (`weight_search_superposition(false)`), and
-  the objective returned is always that of a map. Measured on the benchmark's plates with two and
-  three holes (10,000 and 100,000 triangles, both taggings and the plain method): the models'
-  choice had an objective lower than the map-per-evaluation search's in 6 cases of 7 and equal
-  (to 2e-4) in the last, at 3 to 5 times less time (see the benchmark notes, issue 13). With the
-  reference solver (no factorisation) every evaluation is a map.
-
+  centre, as in the signed system), is the model of the objective on which stage B runs: the
+  coordinate descent on the model of the best map's labelling, then one map at the model's
+  optimum, kept if its objective improves on the best map (a trust-region step); after an
+  improvement the next model is that of the new map, every coordinate within one grid step of it;
+  after none, the same model within half the last move; at most 3 models. Stage A stays on maps:
+  a model of one labelling does not predict the objective across the whole safe range (on a
+  square with a round hole the model of the equal-weight labelling moved the hole weight up,
+  where the maps find the optimum at the floor of the range). So a search costs
+  `1 + weight_scan_points - 1 + 3` maps at most (8 at the defaults), against 16 to 30 with a map
+  per evaluation (`weight_search_superposition(false)`), and the objective returned is always a
+  map's. With the reference solver (no factorisation) every evaluation is a map. Measured: see
+  the benchmark notes (issue 13).
   <b>Cost of a map.</b> Each map is one harmonic map (for the corner-preserving method the
   one-sheet map, whose objective equals that on the cover by the sheet-swap symmetry) of one
   problem built once: the intrinsic Delaunay Laplacian is computed and the sparse pattern
-  analysed once per search, and each map is warm-started from the last one with each leg
-  rescaled, so that it costs one to five numeric factorisations (none when its labelling is the
-  one already factorised); it is solved to tolerance `1e-7` instead of the default `1e-10` (the
-  objective needs far less); no quad extraction. A star with two legs costs one evaluation: the
-  weights only scale the map, so the objective does not depend on them.
+  analysed once per search. A map is warm-started from the last or the best map so far,
+  whichever has the nearer weights, each leg rescaled to the new weights, if no weight differs by
+  more than a factor 4 from that map's; otherwise it starts from the harmonic measure, as the
+  first one (after a factor 10 the rescaled start leaves the zero set far from its place, and at
+  1M triangles the solver then needed more than 12 factorisations where a cold start needs 8). It
+  is solved to tolerance `1e-7` instead of the default `1e-10` (the objective needs far less),
+  with at most 12 factorisations (a map still unconverged then is ranked as it is); no quad
+  extraction. A star with two legs costs one evaluation: the weights only scale the map, so the
+  objective does not depend on them.
 */
 struct Star_weight_choice
 {
@@ -222,6 +226,12 @@ namespace internal {
 // The harmonic maps of the search are solved to this tolerance instead of the default 1e-10:
 // the objective needs far less (see the documentation of Star_weight_choice).
 constexpr double sw_map_tolerance = 1e-7;
+// ... and with at most this many factorisations each (a map that needs more, near junctions of
+// three legs after a large change of the weights, is used unconverged: its objective is
+// accurate enough to rank, and the search's best map is then solved to the end by the entry points)
+constexpr std::size_t sw_max_factorizations = 12;
+// ... and warm-started from the previous map only if no weight changes by more than this factor
+constexpr double sw_warm_start_ratio = 4;
 
 struct Sw_options
 {
@@ -255,10 +265,12 @@ Sw_options sw_options(const NamedParameters& np)
 
 // The search shared by both methods. `evaluate(weights, objective&, floored&)` solves a map and
 // returns its status; `model(weights, objective&, floored&)` evaluates the linear model of the
-// last map's labelling, false if there is none (then every evaluation is a map).
+// last map's labelling, false if there is none (then every evaluation is a map);
+// `model_best_map()` makes the next models those of the best map's labelling.
 inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, const std::vector<bool>& in_group, const Sw_options& o,
                                     const std::function<Status(const std::vector<double>&, double&, std::size_t&)>& evaluate,
-                                    const std::function<bool(const std::vector<double>&, double&, std::size_t&)>& model)
+                                    const std::function<bool(const std::vector<double>&, double&, std::size_t&)>& model,
+                                    const std::function<void()>& model_best_map)
 {
   const auto t0 = std::chrono::steady_clock::now();
   Star_weight_choice c;
@@ -318,7 +330,6 @@ inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, con
     ++c.number_of_evaluations;
     return std::isfinite(v) ? v : std::numeric_limits<double>::infinity();
   };
-  // stage A: one common factor on the group's orbits (the holes), on a coarse grid
   std::vector<std::size_t> group;
   for(std::size_t k = 1; k < c.number_of_orbits; ++k)
     if(in_group[orbit_root[k]]) group.push_back(k);
@@ -328,20 +339,28 @@ inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, con
   std::vector<double> half_width(c.number_of_orbits, std::numeric_limits<double>::infinity());
   if(o.scan_points > 1)
     for(std::size_t k : group) half_width[k] = step;
+  // stage A, one common factor on the group's orbits (the holes) on a coarse grid, on maps: the
+  // objective is not unimodal in that factor, and a linear model of one labelling does not
+  // predict it across the whole safe range (measured: on a square with a round hole the model of
+  // the equal-weight labelling moves the hole weight up, the maps find the optimum at the floor)
+  if(o.scan_points > 1) best = sw_group_scan(x, group, o.log_range, o.scan_points, f, best);
   double probe = 0;
   std::size_t probe_floored = 0;
-  if(o.superposition && model(c.weights, probe, probe_floored)) {
+  bool use_model = o.superposition;
+  if(use_model) {
+    model_best_map();
+    use_model = model(weights_of(x), probe, probe_floored);
+  }
+  if(use_model) {
     ++c.number_of_evaluations;
-    // Both stages on the linear model of the last map's labelling, then one map at the model's
-    // optimum: kept if it improves on the best map. From the second model on, every coordinate
-    // stays within a trust radius of the best weights: one grid step after an improvement, half
-    // the last move after a map that did not improve (the model then is that of the rejected
-    // map's labelling).
+    // Stage B on the linear model of the best map's labelling, then one map at the model's
+    // optimum, kept if it improves on the best map (a trust-region step): after an improvement
+    // the next model is the new map's, within one grid step of it for every coordinate; after
+    // none, the same model within half the last move.
     double radius = step;
     for(std::size_t it = 0; it < sw_max_models; ++it) {
       std::vector<double> y = x;
-      double m = it == 0 ? probe : fm(y);
-      if(it == 0 && o.scan_points > 1) m = sw_group_scan(y, group, o.log_range, o.scan_points, fm, m);
+      const double m = it == 0 ? probe : fm(y);
       std::vector<double> hw = half_width;
       if(it > 0) hw.assign(c.number_of_orbits, radius);
       sw_coordinate_search(y, o.log_range, o.passes, o.tolerance, fm, m, hw);
@@ -351,12 +370,10 @@ inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, con
       if(!(moved > 0)) break; // the model sees no better weights
       const double v = f(y);
       if(sw_improves(v, best)) { best = v; x = y; radius = step; }
-      else radius = moved / 2;
+      else { radius = moved / 2; model_best_map(); }
     }
-  } else {
-    if(o.scan_points > 1) best = sw_group_scan(x, group, o.log_range, o.scan_points, f, best);
+  } else
     best = sw_coordinate_search(x, o.log_range, o.passes, o.tolerance, f, best, half_width);
-  }
   c.weights = weights_of(x);
   c.objective = best;
   std::ostringstream msg;
@@ -395,14 +412,32 @@ public:
   {
     const Metric_star_graph star = make_metric_star_graph(partner_, parameters::boundary_weights(w));
     if(star.status != Status::OK) return star.status;
-    const bool warm = !last_w_.empty();
+    // Warm-started from the last or the best map, whichever has the nearer weights, its legs
+    // rescaled (t on leg e times w[e] / w_old[e]), when no weight differs by more than a factor
+    // sw_warm_start_ratio; otherwise from the harmonic measure, as the first map. After a large
+    // change a rescaled start puts the zero set far from its place and the labelled solves move it
+    // by a few rings each (measured at 1M triangles: a scan step of the hole weights 1 -> 0.1 was
+    // still 2e-5 from converged after 12 factorisations warm, against 8 for a cold start).
+    const auto distance = [&](const std::vector<double>& v) {
+      double d = std::numeric_limits<double>::infinity();
+      if(v.size() != w.size()) return d;
+      d = 0;
+      for(std::size_t e = 0; e < w.size(); ++e) d = (std::max)(d, std::abs(std::log(w[e] / v[e])));
+      return d;
+    };
+    const bool from_best = distance(best_w_) < distance(last_w_);
+    const std::vector<Star_point>& start = from_best ? best_phi_ : phi_;
+    const std::vector<double>& start_w = from_best ? best_w_ : last_w_;
+    const bool warm = distance(start_w) <= std::log(sw_warm_start_ratio);
     const auto initial = [&](std::size_t i) {
-      Star_point p = phi_[i];
-      if(!p.is_center() && p.edge < w.size()) p.t *= w[p.edge] / last_w_[p.edge];
+      Star_point p = start[i];
+      if(!p.is_center() && p.edge < w.size()) p.t *= w[p.edge] / start_w[p.edge];
       return p;
     };
     Star_map_state s;
-    const Harmonic_map_report r = R.solve(star, warm, initial, s, parameters::harmonic_map_tolerance(np_, tolerance_));
+    const Harmonic_map_report r = R.solve(
+      star, warm, initial, s,
+      parameters::maximum_number_of_factorizations(parameters::harmonic_map_tolerance(np_, tolerance_), sw_max_factorizations));
     factorizations += r.factorizations;
     solves += r.solves;
     sweeps += r.sweeps;
@@ -415,7 +450,7 @@ public:
     if(s.label != label_) { label_.swap(s.label); basis_.clear(); }
     last_w_ = w;
     value = G.objective(phi_, floored);
-    if(value < best_value_) { best_value_ = value; best_w_ = w; best_phi_ = phi_; }
+    if(value < best_value_) { best_value_ = value; best_w_ = w; best_phi_ = phi_; best_label_ = label_; }
     return r.status;
   }
 
@@ -449,6 +484,14 @@ public:
     ++superposed;
     value = G.objective(model_, floored);
     return true;
+  }
+
+  // The next models are those of the best map's labelling (refactorised when the basis is built).
+  void model_best_map()
+  {
+    if(best_label_.empty() || best_label_ == label_) return;
+    label_ = best_label_;
+    basis_.clear();
   }
 
   // linearised() as the search's `model`
@@ -520,6 +563,7 @@ private:
   double best_value_ = std::numeric_limits<double>::infinity(); // the best map so far: objective, weights, map
   std::vector<double> best_w_;
   std::vector<Star_point> best_phi_;
+  std::vector<int> best_label_;
   double center_threshold_ = 1e-12;
   std::vector<std::size_t> root_;      // per leg: the smallest leg of its orbit
   std::vector<int> label_;             // the labelling of the last map (empty: none usable)
@@ -590,7 +634,8 @@ Star_weight_choice choose_star_weights(const Partial_double_cover<TriangleMesh, 
   std::vector<bool> hole(partner.size(), false);
   for(std::size_t i = 0; i < partner.size(); ++i)
     hole[i] = cover.boundaries()[i].kind == Partial_double_cover<TriangleMesh, GeomTraits>::Boundary_kind::CORNER_FREE_LOOP;
-  return evaluate.record(internal::sw_search(partner, hole, internal::sw_options(np), std::ref(evaluate), evaluate.model()));
+  return evaluate.record(internal::sw_search(partner, hole, internal::sw_options(np), std::ref(evaluate), evaluate.model(),
+                                             [&] { evaluate.model_best_map(); }));
 }
 
 /*!
@@ -632,7 +677,8 @@ Star_weight_choice choose_plain_star_weights(const TriangleMesh& tm, const Feasi
   internal::Sw_evaluator<internal::Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(
     R, G, partner, internal::sw_map_tolerance, np);
   return evaluate.record(
-    internal::sw_search(partner, std::vector<bool>(partner.size(), true), internal::sw_options(np), std::ref(evaluate), evaluate.model()));
+    internal::sw_search(partner, std::vector<bool>(partner.size(), true), internal::sw_options(np), std::ref(evaluate),
+                        evaluate.model(), [&] { evaluate.model_best_map(); }));
 }
 
 } // namespace Foliation_quad_meshing

@@ -617,11 +617,22 @@ public:
       st.time_sweeps += seconds_since(t0);
     }
     if(st.residual > tol && !st.solver_failed) {
-      // out of factorisations: finish with the reference iteration
+      // out of factorisations: finish with the reference iteration, while it converges. Exact
+      // sweeps contract the error by about 1 - c/n per sweep on n vertices, so on a large mesh
+      // they stall far from the tolerance (measured: a scan map of the weight search at 1M
+      // triangles ran 100,000 sweeps, over 10 minutes): stop when 256 sweeps do not halve the
+      // residual (the map is then NOT_CONVERGED, with its residual reported).
       const auto t0 = std::chrono::steady_clock::now();
+      double checkpoint = st.residual;
+      std::size_t since = 0;
       while(st.residual > tol && st.sweeps < max_sweeps) {
-        S.sweep(s); ++st.sweeps;
+        S.sweep(s); ++st.sweeps; ++since;
         if(st.sweeps % 16 == 0) st.residual = S.residual(s);
+        if(since >= 256) {
+          if(!(st.residual < 0.5 * checkpoint)) break;
+          checkpoint = st.residual;
+          since = 0;
+        }
       }
       st.residual = S.residual(s);
       st.energy_history.push_back(S.energy(s));
