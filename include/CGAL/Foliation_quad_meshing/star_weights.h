@@ -100,6 +100,7 @@ CGAL_FQM_ADD_NAMED_PARAMETER(weight_search_superposition, weight_search_superpos
   per evaluation (`weight_search_superposition(false)`), and the objective returned is always a
   map's. With the reference solver (no factorisation) every evaluation is a map. Measured: see
   the benchmark notes (issue 13).
+
   <b>Cost of a map.</b> Each map is one harmonic map (for the corner-preserving method the
   one-sheet map, whose objective equals that on the cover by the sheet-swap symmetry) of one
   problem built once: the intrinsic Delaunay Laplacian is computed and the sparse pattern
@@ -335,7 +336,7 @@ inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, con
     if(in_group[orbit_root[k]]) group.push_back(k);
   double best = c.equal_weights_objective;
   const double step = o.scan_points > 1 ? 2 * o.log_range / double(o.scan_points - 1) : std::numeric_limits<double>::infinity();
-  // stage B: coordinate descent; in its first pass the group's orbits stay within one grid step
+  // (stage B's first pass keeps the group's orbits within one grid step of the scan's optimum)
   std::vector<double> half_width(c.number_of_orbits, std::numeric_limits<double>::infinity());
   if(o.scan_points > 1)
     for(std::size_t k : group) half_width[k] = step;
