@@ -232,6 +232,47 @@ BOOST_AUTO_TEST_CASE(search_on_linear_models)
   compare("plain", FQM::choose_plain_star_weights(p, prep), FQM::choose_plain_star_weights(p, prep, off));
 }
 
+// The search does not depend on the halfedge data structure: on a Surface_mesh and a
+// Polyhedron_3 built from the same soup (same vertex order) both methods choose the same weights,
+// with the same maps solved, and return the same map at them, one value per vertex of the
+// surface foliated in the order of vertices() (the cover's sheet, or the input).
+BOOST_AUTO_TEST_CASE(search_is_the_same_on_both_mesh_types)
+{
+  typedef fqm_test::Polyhedron Polyhedron;
+  const Surface_mesh sm = fqm_test::to_mesh<Surface_mesh>(two_holes());
+  const Polyhedron ph = fqm_test::to_mesh<Polyhedron>(two_holes());
+  const auto same = [](const std::string& what, const FQM::Star_weight_choice& a, const FQM::Star_weight_choice& b,
+                       std::size_t vertices) {
+    BOOST_TEST_INFO(what);
+    BOOST_REQUIRE_MESSAGE(a.ok() && b.ok(), a.message << " / " << b.message);
+    BOOST_CHECK_EQUAL(a.number_of_maps, b.number_of_maps);
+    BOOST_CHECK_EQUAL(a.number_of_superpositions, b.number_of_superpositions);
+    BOOST_REQUIRE_EQUAL(a.weights.size(), b.weights.size());
+    for(std::size_t i = 0; i < a.weights.size(); ++i) BOOST_CHECK_CLOSE(a.weights[i], b.weights[i], 1e-9);
+    BOOST_CHECK_CLOSE(a.objective, b.objective, 1e-9);
+    BOOST_REQUIRE_EQUAL(a.harmonic_map.size(), vertices);
+    BOOST_REQUIRE_EQUAL(b.harmonic_map.size(), vertices);
+    for(std::size_t i = 0; i < vertices; ++i) {
+      BOOST_CHECK_EQUAL(a.harmonic_map[i].edge, b.harmonic_map[i].edge);
+      BOOST_CHECK_SMALL(a.harmonic_map[i].t - b.harmonic_map[i].t, 1e-12);
+    }
+  };
+  const auto srep = FQM::analyze_plain_foliation_feasibility(sm);
+  const auto prep = FQM::analyze_plain_foliation_feasibility(ph);
+  BOOST_REQUIRE(srep.ok() && prep.ok());
+  same("plain", FQM::choose_plain_star_weights(sm, srep), FQM::choose_plain_star_weights(ph, prep), sm.number_of_vertices());
+  const auto screp = FQM::analyze_corner_preserving_feasibility(sm);
+  const auto pcrep = FQM::analyze_corner_preserving_feasibility(ph);
+  BOOST_REQUIRE(screp.ok() && pcrep.ok());
+  FQM::Partial_double_cover<Surface_mesh> scover;
+  FQM::Partial_double_cover<Polyhedron> pcover;
+  BOOST_REQUIRE(FQM::make_partial_double_cover(sm, screp, scover) == FQM::Status::OK);
+  BOOST_REQUIRE(FQM::make_partial_double_cover(ph, pcrep, pcover) == FQM::Status::OK);
+  BOOST_REQUIRE_EQUAL(scover.sheet().number_of_vertices(), pcover.sheet().number_of_vertices());
+  same("corner, tagging 0", FQM::choose_star_weights(scover), FQM::choose_star_weights(pcover),
+       scover.sheet().number_of_vertices());
+}
+
 // The entry points' default (automatic weights) against equal weights, at the same quad count
 // target, on plates with holes, flat and on a saddle: the targets for the corner method
 // (edge-length variation <= 0.35, never worse than equal weights, min scaled Jacobian >= 0.5,
