@@ -4,7 +4,8 @@
 // Benchmark of the smoothing post-pass (issue 16): the entry points at their defaults with
 // smooth_quad_mesh(false) and with the pass (the default), side by side, on plates with holes
 // (generated flat and curved, and the bundled files). Time = the whole call, the faster of two.
-// Usage: benchmark_smoothing [file.off|.stl ...]   (files meshed by the plain method when the
+// A second table: the sizing field (a grading along x) against the uniform size.
+// Usage: benchmark_smoothing [--local-grid-steps] [file.off|.stl ...]   (files meshed by the plain method when the
 // corner-preserving one refuses them; data/*.geo are Gmsh plates: gmsh -2 F.geo -format stl -o F.stl)
 
 #include <CGAL/corner_preserving_foliation_quad_mesh.h>
@@ -29,6 +30,8 @@ namespace {
 
 typedef FQM::Foliation_quad_mesh_result<Surface_mesh> Result;
 
+bool local_grid_steps = false; // --local-grid-steps: every call with local_grid_steps(true)
+
 // The symmetric Hausdorff distance between the input and the quad mesh (split into triangles),
 // sampled, relative to the input's bounding box diagonal.
 double hausdorff(const Surface_mesh& m, Surface_mesh quads)
@@ -49,9 +52,9 @@ template <typename Call>
 Result run(const Surface_mesh& m, Call call, bool smooth, double& distance)
 {
   Surface_mesh quads;
-  Result r = call(quads, FQMP::smooth_quad_mesh(smooth));
+  Result r = call(quads, FQMP::local_grid_steps(FQMP::smooth_quad_mesh(smooth), local_grid_steps));
   Surface_mesh again;
-  const Result t = call(again, FQMP::smooth_quad_mesh(smooth));
+  const Result t = call(again, FQMP::local_grid_steps(FQMP::smooth_quad_mesh(smooth), local_grid_steps));
   if(t.timings.total < r.timings.total) r.timings = t.timings; // the timings of the faster call, all of them
   distance = r.ok() ? hausdorff(m, quads) : -1;
   return r;
@@ -87,6 +90,54 @@ void row(const std::string& name, const Surface_mesh& m)
   std::fflush(stdout);
 }
 
+// The mean edge length of the quads whose centroid's x lies in [x0, x1].
+double mean_edge_length_in(const Surface_mesh& q, double x0, double x1)
+{
+  double sum = 0;
+  std::size_t n = 0;
+  for(auto f : faces(q)) {
+    double cx = 0;
+    int k = 0;
+    for(auto v : vertices_around_face(halfedge(f, q), q)) { cx += q.point(v).x(); ++k; }
+    cx /= k;
+    if(cx < x0 || cx > x1) continue;
+    for(auto h : halfedges_around_face(halfedge(f, q), q)) {
+      sum += std::sqrt(CGAL::squared_distance(q.point(source(h, q)), q.point(target(h, q))));
+      ++n;
+    }
+  }
+  return n > 0 ? sum / double(n) : 0.;
+}
+
+// The sizing field (user manual, "Size Control"): a field growing linearly along x by a factor 3
+// across the bounding box (2 between the centres of its thirds), scaled to the quad count of the
+// default run; the ratio of the mean edge lengths of the right and left thirds, against the
+// default run's.
+void sizing_row(const std::string& name, const Surface_mesh& m)
+{
+  Surface_mesh probe;
+  const Result even = CGAL::corner_preserving_foliation_quad_mesh(m, probe);
+  const bool plain = !even.ok();
+  Surface_mesh q0, q1;
+  const Result r0 = plain ? CGAL::foliation_quad_mesh(m, q0) : even;
+  if(!plain) q0 = probe;
+  const CGAL::Bbox_3 b = CGAL::Polygon_mesh_processing::bbox(m);
+  const double x0 = b.xmin(), w = b.xmax() - b.xmin();
+  const auto field = [=](const Point_3& p) { return 1 + 2 * (p.x() - x0) / w; };
+  const auto np = FQMP::number_of_quads(FQMP::sizing_field(field), double(r0.number_of_quads));
+  const Result r1 = plain ? CGAL::foliation_quad_mesh(m, q1, np) : CGAL::corner_preserving_foliation_quad_mesh(m, q1, np);
+  if(!r0.ok() || !r1.ok()) {
+    std::printf("| %s | %s | failed: %s / %s |\n", name.c_str(), plain ? "plain" : "corner", r0.message.c_str(), r1.message.c_str());
+    return;
+  }
+  const auto ratio = [&](const Surface_mesh& q) { return mean_edge_length_in(q, x0 + 2 * w / 3, x0 + w) / mean_edge_length_in(q, x0, x0 + w / 3); };
+  std::printf("| %s | %s | %zu / %zu | %.2f / %.2f | %.3f | %.3f / %.3f | %.2f / %.2f | %s | %.3f / %.3f |\n", name.c_str(),
+              plain ? "plain" : "corner", r0.number_of_quads, r1.number_of_quads, ratio(q0), ratio(q1),
+              r1.edge_length_variation, r0.min_scaled_jacobian, r1.min_scaled_jacobian, r0.max_aspect_ratio,
+              r1.max_aspect_ratio, r1.quality.satisfies_output_contract() ? "yes" : "NO", r0.timings.total, r1.timings.total);
+  std::fflush(stdout);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -94,13 +145,27 @@ int main(int argc, char** argv)
   std::printf("| input | method | quads off / on | edge CV off / on | SJ min off / on | SJ mean off / on | aspect max off / on "
               "| pass on the kept mesh: CV, SJ min, aspect | max distance / diag | Hausdorff / diag off / on | sweeps | pass, all candidates [s] | total off / on [s] | pass share |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  for(const auto& in : fqm_benchmark::plates_with_holes()) row(in.first, fqm_test::to_mesh<Surface_mesh>(in.second));
+  std::vector<std::string> files;
   for(int i = 1; i < argc; ++i) {
+    if(std::string(argv[i]) == "--local-grid-steps") local_grid_steps = true;
+    else files.push_back(argv[i]);
+  }
+  for(const auto& in : fqm_benchmark::plates_with_holes()) row(in.first, fqm_test::to_mesh<Surface_mesh>(in.second));
+  for(const std::string& file : files) {
     Surface_mesh m;
-    const auto report = FQM::read_triangle_mesh(argv[i], m);
-    if(!report.ok()) { std::printf("| %s | unreadable: %s |\n", argv[i], report.message.c_str()); continue; }
-    const std::string path = argv[i];
+    const auto report = FQM::read_triangle_mesh(file, m);
+    if(!report.ok()) { std::printf("| %s | unreadable: %s |\n", file.c_str(), report.message.c_str()); continue; }
+    const std::string& path = file;
     row(path.substr(path.find_last_of('/') + 1), m);
+  }
+  std::printf("\n| input | method | quads uniform / field | right / left third mean edge, uniform / field (asked: 2) "
+              "| edge CV over the field | SJ min uniform / field | aspect max uniform / field | contract | time uniform / field [s] |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  for(const auto& in : fqm_benchmark::plates_with_holes()) sizing_row(in.first, fqm_test::to_mesh<Surface_mesh>(in.second));
+  for(const std::string& path : files) {
+    Surface_mesh m;
+    if(!FQM::read_triangle_mesh(path, m).ok()) continue;
+    sizing_row(path.substr(path.find_last_of('/') + 1), m);
   }
   return 0;
 }

@@ -124,7 +124,8 @@ struct Tagging_candidate
   std::size_t number_of_weight_evaluations = 0;
   /// for automatic weights: the harmonic maps among those evaluations
   std::size_t number_of_weight_maps = 0;
-  /// the coefficient of variation of its quad edge lengths (`Foliation_quad_meshing::edge_length_variation()`)
+  /// the coefficient of variation of its quad edge lengths (`Foliation_quad_meshing::edge_length_variation()`;
+  /// with a `sizing_field`, of the lengths over the field)
   double edge_length_variation = std::numeric_limits<double>::quiet_NaN();
   /// the smoothing pass run on its quad mesh before the measures above (`Foliation_quad_meshing::smooth_quad_mesh()`;
   /// `ran == false` with `smooth_quad_mesh(false)`)
@@ -664,6 +665,42 @@ bool ep_check_size(const TriangleMesh& tm, const Ep_input& in, const NamedParame
   const double diagonal = in.diagonal / in.scale; // user units
   const double lo = 1e-6 * in.diagonal, hi = in.diagonal;
   double quads = double(faces(tm).size()); // the default size: 3 mean edges, fewer quads than triangles
+  if constexpr(!parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value) {
+    // the field (normalised by with_normalised_points) at the input's face centroids: in range,
+    // and the quads it asks for
+    const auto field = parameters::get_parameter(np, fqm_np::sizing_field);
+    const auto vpm = parameters::get_parameter(np, internal_np::vertex_point);
+    typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
+    auto fail = [&](const std::string& m) {
+      r.status = Status::INVALID_PARAMETER;
+      r.message = m;
+      return false;
+    };
+    if(!parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value)
+      return fail("give sizing_field or target_edge_length, not both");
+    // with number_of_quads the field is scaled to it: only its ratios matter
+    const bool relative = !parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value;
+    double wanted = 0;
+    for(auto f : faces(tm)) {
+      std::array<Point, 3> p;
+      int k = 0;
+      for(auto v : vertices_around_face(halfedge(f, tm), tm))
+        if(k < 3) p[std::size_t(k++)] = get(vpm, v);
+      const double s = double(field(CGAL::centroid(p[0], p[1], p[2])));
+      if(relative ? !(s > 0 && std::isfinite(s)) : !(s >= lo && s <= hi)) {
+        const Point c = CGAL::centroid(p[0], p[1], p[2]);
+        msg << "sizing_field is " << s / in.scale << " at (" << CGAL::to_double(c.x()) / in.scale << ", "
+            << CGAL::to_double(c.y()) / in.scale << ", " << CGAL::to_double(c.z()) / in.scale << "), ";
+        if(relative) msg << "not positive and finite";
+        else
+          msg << "outside [1e-6, 1] x the bounding box diagonal " << diagonal << ", i.e. [" << lo / in.scale << ", "
+              << hi / in.scale << "]";
+        return fail(msg.str());
+      }
+      wanted += CGAL::to_double(Polygon_mesh_processing::face_area(f, tm, np)) / (s * s);
+    }
+    quads = wanted;
+  }
   if(!parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value) {
     const double h = in.edge_length;
     if(!(h >= lo && h <= hi)) {
@@ -715,7 +752,8 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
 {
   const int tagging = run.candidate.tagging;
   const bool default_size = parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value &&
-                            parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value;
+                            parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value &&
+                            parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value;
   auto run_at = [&](double h) {
     vis.stage_started(Stage::QUAD_EXTRACTION, tagging);
     auto t = std::chrono::steady_clock::now();
@@ -779,7 +817,12 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
   }
   run.candidate.number_of_quads = faces(run.quads).size();
   run.candidate.target_number_of_quads = ep_target_number_of_quads(np, run.quad_extraction, input.area);
-  run.candidate.edge_length_variation = edge_length_variation(run.quads);
+  // with a sizing field, how evenly the quads follow it (the ranking compares this)
+  if constexpr(parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value)
+    run.candidate.edge_length_variation = edge_length_variation(run.quads);
+  else
+    run.candidate.edge_length_variation =
+      edge_length_variation(run.quads, parameters::sizing_field(parameters::get_parameter(np, fqm_np::sizing_field)));
 }
 
 // Where the star weights of a run come from.
@@ -1584,6 +1627,15 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
     \cgalParamNBegin{number_of_quads}
       \cgalParamDescription{the target number of quads, used if `target_edge_length` is not given}
       \cgalParamType{`double` (or any arithmetic type)}
+      \cgalParamDefault{unused}
+    \cgalParamNEnd
+    \cgalParamNBegin{sizing_field}
+      \cgalParamDescription{a callable `s`, `double(s(p))` the wanted edge length at a point `p` of the input's point
+        type and coordinates: the weights, the quantisation and the ranking follow it as far as the structure allows
+        (user manual, \ref sec_FQM_sizes); with `number_of_quads` it is scaled to that count; not with
+        `target_edge_length`; values outside `[1e-6, 1]` times the bounding box diagonal (any scale with
+        `number_of_quads`), or not finite, give `Status::INVALID_PARAMETER`}
+      \cgalParamType{a callable}
       \cgalParamDefault{unused}
     \cgalParamNEnd
     \cgalParamNBegin{merge_threshold}

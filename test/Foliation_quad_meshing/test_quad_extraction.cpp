@@ -422,3 +422,116 @@ BOOST_AUTO_TEST_CASE(thin_layers_on_the_cover)
   }
   BOOST_CHECK_EQUAL(merged_cases, 1u);
 }
+
+namespace {
+
+// The mean edge length of the quads whose centroid has x in [x0, x1].
+template <typename Mesh>
+double mean_edge_length_in(const Mesh& q, double x0, double x1)
+{
+  double sum = 0;
+  std::size_t n = 0;
+  const auto vpm = get(CGAL::vertex_point, q);
+  for(auto f : faces(q)) {
+    double cx = 0;
+    int k = 0;
+    for(auto v : vertices_around_face(halfedge(f, q), q)) { cx += get(vpm, v).x(); ++k; }
+    cx /= k;
+    if(cx < x0 || cx > x1) continue;
+    for(auto h : halfedges_around_face(halfedge(f, q), q)) {
+      sum += std::sqrt(CGAL::squared_distance(get(vpm, source(h, q)), get(vpm, target(h, q))));
+      ++n;
+    }
+  }
+  return n > 0 ? sum / double(n) : 0.;
+}
+
+} // namespace
+
+// The sizing field in the quantisation (user manual, "Size Control"). On a rectangle the conformal
+// factor is constant, so a constant field h (a step per cylinder) is the target edge length h with
+// one step for the whole surface: the same rows and columns. A field graded across it gives about the quads it asks for in total, the integral of
+// 1 / s^2. On plates with a hole (flat and curved, both methods, unit weights) each cylinder has
+// its own step: the quads grow where the field does when the cylinders separate small from large
+// sizes, and cannot when the cylinders are symmetric across the grading. Unusable fields are refused.
+BOOST_AUTO_TEST_CASE(sizing_field_in_the_quantisation)
+{
+  const double W = 3, H = 2;
+  const Surface_mesh rect = fqm_test::to_mesh<Surface_mesh>(fqm_test::rectangle_grid(W, H, 30, 20));
+  Cover_result<Surface_mesh> c;
+  BOOST_REQUIRE(cover_structure(rect, 0, c));
+  Surface_mesh uniform, constant, graded;
+  const auto ru = FQM::extract_corner_preserving_quad_mesh(c.cover, c.fs, uniform,
+                                                           FQMP::local_grid_steps(FQMP::target_edge_length(0.25), false));
+  const auto rc = FQM::extract_corner_preserving_quad_mesh(c.cover, c.fs, constant,
+                                                           FQMP::sizing_field([](const fqm_test::Point_3&) { return 0.25; }));
+  BOOST_REQUIRE_MESSAGE(ru.ok() && rc.ok(), ru.message << " / " << rc.message);
+  BOOST_CHECK(ru.rows_per_cylinder == rc.rows_per_cylinder);
+  BOOST_CHECK(ru.columns_per_critical_edge == rc.columns_per_critical_edge);
+  BOOST_CHECK_EQUAL(faces(uniform).size(), faces(constant).size());
+  BOOST_CHECK_CLOSE(rc.target_edge_length, 0.25, 1e-6);
+  // s = 0.15 on the left half, 0.3 on the right: integral of 1 / s^2 = 3 / 0.0225 + 3 / 0.09 = 166.7
+  const auto step = [](const fqm_test::Point_3& p) { return p.x() < 1.5 ? 0.15 : 0.3; };
+  const auto rg = FQM::extract_corner_preserving_quad_mesh(c.cover, c.fs, graded, FQMP::sizing_field(step));
+  BOOST_REQUIRE_MESSAGE(rg.ok(), rg.message);
+  BOOST_TEST_MESSAGE("rectangle, graded field: " << faces(graded).size() << " quads (166.7 asked), cylinders "
+                                                 << rg.rows_per_cylinder.size());
+  BOOST_CHECK_CLOSE(double(faces(graded).size()), 166.7, 15.);
+  const auto q = FQM::evaluate_quad_mesh_quality(graded, rect);
+  check_quality("rectangle, graded field", q, 4.);
+
+  // unusable fields: refused, out left empty
+  for(auto bad : {std::function<double(const fqm_test::Point_3&)>([](const fqm_test::Point_3&) { return -1.; }),
+                  std::function<double(const fqm_test::Point_3&)>([](const fqm_test::Point_3& p) {
+                    return p.x() > 2 ? std::numeric_limits<double>::quiet_NaN() : 0.2;
+                  })}) {
+    Surface_mesh out;
+    const auto r = FQM::extract_corner_preserving_quad_mesh(c.cover, c.fs, out, FQMP::sizing_field(bad));
+    BOOST_CHECK(r.status == FQM::Status::INVALID_PARAMETER);
+    BOOST_CHECK_EQUAL(faces(out).size(), 0u);
+    BOOST_TEST_MESSAGE("refused: " << r.message);
+  }
+  {
+    Surface_mesh out;
+    const auto r = FQM::extract_corner_preserving_quad_mesh(c.cover, c.fs, out,
+                                                            FQMP::target_edge_length(FQMP::sizing_field(step), 0.2));
+    BOOST_CHECK(r.status == FQM::Status::INVALID_PARAMETER);
+  }
+
+  // plates with a hole: s from 0.1 at x = 0 to 0.3 at x = 3 (ratio 2 between the thirds' centres)
+  const auto plates = one_hole_plates();
+  const auto field = [](const fqm_test::Point_3& p) { return 0.1 * (1 + 2 * p.x() / 3); };
+  for(std::size_t k = 0; k < 2; ++k) {
+    const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(plates[k]);
+    for(int method = 0; method < 3; ++method) { // plain, corner tagging 0, corner tagging 1
+      Surface_mesh even, sized;
+      FQM::Quad_extraction_report re, rs;
+      if(method == 0) {
+        const Structure fs = plain_structure(m);
+        re = FQM::extract_quad_mesh(fs, even, FQMP::target_edge_length(0.2));
+        rs = FQM::extract_quad_mesh(fs, sized, FQMP::sizing_field(field));
+      } else {
+        Cover_result<Surface_mesh> cr;
+        if(!cover_structure(m, method - 1, cr)) continue;
+        re = FQM::extract_corner_preserving_quad_mesh(cr.cover, cr.fs, even, FQMP::target_edge_length(0.2));
+        rs = FQM::extract_corner_preserving_quad_mesh(cr.cover, cr.fs, sized, FQMP::sizing_field(field));
+      }
+      const std::string name = std::string("one hole, ") + shape_names[k] + (method == 0 ? ", plain" : ", corner, tagging ") +
+                               (method == 0 ? "" : std::to_string(method - 1));
+      BOOST_REQUIRE_MESSAGE(re.ok() && rs.ok(), name << ": " << re.message << " / " << rs.message);
+      const double ratio_even = mean_edge_length_in(even, 2, 3) / mean_edge_length_in(even, 0, 1);
+      const double ratio_sized = mean_edge_length_in(sized, 2, 3) / mean_edge_length_in(sized, 0, 1);
+      const auto qs = FQM::evaluate_quad_mesh_quality(sized, m, method == 0 ? FQM::Method::PLAIN : FQM::Method::CORNER_PRESERVING);
+      print(name + ", sized", rs, qs);
+      BOOST_TEST_MESSAGE("  right / left third mean edge: " << ratio_sized << " (target_edge_length: " << ratio_even << ")");
+      BOOST_CHECK(qs.is_structurally_valid());
+      BOOST_CHECK_LE(qs.max_distance_to_surface, 1e-6);
+      BOOST_CHECK_LT(std::abs(ratio_even - 1), 0.1);
+      // The plain method's two rings and tagging 0's cylinders are symmetric under x -> 3 - x (with
+      // unit weights), so no count of theirs can grade along x; tagging 1 cuts the plate into left
+      // and right cylinders.
+      if(method == 2) BOOST_CHECK_GT(ratio_sized, 1.3);
+      else BOOST_CHECK_LT(std::abs(ratio_sized - 1), 0.1);
+    }
+  }
+}

@@ -357,3 +357,89 @@ BOOST_AUTO_TEST_CASE(explicit_weights_are_kept)
   BOOST_CHECK_EQUAL(c.number_of_evaluations, 1u);
   BOOST_CHECK(c.weights == std::vector<double>(2, 1.0));
 }
+
+namespace {
+
+// The mean edge length of the quads whose centroid has x in [x0, x1].
+template <typename Mesh>
+double mean_edge_length_in(const Mesh& q, double x0, double x1)
+{
+  double sum = 0;
+  std::size_t n = 0;
+  const auto vpm = get(CGAL::vertex_point, q);
+  for(auto f : faces(q)) {
+    double cx = 0;
+    int k = 0;
+    for(auto v : vertices_around_face(halfedge(f, q), q)) { cx += CGAL::to_double(get(vpm, v).x()); ++k; }
+    cx /= k;
+    if(cx < x0 || cx > x1) continue;
+    for(auto h : halfedges_around_face(halfedge(f, q), q)) {
+      sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(h, q)), get(vpm, target(h, q)))));
+      ++n;
+    }
+  }
+  return n > 0 ? sum / double(n) : 0.;
+}
+
+template <typename Mesh>
+void check_sizing_field_entry_point(const std::string& name)
+{
+  const Mesh m = fqm_test::to_mesh<Mesh>(one_hole());
+  // from 0.1 at x = 0 to 0.3 at x = 3: the thirds' centres ask for sizes 2 apart
+  const auto field = [](const fqm_test::Point_3& p) { return 0.1 * (1 + 2 * CGAL::to_double(p.x()) / 3); };
+  Mesh even, sized, counted;
+  const auto re = CGAL::corner_preserving_foliation_quad_mesh(m, even, FQMP::target_edge_length(0.2));
+  const auto rs = CGAL::corner_preserving_foliation_quad_mesh(m, sized, FQMP::sizing_field(field));
+  const auto rn = CGAL::corner_preserving_foliation_quad_mesh(m, counted, FQMP::number_of_quads(FQMP::sizing_field(field), 300));
+  BOOST_REQUIRE_MESSAGE(re.ok() && rs.ok() && rn.ok(), name << ": " << re.message << " / " << rs.message << " / " << rn.message);
+  const double ratio_even = mean_edge_length_in(even, 2, 3) / mean_edge_length_in(even, 0, 1);
+  const double ratio_sized = mean_edge_length_in(sized, 2, 3) / mean_edge_length_in(sized, 0, 1);
+  BOOST_TEST_MESSAGE(name << ": sizing field, " << rs.number_of_quads << " quads (tagging " << rs.tagging
+                          << "), right / left third mean edge " << ratio_sized << " (target_edge_length 0.2: "
+                          << ratio_even << "), min SJ " << rs.min_scaled_jacobian << ", max aspect " << rs.max_aspect_ratio
+                          << "; with number_of_quads 300: " << rn.number_of_quads);
+  BOOST_CHECK(rs.quality.satisfies_output_contract());
+  BOOST_CHECK(rs.all_corners_preserved);
+  BOOST_CHECK_LT(std::abs(ratio_even - 1), 0.15);
+  BOOST_CHECK_GT(ratio_sized, 1.5);
+  BOOST_CHECK_CLOSE(double(rn.number_of_quads), 300., 15.);
+  // the quads asked for: the integral of 1 / s^2 over the plate (about 240)
+  BOOST_CHECK_CLOSE(double(rs.number_of_quads), rs.tagging_candidates[std::size_t(rs.tagging)].target_number_of_quads, 20.);
+
+  // a constant field is a target edge length to the weight search too (the objective is the
+  // variance of log(|grad f| s)): the same weights
+  Mesh constant;
+  const auto rc = CGAL::corner_preserving_foliation_quad_mesh(
+    m, constant, FQMP::sizing_field([](const fqm_test::Point_3&) { return 0.2; }));
+  BOOST_REQUIRE_MESSAGE(rc.ok(), rc.message);
+  for(std::size_t t = 0; t < 2; ++t) {
+    const auto& a = rc.tagging_candidates[t].star_weights;
+    const auto& b = re.tagging_candidates[t].star_weights;
+    BOOST_REQUIRE_EQUAL(a.size(), b.size());
+    for(std::size_t i = 0; i < a.size(); ++i) BOOST_CHECK_CLOSE(a[i], b[i], 1e-6);
+  }
+
+  // refused, never a mesh: both sizes, a field out of range, not finite, or not positive
+  const auto refused = [&](const auto& np, const char* what) {
+    Mesh out;
+    const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, out, np);
+    BOOST_CHECK_MESSAGE(r.status == FQM::Status::INVALID_PARAMETER, name << ", " << what << ": " << r.message);
+    BOOST_CHECK_EQUAL(faces(out).size(), 0u);
+    BOOST_TEST_MESSAGE("  refused (" << what << "): " << r.message);
+  };
+  refused(FQMP::target_edge_length(FQMP::sizing_field(field), 0.2), "with target_edge_length");
+  refused(FQMP::sizing_field([](const fqm_test::Point_3&) { return 1e-12; }), "too small");
+  refused(FQMP::sizing_field([](const fqm_test::Point_3& p) { return p.x() > 2 ? std::nan("") : 0.2; }), "NaN");
+  refused(FQMP::number_of_quads(FQMP::sizing_field([](const fqm_test::Point_3&) { return -1.; }), 100), "negative");
+}
+
+} // namespace
+
+// The sizing field through the corner-preserving entry point (automatic weights, both taggings):
+// the quads follow a field graded along the plate, number_of_quads scales it, a constant field
+// gives the weights of the same target edge length, and unusable fields are refused.
+BOOST_AUTO_TEST_CASE(sizing_field_through_the_entry_point)
+{
+  check_sizing_field_entry_point<Surface_mesh>("Surface_mesh");
+  check_sizing_field_entry_point<fqm_test::Polyhedron>("Polyhedron_3");
+}

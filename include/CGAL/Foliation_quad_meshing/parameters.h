@@ -26,6 +26,8 @@ enum boundary_curvature_map_t { boundary_curvature_map };
 enum allow_concave_corners_t { allow_concave_corners };
 enum tagging_t { tagging };
 enum boundary_weights_t { boundary_weights };
+// the wanted edge length at a point (step 7 and the automatic star weights)
+enum sizing_field_t { sizing_field };
 } // namespace fqm_np
 
 namespace parameters {
@@ -58,6 +60,7 @@ CGAL_FQM_ADD_NAMED_PARAMETER(boundary_curvature_map, boundary_curvature_map)
 CGAL_FQM_ADD_NAMED_PARAMETER(allow_concave_corners, allow_concave_corners)
 CGAL_FQM_ADD_NAMED_PARAMETER(tagging, tagging)
 CGAL_FQM_ADD_NAMED_PARAMETER(boundary_weights, boundary_weights)
+CGAL_FQM_ADD_NAMED_PARAMETER(sizing_field, sizing_field)
 // The macro stays defined: the header of each later stage declares its own tags in
 // `fqm_np` and their functions here, in `Foliation_quad_meshing::parameters`.
 

@@ -22,6 +22,7 @@
 #include <chrono>
 #include <cstddef>
 #include <iostream>
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <map>
@@ -35,6 +36,7 @@ enum target_edge_length_t { target_edge_length };
 enum number_of_quads_t { number_of_quads };
 enum merge_threshold_t { merge_threshold };
 enum layer_merge_threshold_t { layer_merge_threshold };
+enum local_grid_steps_t { local_grid_steps };
 enum quad_cylinder_map_t { quad_cylinder_map };
 enum quad_vertex_kind_map_t { quad_vertex_kind_map };
 } // namespace fqm_np
@@ -45,6 +47,7 @@ CGAL_FQM_ADD_NAMED_PARAMETER(target_edge_length, target_edge_length)
 CGAL_FQM_ADD_NAMED_PARAMETER(number_of_quads, number_of_quads)
 CGAL_FQM_ADD_NAMED_PARAMETER(merge_threshold, merge_threshold)
 CGAL_FQM_ADD_NAMED_PARAMETER(layer_merge_threshold, layer_merge_threshold)
+CGAL_FQM_ADD_NAMED_PARAMETER(local_grid_steps, local_grid_steps)
 CGAL_FQM_ADD_NAMED_PARAMETER(quad_cylinder_map, quad_cylinder_map)
 CGAL_FQM_ADD_NAMED_PARAMETER(quad_vertex_kind_map, quad_vertex_kind_map)
 #endif
@@ -88,7 +91,8 @@ struct Quad_extraction_report
   Status status = Status::INVALID_PARAMETER;
   /// a sentence describing the result or the failure
   std::string message;
-  /// the target edge length `h` used, on the surface
+  /// the target edge length `h` used, on the surface (with a `sizing_field`: the uniform length that
+  /// gives as many quads, `sqrt(A / N)` with `N` the integral of `1 / s^2` over the input)
   double target_edge_length = 0;
   /// the flat grid size `delta = h sqrt(A_flat / A)`
   double delta = 0;
@@ -178,6 +182,34 @@ auto quad_vertex_kind_map_of(const NamedParameters& np)
                                       CGAL::Constant_property_map<vertex_descriptor, Quad_vertex_kind>(Quad_vertex_kind::REGULAR));
 }
 
+// The sizing field `size(p)` at the centroid of each face of `mesh` (a Surface_mesh), converted
+// to double; `bad` says why if a value is not positive and finite (the vector is then empty).
+template <typename Mesh, typename SizingField>
+std::vector<double> sizes_at_face_centroids(const Mesh& mesh, const SizingField& size, std::string& bad)
+{
+  typedef typename Mesh::Point Point;
+  std::vector<double> s(mesh.number_of_faces(), 0.);
+  for(auto f : faces(mesh)) {
+    double c[3] = {0, 0, 0};
+    int n = 0;
+    for(auto v : vertices_around_face(halfedge(f, mesh), mesh)) {
+      const Point& p = mesh.point(v);
+      c[0] += CGAL::to_double(p.x()); c[1] += CGAL::to_double(p.y()); c[2] += CGAL::to_double(p.z());
+      ++n;
+    }
+    const double value = double(size(Point(c[0] / n, c[1] / n, c[2] / n)));
+    if(!(value > 0) || !std::isfinite(value)) {
+      std::ostringstream m;
+      m << "sizing_field must be positive and finite; it is " << value << " at (" << c[0] / n << ", " << c[1] / n << ", "
+        << c[2] / n << ")";
+      bad = m.str();
+      return std::vector<double>();
+    }
+    s[std::size_t(f)] = value;
+  }
+  return s;
+}
+
 // Runs the extractor and writes the quads with `keep_sheet` (or all if -1) into `out`.
 template <typename Point_3, typename QuadMesh, typename NamedParameters>
 Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs, const std::vector<int>& face_sheet,
@@ -209,10 +241,19 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
   if(!CGAL::parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value && !(o.number_of_quads > 0))
     return finish(Status::INVALID_PARAMETER, "number_of_quads must be positive");
   if(!fs.ok()) return finish(Status::INVALID_FOLIATION, "the foliation structure is not valid: " + fs.message);
+  Quad_extraction_options opt = o;
+  opt.local_steps = choose_parameter(get_parameter(np, fqm_np::local_grid_steps), false);
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value) {
+    if(!CGAL::parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value)
+      return finish(Status::INVALID_PARAMETER, "give sizing_field or target_edge_length, not both");
+    std::string bad;
+    opt.face_size = sizes_at_face_centroids(fs.refined_mesh, get_parameter(np, fqm_np::sizing_field), bad);
+    if(!bad.empty()) return finish(Status::INVALID_PARAMETER, bad);
+  }
 
   Quad_extraction_soup<Point_3> soup;
   Quad_extraction_numbers num;
-  Quad_extractor<Point_3> x(fs, o, face_sheet);
+  Quad_extractor<Point_3> x(fs, opt, face_sheet);
   const std::string err = x.run(soup, num);
   r.target_edge_length = num.target_edge_length;
   r.delta = num.delta;
@@ -313,7 +354,10 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
 
   -# <b>Grid size.</b> `delta = h sqrt(A_flat / A)`, with `h` the target edge length, `A` the area
      of the surface and `A_flat` its flat area `sum_C H_C L_C`: then `A / h^2` quads of flat size
-     `delta x delta` cover the surface.
+     `delta x delta` cover the surface. With `local_grid_steps` or a `sizing_field`, each cylinder
+     `C` has its own step instead, `sqrt(H_C L_C / N_C)` with `N_C` the quads asked for in it (its
+     area over `h^2`, or the integral of `1 / s^2`), which replaces `delta` in the rules below; a
+     critical edge takes the mean of the column counts of the cylinders on its two sides.
   -# <b>Rows.</b> A cylinder of height `H` gets `max(1, round(H / delta))` rows, except that a
      cylinder with critical edges on both sides (a bridge) lower than `layer_merge_threshold * delta`
      gets `0`: its lower column `j` and upper column `j + k` (`k` the twist) become one vertex,
@@ -365,6 +409,22 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
         `h = sqrt(A / N)`; the number obtained differs by the roundings}
       \cgalParamType{`double` (or any arithmetic type)}
       \cgalParamDefault{unused}
+    \cgalParamNEnd
+    \cgalParamNBegin{sizing_field}
+      \cgalParamDescription{a callable `s`, `double(s(p))` the wanted edge length at a point `p` of type `Point_3`
+        (evaluated at the centroids of the faces of `fs.refined_mesh`); each cylinder then gets the rows and columns
+        of the quads the field asks for in it, with `number_of_quads` the field scaled to that count (user manual,
+        \ref sec_FQM_sizes); not with `target_edge_length`; a value that is not positive and finite gives
+        `Status::INVALID_PARAMETER`}
+      \cgalParamType{a callable}
+      \cgalParamDefault{unused}
+    \cgalParamNEnd
+    \cgalParamNBegin{local_grid_steps}
+      \cgalParamDescription{if `true`, each cylinder gets the flat step that gives it the quads of its own area,
+        `h sqrt(H L / A_c)` (height `H`, circumference `L`, area `A_c`), instead of `delta` for all (user manual,
+        \ref sec_FQM_sizes); always `true` with a `sizing_field`}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`false`}
     \cgalParamNEnd
     \cgalParamNBegin{merge_threshold}
       \cgalParamDescription{in units of `delta`: a critical edge whose flat length is smaller gets no column,
@@ -455,6 +515,22 @@ Quad_extraction_report extract_quad_mesh(const Foliation_structure<Point_3>& fs,
         `target_edge_length` is not given: `h = sqrt(A / N)`, `A` the area of the input (half the area of `D`)}
       \cgalParamType{`double` (or any arithmetic type)}
       \cgalParamDefault{unused}
+    \cgalParamNEnd
+    \cgalParamNBegin{sizing_field}
+      \cgalParamDescription{a callable `s`, `double(s(p))` the wanted edge length at a point `p` of type `Point_3`
+        (evaluated at the centroids of the faces of `fs.refined_mesh`); each cylinder then gets the rows and columns
+        of the quads the field asks for in it, with `number_of_quads` the field scaled to that count (user manual,
+        \ref sec_FQM_sizes); not with `target_edge_length`; a value that is not positive and finite gives
+        `Status::INVALID_PARAMETER`}
+      \cgalParamType{a callable}
+      \cgalParamDefault{unused}
+    \cgalParamNEnd
+    \cgalParamNBegin{local_grid_steps}
+      \cgalParamDescription{if `true`, each cylinder gets the flat step that gives it the quads of its own area,
+        `h sqrt(H L / A_c)` (height `H`, circumference `L`, area `A_c`), instead of `delta` for all (user manual,
+        \ref sec_FQM_sizes); always `true` with a `sizing_field`}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`false`}
     \cgalParamNEnd
     \cgalParamNBegin{merge_threshold}
       \cgalParamDescription{in units of `delta`: a critical edge whose flat length is smaller gets no column

@@ -197,11 +197,13 @@ double evaluate_star_weight_objective(const TriangleMesh& tm, StarPointMap phi,
 /*!
   \ingroup PkgFoliationQuadMeshingRef
   \brief returns the coefficient of variation (standard deviation over mean) of the edge lengths
-  of a polygon mesh, the measure of quad size evenness of the benchmarks.
+  of a polygon mesh, the measure of quad size evenness of the benchmarks; with a `sizing_field`
+  `s`, that of the edge lengths over `s` at their midpoints (how evenly the mesh follows the field).
 
   \tparam PolygonMesh a model of `FaceListGraph`
   \param pm the mesh
-  \param np optional named parameters: `vertex_point_map`
+  \param np optional named parameters: `vertex_point_map`; `sizing_field` (a callable `s` with
+    `double(s(p))` the wanted edge length at a point `p` of the mesh's point type)
 */
 template <typename PolygonMesh, typename NamedParameters = parameters::Default_named_parameters>
 double edge_length_variation(const PolygonMesh& pm, const NamedParameters& np = parameters::default_values())
@@ -214,7 +216,9 @@ double edge_length_variation(const PolygonMesh& pm, const NamedParameters& np = 
   for(auto e : edges(pm)) {
     const auto& a = get(vpm, source(e, pm));
     const auto& b = get(vpm, target(e, pm));
-    const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)));
+    double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)));
+    if constexpr(!parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value)
+      l /= double(get_parameter(np, fqm_np::sizing_field)(CGAL::midpoint(a, b)));
     s += l; s2 += l * l; ++n;
   }
   if(n == 0 || !(s > 0)) return 0;
@@ -246,6 +250,19 @@ struct Sw_options
 
 // The linear models of the search (with superposition): at most this many, each followed by one map.
 constexpr std::size_t sw_max_models = 3;
+
+// The named parameter `sizing_field` (if given) on the faces of `G`, whose points are of type
+// `Point`: the objective then measures the quad size against it.
+template <typename Point, typename NamedParameters>
+bool sw_apply_sizing_field(Sw_geometry& G, const NamedParameters& np, std::string& error)
+{
+  if constexpr(!parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value)
+    if(!sw_set_sizes<Point>(G, parameters::get_parameter(np, fqm_np::sizing_field))) {
+      error = "sizing_field must be positive and finite on the surface";
+      return false;
+    }
+  return true;
+}
 
 template <typename NamedParameters>
 Sw_options sw_options(const NamedParameters& np)
@@ -600,6 +617,13 @@ private:
       \cgalParamType{`std::size_t`}
       \cgalParamDefault{`5`}
     \cgalParamNEnd
+    \cgalParamNBegin{sizing_field}
+      \cgalParamDescription{a callable `s`, `double(s(p))` the wanted edge length at a point `p` of the surface's
+        point type: the objective is then the variance of `log(|grad f| s)`, quads proportional to `s` (user manual,
+        \ref sec_FQM_sizes); a value that is not positive and finite gives `Status::INVALID_PARAMETER`}
+      \cgalParamType{a callable}
+      \cgalParamDefault{unused: the variance of `log |grad f|`}
+    \cgalParamNEnd
     \cgalParamNBegin{weight_search_superposition}
       \cgalParamDescription{whether the search runs on linear models of superposed basis solutions, with one map per model (`true`), or solves a map per evaluation (`false`); see `Star_weight_choice`}
       \cgalParamType{`bool`}
@@ -628,8 +652,14 @@ Star_weight_choice choose_star_weights(const Partial_double_cover<TriangleMesh, 
   }
   internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > R;
   internal::build_one_sheet_problem(cover, np, R);
-  const internal::Sw_geometry G =
-    internal::sw_geometry(S, get(CGAL::vertex_point, S), [](Vertex v) { return std::size_t(v); });
+  internal::Sw_geometry G = internal::sw_geometry(S, get(CGAL::vertex_point, S), [](Vertex v) { return std::size_t(v); });
+  std::string error;
+  if(!internal::sw_apply_sizing_field<typename std::decay_t<decltype(S)>::Point>(G, np, error)) {
+    Star_weight_choice c;
+    c.status = Status::INVALID_PARAMETER;
+    c.message = error;
+    return c;
+  }
   internal::Sw_evaluator<internal::Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(
     R, G, partner, internal::sw_map_tolerance, np);
   std::vector<bool> hole(partner.size(), false);
@@ -674,7 +704,14 @@ Star_weight_choice choose_plain_star_weights(const TriangleMesh& tm, const Feasi
   auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
   for(std::size_t i = 0; i < vd.size(); ++i) put(index, vd[i], i);
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
-  const internal::Sw_geometry G = internal::sw_geometry(tm, vpm, [&](vertex_descriptor v) { return get(index, v); });
+  internal::Sw_geometry G = internal::sw_geometry(tm, vpm, [&](vertex_descriptor v) { return get(index, v); });
+  std::string size_error;
+  if(!internal::sw_apply_sizing_field<typename boost::property_traits<decltype(vpm)>::value_type>(G, np, size_error)) {
+    Star_weight_choice c;
+    c.status = Status::INVALID_PARAMETER;
+    c.message = size_error;
+    return c;
+  }
   internal::Sw_evaluator<internal::Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(
     R, G, partner, internal::sw_map_tolerance, np);
   return evaluate.record(

@@ -15,6 +15,8 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -44,6 +46,10 @@ struct Quad_extraction_options
   double layer_merge_threshold = 0.45;
   double default_length_factor = 3;
   bool verbose = false;
+  // the wanted edge length near each face of the refined mesh (`sizing_field`); empty: uniform
+  std::vector<double> face_size;
+  // a step per cylinder also for a uniform size (`local_grid_steps`)
+  bool local_steps = false;
 };
 
 // What the extraction produces before it is written into the user's mesh: a quad soup on the
@@ -103,6 +109,7 @@ public:
     nums = &num;
     auto t0 = std::chrono::steady_clock::now();
     std::string e = prepare();
+    if(e.empty()) e = measure_sizes();
     if(e.empty()) e = quantize();
     num.time_quantization = qx_seconds(t0);
     if(!e.empty()) return e;
@@ -157,6 +164,8 @@ private:
   std::vector<double> loop_phase;          // closed loop of the plain method: U of its first node
   std::vector<std::size_t> rows;           // rows per cylinder
   std::vector<std::size_t> cyl_swap;       // swap of cylinders
+  std::vector<double> cylinder_step;       // local steps: the flat step of each cylinder
+  std::vector<double> column_density;      // local steps: the columns per flat length of each critical edge
   Indexed_union_find zuf;                  // clusters of zeros, each represented by its smallest zero
   static constexpr const char* layers_not_mergeable = "merged layers make a non-manifold mesh";
 
@@ -242,11 +251,7 @@ private:
     double area = 0;
     for(Face f : faces(R)) {
       const Halfedge h = halfedge(f, R);
-      const Point_3 &a = R.point(source(h, R)), &b = R.point(target(h, R)), &c = R.point(target(next(h, R), R));
-      const double ux = CGAL::to_double(b.x() - a.x()), uy = CGAL::to_double(b.y() - a.y()), uz = CGAL::to_double(b.z() - a.z());
-      const double vx = CGAL::to_double(c.x() - a.x()), vy = CGAL::to_double(c.y() - a.y()), vz = CGAL::to_double(c.z() - a.z());
-      const double x = uy * vz - uz * vy, y = uz * vx - ux * vz, z = ux * vy - uy * vx;
-      area += 0.5 * std::sqrt(x * x + y * y + z * z);
+      area += triangle_area(R.point(source(h, R)), R.point(target(h, R)), R.point(target(next(h, R), R)));
     }
     double flat = 0;
     for(const auto& C : fs.cylinders) flat += C.height() * C.circumference;
@@ -455,6 +460,101 @@ private:
     if(corner) m[prof[e].partner] = value;
   }
 
+  // ------------------------------------------------------------------ (1b) sizes
+  // With a sizing field `s`, or local steps for a uniform `s = h` (user manual, "Size Control"),
+  // each cylinder gets its own flat step
+  // `d = sqrt(H L / N)`, `N` the integral of `1 / s^2` over it (height `H`, circumference `L`): its
+  // `H L / d^2` quads are the number the field asks for there, as the uniform step
+  // `delta = h sqrt(A_flat / A)` gives the whole surface `A / h^2` quads. A critical edge's columns are
+  // shared by both of its sides (consistent_column_densities()); two swapped cylinders or edges
+  // get the mean of both, as their heights and lengths do.
+  std::string measure_sizes()
+  {
+    if(opt.face_size.empty() && !opt.local_steps) return std::string();
+    if(opt.face_size.empty()) opt.face_size.assign(R.number_of_faces(), nums->target_edge_length); // h everywhere
+    const std::size_t nf = R.number_of_faces(), nc = fs.cylinders.size();
+    if(opt.face_size.size() != nf) return "the sizing field was not evaluated on the refined mesh";
+    std::vector<double> wanted(nf, 0.); // quads wanted in each face: its area / s^2
+    double expected = 0, area = 0;
+    for(Face f : faces(R)) {
+      const Halfedge h = halfedge(f, R);
+      const double a = triangle_area(R.point(source(h, R)), R.point(target(h, R)), R.point(target(next(h, R), R)));
+      const double s = opt.face_size[std::size_t(f)];
+      wanted[std::size_t(f)] = a / (s * s);
+      area += a;
+      expected += wanted[std::size_t(f)];
+    }
+    if(corner) { area *= 0.5; expected *= 0.5; } // the input's half of the cover
+    if(!(expected > 0) || !std::isfinite(expected)) return "the sizing field gives no quad count";
+    // number_of_quads scales the field by one factor
+    const double k = opt.number_of_quads > 0 ? opt.number_of_quads / expected : 1.;
+    // the uniform size with the same number of quads, reported as the target edge length
+    const double h = std::sqrt(area / (k * expected));
+    nums->target_edge_length = h;
+    delta = h * std::sqrt(nums->flat_area / nums->surface_area);
+    nums->delta = delta;
+    cylinder_step.assign(nc, delta);
+    for(std::size_t c = 0; c < nc; ++c) {
+      const auto& C = fs.cylinders[c];
+      double N = 0;
+      for(Face f : C.faces) N += k * wanted[std::size_t(f)];
+      if(N > 0) cylinder_step[c] = std::sqrt(C.height() * C.circumference / N);
+    }
+    consistent_column_densities();
+    return std::string();
+  }
+  // The columns per unit of flat length of each critical edge: the mean of the densities `1 / d`
+  // its two cylinders ask for, then moved as little as possible (least squares weighted by the
+  // flat lengths) so that every bridge gets as many columns on its lower side as on its upper side
+  // before rounding, as one step for all gives by construction; without that the rounding's
+  // balancing has to move counts by many units (on a dumbbell-shaped cover it made inverted quads).
+  void consistent_column_densities()
+  {
+    const std::size_t ne = prof.size(), nc = fs.cylinders.size();
+    auto wanted = [&](std::size_t k) {
+      const auto& E = fs.critical_edges[k];
+      return 0.5 * (1 / row_step(E.cylinders[0]) + 1 / row_step(E.cylinders[1]));
+    };
+    Eigen::VectorXd rho(ne), w(ne);
+    for(std::size_t e = 0; e < ne; ++e) {
+      rho[Eigen::Index(e)] = corner ? 0.5 * (wanted(e) + wanted(prof[e].partner)) : wanted(e);
+      w[Eigen::Index(e)] = (std::max)(corner ? 0.5 * (prof[e].length + prof[prof[e].partner].length) : prof[e].length, 1e-300);
+    }
+    std::vector<std::size_t> bridges;
+    for(std::size_t c = 0; c < nc; ++c)
+      if(!fs.cylinders[c].upper_edges.empty()) bridges.push_back(c);
+    if(!bridges.empty()) {
+      // A rho = 0: per bridge, the flat length times density of its lower side minus its upper side
+      Eigen::MatrixXd A = Eigen::MatrixXd::Zero(Eigen::Index(bridges.size()), Eigen::Index(ne));
+      for(std::size_t i = 0; i < bridges.size(); ++i) {
+        const auto& C = fs.cylinders[bridges[i]];
+        for(std::size_t e : C.lower_edges) A(Eigen::Index(i), Eigen::Index(e)) += w[Eigen::Index(e)];
+        for(std::size_t e : C.upper_edges) A(Eigen::Index(i), Eigen::Index(e)) -= w[Eigen::Index(e)];
+      }
+      // min sum w (rho - rho0)^2 subject to A rho = 0: rho = rho0 - W^-1 A^T lambda
+      const Eigen::MatrixXd AWi = A * w.cwiseInverse().asDiagonal();
+      const Eigen::VectorXd lambda = (AWi * A.transpose()).completeOrthogonalDecomposition().solve(A * rho);
+      const Eigen::VectorXd moved = rho - AWi.transpose() * lambda;
+      for(std::size_t e = 0; e < ne; ++e) // never below a fifth of what the cylinders ask for
+        rho[Eigen::Index(e)] = (std::max)(moved[Eigen::Index(e)], 0.2 * rho[Eigen::Index(e)]);
+    }
+    column_density.assign(rho.data(), rho.data() + ne);
+  }
+  // The flat step of a cylinder's rows and of an edge's columns: `delta`, or with a sizing field
+  // the steps measured above.
+  double row_step(std::size_t c) const
+  {
+    if(cylinder_step.empty()) return delta;
+    return corner ? 0.5 * (cylinder_step[c] + cylinder_step[cyl_swap[c]]) : cylinder_step[c];
+  }
+  double column_step(std::size_t e) const { return column_density.empty() ? delta : 1 / column_density[e]; }
+  static double triangle_area(const Point_3& a, const Point_3& b, const Point_3& c)
+  {
+    const double ux = CGAL::to_double(b.x() - a.x()), uy = CGAL::to_double(b.y() - a.y()), uz = CGAL::to_double(b.z() - a.z());
+    const double vx = CGAL::to_double(c.x() - a.x()), vy = CGAL::to_double(c.y() - a.y()), vz = CGAL::to_double(c.z() - a.z());
+    const double x = uy * vz - uz * vy, y = uz * vx - ux * vz, z = ux * vy - uy * vx;
+    return 0.5 * std::sqrt(x * x + y * y + z * z);
+  }
   std::string quantize()
   {
     const std::size_t ne = prof.size(), nc = fs.cylinders.size();
@@ -463,10 +563,11 @@ private:
     for(std::size_t c = 0; c < nc; ++c) {
       double H = fs.cylinders[c].height();
       if(corner) H = 0.5 * (H + fs.cylinders[cyl_swap[c]].height());
-      rows[c] = std::size_t((std::max)(1., std::floor(H / delta + 0.5)));
-      // a bridge much thinner than delta: its two sides become one row of vertices (a boundary
+      const double d = row_step(c);
+      rows[c] = std::size_t((std::max)(1., std::floor(H / d + 0.5)));
+      // a bridge much thinner than a row: its two sides become one row of vertices (a boundary
       // cylinder keeps a row, its upper side being the surface's boundary)
-      if(!fs.cylinders[c].upper_edges.empty() && H < opt.layer_merge_threshold * delta) {
+      if(!fs.cylinders[c].upper_edges.empty() && H < opt.layer_merge_threshold * d) {
         rows[c] = 0;
         ++nums->merged_layers;
       }
@@ -479,10 +580,11 @@ private:
       if(edge_class(e) != e) continue;
       double l = prof[e].length;
       if(corner) l = 0.5 * (l + prof[prof[e].partner].length);
-      raw[e] = raw[prof[e].partner] = l / delta;
+      const double d = column_step(e);
+      raw[e] = raw[prof[e].partner] = l / d;
       const long u = unit(e);
-      long v = u * long(std::floor(l / (u * delta) + 0.5));
-      if(!fs.critical_edges[e].closed && prof[e].start_zero != prof[e].end_zero && l < opt.merge_threshold * delta) {
+      long v = u * long(std::floor(l / (u * d) + 0.5));
+      if(!fs.critical_edges[e].closed && prof[e].start_zero != prof[e].end_zero && l < opt.merge_threshold * d) {
         v = 0;
         zuf.unite(std::size_t(prof[e].start_zero), std::size_t(prof[e].end_zero));
         if(corner) zuf.unite(std::size_t(prof[prof[e].partner].start_zero), std::size_t(prof[prof[e].partner].end_zero));

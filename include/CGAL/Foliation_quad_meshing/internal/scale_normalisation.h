@@ -11,6 +11,7 @@
 #ifndef CGAL_FOLIATION_QUAD_MESHING_INTERNAL_SCALE_NORMALISATION_H
 #define CGAL_FOLIATION_QUAD_MESHING_INTERNAL_SCALE_NORMALISATION_H
 
+#include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/number_utils.h>
@@ -18,6 +19,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <cmath>
+#include <type_traits>
 
 namespace CGAL {
 namespace Foliation_quad_meshing {
@@ -69,6 +71,24 @@ double normalising_scale(const Graph& g, const VPM& vpm)
 }
 
 // `np` with its vertex point map replaced by the normalised one (`scale` receives 2^-e).
+// The user's `sizing_field` in the normalised frame: called at the point scaled back (as a point
+// of the user's type), its length scaled like the points. Any point type with x(), y(), z() can
+// be passed, since the stages call it on their own meshes' points.
+template <typename UserPoint, typename SizingField>
+struct Normalised_sizing_field
+{
+  SizingField field;
+  double scale = 1;
+
+  template <typename Point>
+  double operator()(const Point& p) const
+  {
+    const double back = 1. / scale;
+    return scale * double(field(UserPoint(back * CGAL::to_double(p.x()), back * CGAL::to_double(p.y()),
+                                          back * CGAL::to_double(p.z()))));
+  }
+};
+
 template <typename Graph, typename NamedParameters>
 auto with_normalised_points(const Graph& g, const NamedParameters& np, double& scale)
 {
@@ -77,7 +97,14 @@ auto with_normalised_points(const Graph& g, const NamedParameters& np, double& s
   typedef typename GetVertexPointMap<Graph, NamedParameters>::const_type VPM;
   const VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, g));
   scale = normalising_scale(g, vpm);
-  return np.vertex_point_map(Scaled_point_map<VPM>(vpm, scale));
+  const auto snp = np.vertex_point_map(Scaled_point_map<VPM>(vpm, scale));
+  if constexpr(parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value)
+    return snp;
+  else {
+    typedef typename boost::property_traits<VPM>::value_type User_point;
+    typedef std::decay_t<decltype(get_parameter(np, fqm_np::sizing_field))> Field;
+    return parameters::sizing_field(snp, Normalised_sizing_field<User_point, Field>{get_parameter(np, fqm_np::sizing_field), scale});
+  }
 }
 
 } // namespace internal

@@ -82,6 +82,9 @@ struct Sw_geometry
 {
   std::vector<std::array<std::size_t, 3> > face;
   std::vector<std::array<std::array<double, 3>, 3> > point;
+  // with a sizing field, the wanted edge length at each face: the quad size in a face is
+  // proportional to 1 / |grad f|, so the objective measures |grad f| s (empty: s uniform)
+  std::vector<double> size;
 
   double objective(const std::vector<Star_point>& phi, std::size_t& floored) const
   {
@@ -94,6 +97,7 @@ struct Sw_geometry
         s[k] = phi[face[f][std::size_t(k)]];
       }
       samples[f] = sw_face_sample(p, s);
+      if(!size.empty()) samples[f].gradient *= size[f];
     }
     return sw_log_variance(samples, 1e-3, floored);
   }
@@ -122,6 +126,25 @@ Sw_geometry sw_geometry(const Mesh& m, PointMap vpm, IndexOf index)
     g.point.push_back(pts);
   }
   return g;
+}
+
+// The sizing field at the faces' centroids, for points of type `Point`; false (and no sizes)
+// if a value is not positive and finite.
+template <typename Point, typename SizingField>
+bool sw_set_sizes(Sw_geometry& g, const SizingField& size)
+{
+  g.size.resize(g.face.size());
+  for(std::size_t f = 0; f < g.face.size(); ++f) {
+    double c[3] = {0, 0, 0};
+    for(int k = 0; k < 3; ++k)
+      for(int i = 0; i < 3; ++i) c[i] += g.point[f][std::size_t(k)][std::size_t(i)] / 3;
+    g.size[f] = double(size(Point(c[0], c[1], c[2])));
+    if(!(g.size[f] > 0) || !std::isfinite(g.size[f])) {
+      g.size.clear();
+      return false;
+    }
+  }
+  return true;
 }
 
 // Coordinate descent by golden section on the free log-weights x[1..K-1] (x[0] = 0 fixed),
