@@ -27,11 +27,12 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+find_package(Threads REQUIRED) # the entry point's parallel_taggings (std::thread)
 
 add_library(foliation_quad_meshing INTERFACE)
 add_library(CGAL::Foliation_quad_meshing ALIAS foliation_quad_meshing)
 target_include_directories(foliation_quad_meshing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(foliation_quad_meshing INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+target_link_libraries(foliation_quad_meshing INTERFACE CGAL::CGAL CGAL::Eigen3_support Threads::Threads)
 
 if(FQM_WITH_CHOLMOD)
   find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)

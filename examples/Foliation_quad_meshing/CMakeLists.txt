@@ -79,6 +79,9 @@ if(FQM_BUILD_TESTS)
   fqm_cli_case(smoothing_summary "${FQM_PLATE}|cli_smoothed.off" 0
     "smoothing: +edge CV ${FQM_NUM} -> ${FQM_NUM}, min SJ ${FQM_NUM} -> ${FQM_NUM}, mean SJ ${FQM_NUM} -> ${FQM_NUM}, max aspect ${FQM_NUM} -> ${FQM_NUM} \\([0-9]+ sweeps, [0-9]+ moves rejected, ${FQM_NUM} s\\)")
   fqm_cli_case(no_smoothing "${FQM_PLATE}|cli_unsmoothed.off|--no-smoothing" 0 "smoothing: +off")
+  # the taggings one after the other (parallel_taggings(false)): the same run, tested for equality
+  # by test_entry_points (parallel_taggings_give_the_sequential_output)
+  fqm_cli_case(sequential "${FQM_PLATE}|cli_sequential.off|--sequential" 0 "kept: +tagging [01].*output contract: passed")
   add_test(NAME cli_smoothing_json
            COMMAND ${FQM_CHECK_RUN} "-DARGS=${FQM_PLATE}|cli_smoothed_json.off|--report|cli_smoothing.json" -DEXPECT_RC=0
                    -DEXPECT_FILE=cli_smoothing.json

@@ -63,13 +63,14 @@ struct Options
   double edge_length = 0;
   double quads = 0;
   double memory_limit_mib = 8192;
-  bool plain = false, allow_concave = false, equal_weights = false, msh22 = false, no_smoothing = false, quiet = false;
+  bool plain = false, allow_concave = false, equal_weights = false, msh22 = false, no_smoothing = false, quiet = false,
+       sequential = false;
   int tagging = -1;
 };
 
 const char* synopsis =
   " [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain] [--tagging T] [--equal-weights]"
-  " [--no-smoothing]"
+  " [--no-smoothing] [--sequential]"
   " [--allow-concave] [--memory-limit MIB] [--msh22] [--report FILE.json] [--svg FILE.svg] [--quiet] [--help]";
 
 void help(const char* program)
@@ -87,6 +88,8 @@ void help(const char* program)
             << "                    with corners (reflex corners), 0 to 2^k - 1, bit i for the i-th loop\n"
             << "  --equal-weights   all star weights 1 instead of the automatic choice\n"
             << "  --no-smoothing    keep the extracted vertex positions (no smoothing post-pass)\n"
+            << "  --sequential      try the taggings one after the other instead of at once on several threads\n"
+            << "                    (same output; less memory, more time)\n"
             << "  --allow-concave   mesh an input with concave corners anyway, for inspection (exit 2)\n"
             << "  --memory-limit M  refuse a run whose memory estimate exceeds M MiB (default 8192)\n"
             << "  --msh22           write .msh in Gmsh format 2.2 instead of 4.1\n"
@@ -499,6 +502,7 @@ int main(int argc, char** argv)
     else if(a == "--allow-concave") opt.allow_concave = true;
     else if(a == "--equal-weights") opt.equal_weights = true;
     else if(a == "--no-smoothing") opt.no_smoothing = true;
+    else if(a == "--sequential") opt.sequential = true;
     else if(a == "--msh22") opt.msh22 = true;
     else if(a == "--quiet") opt.quiet = true;
     else if(a == "--tagging" || a == "--edge-length" || a == "--quads" || a == "--report" || a == "--svg" ||
@@ -567,13 +571,15 @@ int main(int argc, char** argv)
                                             boost::make_assoc_property_map(cylinder));
   // (with --quiet the visitor is passed anyway, disabled: one parameter pack type, one pipeline compiled)
   Progress progress(!opt.quiet, FQM_ISATTY(2) != 0);
-  const auto base = FQMP::visitor(
-    FQMP::combine(
-      maps, FQMP::smooth_quad_mesh(
-              FQMP::memory_limit(FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights),
-                                 opt.memory_limit_mib * 1024. * 1024.),
-              !opt.no_smoothing)),
-    std::ref(progress));
+  const auto base = FQMP::parallel_taggings(
+    FQMP::visitor(
+      FQMP::combine(
+        maps, FQMP::smooth_quad_mesh(
+                FQMP::memory_limit(FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights),
+                                   opt.memory_limit_mib * 1024. * 1024.),
+                !opt.no_smoothing)),
+      std::ref(progress)),
+    !opt.sequential);
   const Result r = opt.tagging >= 0 ? run_with_size(mesh, quads, opt, FQMP::tagging(base, opt.tagging))
                                     : run_with_size(mesh, quads, opt, base);
   progress.finish();

@@ -23,6 +23,8 @@
 #include <CGAL/Foliation_quad_meshing/internal/scale_normalisation.h>
 
 #include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Polyhedron_3_fwd.h>
+#include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/bounding_box.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
@@ -36,11 +38,17 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <deque>
+#include <exception>
 #include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <limits>
@@ -55,6 +63,7 @@ namespace fqm_np {
 enum memory_limit_t { memory_limit };
 enum candidate_ranking_t { candidate_ranking };
 enum visitor_t { visitor };
+enum parallel_taggings_t { parallel_taggings };
 } // namespace fqm_np
 
 namespace parameters {
@@ -62,6 +71,7 @@ namespace parameters {
 CGAL_FQM_ADD_NAMED_PARAMETER(memory_limit, memory_limit)
 CGAL_FQM_ADD_NAMED_PARAMETER(candidate_ranking, candidate_ranking)
 CGAL_FQM_ADD_NAMED_PARAMETER(visitor, visitor)
+CGAL_FQM_ADD_NAMED_PARAMETER(parallel_taggings, parallel_taggings)
 #endif
 } // namespace parameters
 
@@ -653,10 +663,14 @@ inline double ep_estimated_memory(std::size_t input_faces, double quads)
   return 2048. * double(input_faces) + 1024. * quads;
 }
 
+inline double ep_memory_limit_default() { return 8. * (1u << 30); }
+
 // The requested size against what the input can carry, and the memory estimate against the
 // cap: false (with the result failed and a sentence in user units) if either is out of range.
+// `estimate_out`, if not null, receives the estimate of one run.
 template <typename TriangleMesh, typename NamedParameters, typename Result>
-bool ep_check_size(const TriangleMesh& tm, const Ep_input& in, const NamedParameters& np, Result& r)
+bool ep_check_size(const TriangleMesh& tm, const Ep_input& in, const NamedParameters& np, Result& r,
+                   double* estimate_out = nullptr)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -686,8 +700,9 @@ bool ep_check_size(const TriangleMesh& tm, const Ep_input& in, const NamedParame
     }
     quads = n;
   }
-  const double limit = double(choose_parameter(get_parameter(np, fqm_np::memory_limit), 8. * (1u << 30)));
+  const double limit = double(choose_parameter(get_parameter(np, fqm_np::memory_limit), ep_memory_limit_default()));
   const double estimate = ep_estimated_memory(faces(tm).size(), quads);
+  if(estimate_out) *estimate_out = estimate;
   if(!(estimate <= limit)) {
     msg << "the run would need about " << estimate / double(1u << 20) << " MiB (" << faces(tm).size()
         << " input triangles, about " << quads << " quads), more than memory_limit = " << limit / double(1u << 20)
@@ -1247,6 +1262,132 @@ std::size_t ep_pick(const std::deque<Ep_run<QuadMesh> >& runs, const Ranking& be
   return best;
 }
 
+// The visitor as the candidates see it: its calls one at a time, since with
+// parallel_taggings(true) they come from several worker threads.
+template <typename Visitor>
+class Ep_serialised_visitor
+{
+public:
+  explicit Ep_serialised_visitor(Visitor& v) : v_(v) {}
+  void stage_started(Stage s, int tagging)
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    v_.stage_started(s, tagging);
+  }
+  void stage_finished(Stage s, int tagging, double seconds)
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    v_.stage_finished(s, tagging, seconds);
+  }
+  void candidate_finished(const Tagging_candidate& c)
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    v_.candidate_finished(c);
+  }
+
+private:
+  Visitor& v_;
+  std::mutex m_;
+};
+
+// The input as a worker thread of parallel_taggings(true) sees it. The stages only read the
+// input, but several read it through dynamic property maps (the cover's input_to_sheet, the
+// smoothing's positions, CGAL::copy_face_graph()'s halfedge map), which a Surface_mesh adds to
+// and removes from its own property containers: from two threads, a data race. So each worker
+// thread gets its own copy of a Surface_mesh (a copy keeps the indices: the feasibility report's
+// descriptors and the named parameters' maps, such as the normalised points, which read the
+// caller's mesh, stay valid; the copy outlives the candidate's cover, which refers to it, and
+// nothing of it reaches the result). A Polyhedron_3 keeps its dynamic and index maps outside
+// the mesh (its vertex ids, if any, are initialised by the feasibility analysis, before the
+// threads): it is shared. Other mesh types are not known to be safe: sequential.
+template <typename TriangleMesh>
+struct Ep_worker_input
+{
+  static constexpr bool parallel = false;
+  explicit Ep_worker_input(const TriangleMesh& tm) : m(tm) {}
+  const TriangleMesh& mesh() const { return m; }
+  const TriangleMesh& m;
+};
+
+template <typename P>
+struct Ep_worker_input<Surface_mesh<P> >
+{
+  static constexpr bool parallel = true;
+  explicit Ep_worker_input(const Surface_mesh<P>& tm) : copy(tm) {}
+  const Surface_mesh<P>& mesh() const { return copy; }
+  const Surface_mesh<P> copy;
+};
+
+template <class Gt, class I, template <class, class, class> class HDS, class A>
+struct Ep_worker_input<Polyhedron_3<Gt, I, HDS, A> >
+{
+  static constexpr bool parallel = true;
+  explicit Ep_worker_input(const Polyhedron_3<Gt, I, HDS, A>& tm) : m(tm) {}
+  const Polyhedron_3<Gt, I, HDS, A>& mesh() const { return m; }
+  const Polyhedron_3<Gt, I, HDS, A>& m;
+};
+
+// How many of `n` candidates run at once: with parallel_taggings(true) (the default), as many
+// as the hardware runs and as the memory limit allows, each needing the memory of one run
+// (`estimate`, from ep_check_size()); 1 (sequential) otherwise.
+template <typename TriangleMesh, typename NamedParameters>
+std::size_t ep_workers(const NamedParameters& np, std::size_t n, double estimate)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  if(!Ep_worker_input<TriangleMesh>::parallel || !choose_parameter(get_parameter(np, fqm_np::parallel_taggings), true))
+    return 1;
+  const double limit = double(choose_parameter(get_parameter(np, fqm_np::memory_limit), ep_memory_limit_default()));
+  const double by_memory = estimate > 0 ? std::floor(limit / estimate) : double(n);
+  std::size_t k = (std::min)(n, std::size_t((std::max)(1u, std::thread::hardware_concurrency())));
+  if(by_memory < double(k)) k = std::size_t((std::max)(1., by_memory));
+  return k;
+}
+
+// Runs `task(i, mesh)` for every candidate `i` in [0, n). With `workers < 2`, in order on the
+// calling thread on `tm` itself, exactly the sequential loop. Else on `workers` threads (the
+// calling one among them), each taking the next index and working on its Ep_worker_input. An
+// exception in a task (std::bad_alloc, or the visitor's) must not reach std::terminate: it is
+// caught, the threads take no new candidate, and after the join the one of the first candidate
+// by index is rethrown, as the sequential loop would have let it out.
+template <typename TriangleMesh, typename Task>
+void ep_run_candidates(const TriangleMesh& tm, std::size_t n, std::size_t workers, Task task)
+{
+  if(workers < 2 || n < 2) {
+    for(std::size_t i = 0; i < n; ++i) task(i, tm);
+    return;
+  }
+  std::atomic<std::size_t> next(0);
+  std::atomic<bool> stop(false);
+  std::vector<std::exception_ptr> errors(n);
+  auto work = [&]() {
+    std::unique_ptr<Ep_worker_input<TriangleMesh> > input; // made for the first candidate the thread takes
+    while(!stop) {
+      const std::size_t i = next++;
+      if(i >= n) break;
+      try {
+        if(!input) input.reset(new Ep_worker_input<TriangleMesh>(tm));
+        task(i, input->mesh());
+      } catch(...) {
+        errors[i] = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  try {
+    threads.reserve(workers - 1);
+    for(std::size_t w = 1; w < workers; ++w) threads.emplace_back(work);
+  } catch(...) {
+    // a thread that cannot be started (std::system_error) only means fewer at once: the calling
+    // thread and those already started take every candidate
+  }
+  work();
+  for(std::thread& t : threads) t.join();
+  for(const std::exception_ptr& e : errors)
+    if(e) std::rethrow_exception(e);
+}
+
 // For each input corner, the quad mesh vertex at it and its number of quads.
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
 void ep_corner_outcomes(const TriangleMesh& tm, const QuadMesh& quads, const NamedParameters& np,
@@ -1406,7 +1547,8 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
      `Status::OK` or `Status::QUAD_MESH_CHECK_FAILED` (see `CGAL::corner_preserving_foliation_quad_mesh()`);
      it is left untouched otherwise
   \param np the named parameters of `CGAL::corner_preserving_foliation_quad_mesh()` (those of
-     steps 1 and 3 are ignored); the `visitor` sees the feasibility analysis, the weight search and,
+     steps 1 and 3 are ignored, and `parallel_taggings`: the configurations run one after the
+     other, on the calling thread); the `visitor` sees the feasibility analysis, the weight search and,
      for each configuration, steps 4 to 7, the smoothing and the evaluations, all with tagging `-1`
   \return the result; it never throws on bad input
 */
@@ -1471,7 +1613,10 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   evaluation again (the extraction repeats when the default size is refined, the map and the
   later stages when the reflex-corner graph is tried again, sometimes aside, for a candidate that is
   not kept). After each configuration, `candidate_finished()` gets its `Tagging_candidate`. On an
-  input without corners the plain method's calls (tagging `-1`) follow the feasibility pair.
+  input without corners the plain method's calls (tagging `-1`) follow the feasibility pair. With
+  `parallel_taggings(true)` (the default) the configurations of a round run at once: the calls come
+  from their threads, one at a time, each configuration's still in that order, interleaved with
+  the others', and `candidate_finished()` in the order the configurations end.
 
   <b>The output contract.</b> The status is `Status::OK` only if the quad mesh passes the
   package's own independent check, `Quad_mesh_quality::satisfies_output_contract()`: pure quads,
@@ -1486,7 +1631,9 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   times the input's bounding box diagonal and `number_of_quads` in `[1, A / (1e-6 d)^2]` (`A` the
   area, `d` the diagonal), else `Status::INVALID_PARAMETER`; and the memory the run needs is
   estimated from the input's triangle count and the quad count asked for: above `memory_limit`
-  the input is refused with `Status::MEMORY_LIMIT_EXCEEDED`.
+  the input is refused with `Status::MEMORY_LIMIT_EXCEEDED`. Configurations that run at once
+  (`parallel_taggings`) each count once: as many run at once as fit in `memory_limit`, and when
+  two do not fit they run one after the other.
 
   <b>Scale.</b> Every step sees the input's points multiplied by the power of two that brings
   the largest absolute coordinate into `[0.5, 1)`, and the output is scaled back: both are exact
@@ -1637,9 +1784,25 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
     \cgalParamNEnd
     \cgalParamNBegin{memory_limit}
       \cgalParamDescription{the most memory, in bytes, the run may need by the estimate made before any
-        allocation (2 KiB per input triangle plus 1 KiB per quad asked for; see the user manual)}
+        allocation (2 KiB per input triangle plus 1 KiB per quad asked for; see the user manual); with
+        `parallel_taggings`, each configuration running at once counts once}
       \cgalParamType{`double`}
       \cgalParamDefault{`8 GiB`}
+    \cgalParamNEnd
+    \cgalParamNBegin{parallel_taggings}
+      \cgalParamDescription{if `true`, the configurations of each round (the taggings, then, if any, those with
+        equal weights) run at once on their own threads: at most `std::thread::hardware_concurrency()`, and at
+        most `memory_limit` divided by one run's memory estimate (sequentially if that is below `2`). The output
+        (the mesh, the configuration kept, every field of the result) is the same as with `false` except for
+        the timings, each the wall clock of its stage in its thread (their sums over the configurations can
+        then exceed `total`). Only for `CGAL::Surface_mesh` inputs (each thread works on its own copy of `tm`,
+        a few percent of a run's memory) and `CGAL::Polyhedron_3` inputs (shared); other mesh types always
+        run sequentially. The `visitor` is then called from the threads, one call at a time (see
+        `FoliationQuadMeshVisitor`), `candidate_ranking` may be called from several threads at once, and the
+        stages' `verbose` lines interleave. An exception in a thread (`std::bad_alloc`) is thrown again by
+        this function once every thread has stopped}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`true`}
     \cgalParamNEnd
     \cgalParamNBegin{verbose}
       \cgalParamDescription{if `true`, the stages write summaries to `std::cerr`}
@@ -1712,7 +1875,8 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     return r;
   }
   const FQM::internal::Ep_input input = FQM::internal::ep_input(tm, scale, snp);
-  if(!FQM::internal::ep_check_size(tm, input, snp, r)) {
+  double estimate = 0; // the memory of one run
+  if(!FQM::internal::ep_check_size(tm, input, snp, r, &estimate)) {
     r.timings.total = ep_seconds(t0);
     return r;
   }
@@ -1729,22 +1893,33 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     using FQM::parameters::get_parameter;
     taggings = {int(choose_parameter(get_parameter(np, FQM::fqm_np::tagging), 0))};
   }
+  // Each round's candidates are independent (each its own cover, maps and meshes; the input and
+  // the feasibility report are only read): with parallel_taggings(true) they run concurrently
+  // (internal::ep_run_candidates()), each into its preallocated run, so `runs` keeps the
+  // candidates' order and the choice below is the sequential one.
   std::deque<FQM::internal::Ep_run<QuadMesh> > runs;
-  for(int t : taggings) {
-    runs.emplace_back();
-    if(r.reflex_corners) FQM::internal::ep_run_reflex_steps(tm, r.feasibility, t, input, snp, runs.back(), vis);
-    else FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, mode, input, snp, runs.back(), vis);
-    vis.candidate_finished(runs.back().candidate);
-  }
+  FQM::internal::Ep_serialised_visitor<std::remove_reference_t<decltype(vis)> > svis(vis);
+  auto run_round = [&](const std::vector<int>& round, FQM::internal::Ep_weights weights) {
+    const std::size_t first = runs.size();
+    runs.resize(first + round.size());
+    FQM::internal::ep_run_candidates(
+      tm, round.size(), FQM::internal::ep_workers<TriangleMesh>(np, round.size(), estimate),
+      [&](std::size_t i, const TriangleMesh& m) {
+        FQM::internal::Ep_run<QuadMesh>& run = runs[first + i];
+        if(r.reflex_corners) FQM::internal::ep_run_reflex_steps(m, r.feasibility, round[i], input, snp, run, svis);
+        else FQM::internal::ep_run_corner_steps(m, r.feasibility, round[i], weights, input, snp, run, svis);
+        svis.candidate_finished(run.candidate);
+      });
+  };
+  run_round(taggings, mode);
   if(!r.reflex_corners && mode == FQM::internal::Ep_weights::AUTOMATIC &&
-     std::none_of(runs.begin(), runs.end(), [](const auto& run) { return run.candidate.meets_quality_bar(); }))
-    for(std::size_t i = 0; i < taggings.size(); ++i) {
-      if(runs[i].candidate.ok() && FQM::internal::ep_all_weights_one(runs[i].candidate.star_weights)) continue; // already equal
-      const int t = taggings[i];
-      runs.emplace_back();
-      FQM::internal::ep_run_corner_steps(tm, r.feasibility, t, FQM::internal::Ep_weights::EQUAL, input, snp, runs.back(), vis);
-      vis.candidate_finished(runs.back().candidate);
-    }
+     std::none_of(runs.begin(), runs.end(), [](const auto& run) { return run.candidate.meets_quality_bar(); })) {
+    std::vector<int> again;
+    for(std::size_t i = 0; i < taggings.size(); ++i)
+      if(!(runs[i].candidate.ok() && FQM::internal::ep_all_weights_one(runs[i].candidate.star_weights))) // else already equal
+        again.push_back(taggings[i]);
+    run_round(again, FQM::internal::Ep_weights::EQUAL);
+  }
   for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
 
   // The choice of the configuration.

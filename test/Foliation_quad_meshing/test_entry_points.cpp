@@ -25,7 +25,9 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace FQM = CGAL::Foliation_quad_meshing;
@@ -914,41 +916,69 @@ double stage_seconds(const FQM::Foliation_quad_mesh_timings& t, FQM::Stage s)
 // The calls a recording visitor received against the result of the run: matched pairs, the
 // feasibility first, each configuration's stages in pipeline order, one candidate_finished()
 // per candidate, and each candidate's timings the sums of its stages' seconds (not with
-// `exact_sums == false`: for reflex corners, retries tried aside are seen but not kept).
+// `exact_sums == false`: for reflex corners, retries tried aside are seen but not kept). With
+// `sequential`, the configurations also come one after the other, in the result's order; else
+// (parallel_taggings) those of a round may interleave and end in any order.
 void check_visits(const std::string& name, const Recording_visitor& v, const FQM::Foliation_quad_mesh_result<Surface_mesh>& r,
-                  bool corner, bool exact_sums = true)
+                  bool corner, bool sequential, bool exact_sums = true)
 {
   typedef FQM::Stage S;
   const auto& e = v.events;
   BOOST_REQUIRE_MESSAGE(e.size() >= 2 && e.size() % 2 == 0, name << ": " << e.size() << " calls");
-  // no stage nests in another: every start is followed by its end
-  for(std::size_t i = 0; i < e.size(); i += 2) {
-    BOOST_CHECK_MESSAGE(e[i].started && !e[i + 1].started && e[i].stage == e[i + 1].stage && e[i].tagging == e[i + 1].tagging,
+  // no stage nests in another: every start is followed by its end (in parallel, by the end of
+  // the next call of its configuration; checked per candidate below)
+  auto matched = [&](std::size_t i, std::size_t j) {
+    BOOST_CHECK_MESSAGE(e[i].started && !e[j].started && e[i].stage == e[j].stage && e[i].tagging == e[j].tagging,
                         name << ": call " << i << " (" << FQM::stage_name(e[i].stage) << ") is not a matched pair");
-    BOOST_CHECK_GE(e[i + 1].seconds, 0.);
-  }
+    BOOST_CHECK_GE(e[j].seconds, 0.);
+  };
+  for(std::size_t i = 0; i < e.size(); i += 2)
+    if(sequential || i == 0) matched(i, i + 1);
   BOOST_CHECK(e[0].stage == S::FEASIBILITY && e[0].tagging == -1);
   // the result keeps one value for the feasibility: the very seconds the visitor got
   BOOST_CHECK_EQUAL(e[1].seconds, r.timings.feasibility);
   for(std::size_t i = 2; i < e.size(); ++i) BOOST_CHECK(e[i].stage != S::FEASIBILITY);
-  // the configurations: one call per candidate, the same candidate as the result's
+  // the configurations: one call per candidate, the same candidate as the result's. A round
+  // tries each tagging once and the rounds follow each other, so the j-th candidate_finished()
+  // of a tagging is the result's j-th candidate of that tagging, and a stage belongs to the
+  // first candidate of its tagging to end after it (the first one's stages also include, for
+  // the plain method, the weight search made before it).
   BOOST_REQUIRE_EQUAL(v.candidates.size(), r.tagging_candidates.size());
-  for(std::size_t c = 0; c < v.candidates.size(); ++c) {
+  const std::size_t n = v.candidates.size();
+  std::vector<std::size_t> in_result(n);
+  std::map<int, std::size_t> ended;
+  for(std::size_t c = 0; c < n; ++c) {
+    std::size_t j = ended[v.candidates[c].tagging]++, k = 0;
+    for(; k < n; ++k)
+      if(r.tagging_candidates[k].tagging == v.candidates[c].tagging && j-- == 0) break;
+    BOOST_REQUIRE_LT(k, n);
+    in_result[c] = k;
+    if(sequential) BOOST_CHECK_EQUAL(k, c);
+  }
+  std::vector<std::vector<std::size_t> > calls_of(n);
+  for(std::size_t i = 2; i < e.size(); ++i) {
+    std::size_t c = 0;
+    while(c < n && !(v.candidate_ends[c] > i && v.candidates[c].tagging == e[i].tagging)) ++c;
+    BOOST_REQUIRE_MESSAGE(c < n, name << ": call " << i << " belongs to no candidate");
+    if(sequential) BOOST_CHECK(c == 0 || v.candidate_ends[c - 1] <= i); // since the previous candidate
+    calls_of[c].push_back(i);
+  }
+  for(std::size_t c = 0; c < n; ++c) {
     const FQM::Tagging_candidate& a = v.candidates[c];
-    const FQM::Tagging_candidate& b = r.tagging_candidates[c];
+    const FQM::Tagging_candidate& b = r.tagging_candidates[in_result[c]];
     BOOST_CHECK_EQUAL(a.tagging, b.tagging);
     BOOST_CHECK(a.status == b.status);
     BOOST_CHECK_EQUAL(a.number_of_quads, b.number_of_quads);
     BOOST_CHECK(a.star_weights == b.star_weights);
-    // its stages: those since the previous candidate (the first one's also include the
-    // feasibility and, for the plain method, the weight search made before it)
-    const std::size_t from = c == 0 ? 2 : v.candidate_ends[c - 1], to = v.candidate_ends[c];
-    BOOST_CHECK_EQUAL(to % 2, 0u);
+    if(sequential) BOOST_CHECK_EQUAL(v.candidate_ends[c] % 2, 0u);
+    const std::vector<std::size_t>& calls = calls_of[c];
+    BOOST_REQUIRE_EQUAL(calls.size() % 2, 0u);
     std::map<S, double> sum;
     std::map<S, std::size_t> first;
-    for(std::size_t i = from; i < to; i += 2) {
-      BOOST_CHECK_EQUAL(e[i].tagging, b.tagging);
-      sum[e[i].stage] += e[i + 1].seconds; // in the order the entry point adds them
+    for(std::size_t k = 0; k < calls.size(); k += 2) {
+      const std::size_t i = calls[k];
+      matched(i, calls[k + 1]);
+      sum[e[i].stage] += e[calls[k + 1]].seconds; // in the order the entry point adds them
       first.emplace(e[i].stage, i);
     }
     for(S s : {S::COVER, S::STAR_WEIGHTS, S::STAR_GRAPH, S::HARMONIC_MAP, S::FOLIATION, S::QUAD_EXTRACTION, S::SMOOTHING, S::QUALITY})
@@ -973,8 +1003,8 @@ void check_visits(const std::string& name, const Recording_visitor& v, const FQM
   for(S s : {S::STAR_WEIGHTS, S::SMOOTHING, S::QUALITY}) {
     if(!exact_sums) break;
     double total = 0;
-    for(std::size_t i = 0; i < e.size(); i += 2)
-      if(e[i].stage == s) total += e[i + 1].seconds;
+    for(std::size_t i = 0; i < e.size(); ++i)
+      if(!e[i].started && e[i].stage == s) total += e[i].seconds;
     BOOST_CHECK_LE(std::abs(total - stage_seconds(r.timings, s)), 1e-12 * (1 + total));
   }
   std::set<int> taggings;
@@ -1005,28 +1035,30 @@ bool same_mesh(const Surface_mesh& a, const Surface_mesh& b)
 BOOST_AUTO_TEST_CASE(visitor_sees_every_stage)
 {
   const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(one_hole());
-  for(int corner = 0; corner < 2; ++corner) {
-    const std::string name = corner ? "corner" : "plain";
-    Recording_visitor v;
-    Surface_mesh with, without;
-    const auto np = FQMP::visitor(std::ref(v));
-    const auto r = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, with, np) : CGAL::foliation_quad_mesh(m, with, np);
-    const auto r0 = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, without) : CGAL::foliation_quad_mesh(m, without);
-    BOOST_REQUIRE_MESSAGE(r.ok() && r0.ok(), name << ": " << r.message << " / " << r0.message);
-    check_visits(name, v, r, corner == 1);
-    BOOST_CHECK_EQUAL(r.tagging, r0.tagging);
-    BOOST_CHECK_EQUAL(r.tagging_candidates.size(), r0.tagging_candidates.size());
-    BOOST_CHECK_MESSAGE(same_mesh(with, without), name << ": the visitor changed the output");
-    BOOST_TEST_MESSAGE(name << ": " << v.events.size() / 2 << " stages, " << v.candidates.size() << " candidates");
-  }
+  // the default (the taggings at once: the calls interleave) and parallel_taggings(false)
+  for(bool parallel : {true, false})
+    for(int corner = 0; corner < 2; ++corner) {
+      const std::string name = std::string(corner ? "corner" : "plain") + (parallel ? "" : ", sequential");
+      Recording_visitor v;
+      Surface_mesh with, without;
+      const auto np = FQMP::parallel_taggings(FQMP::visitor(std::ref(v)), parallel);
+      const auto r = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, with, np) : CGAL::foliation_quad_mesh(m, with, np);
+      const auto r0 = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, without) : CGAL::foliation_quad_mesh(m, without);
+      BOOST_REQUIRE_MESSAGE(r.ok() && r0.ok(), name << ": " << r.message << " / " << r0.message);
+      check_visits(name, v, r, corner == 1, !parallel || corner == 0); // the plain method is always sequential
+      BOOST_CHECK_EQUAL(r.tagging, r0.tagging);
+      BOOST_CHECK_EQUAL(r.tagging_candidates.size(), r0.tagging_candidates.size());
+      BOOST_CHECK_MESSAGE(same_mesh(with, without), name << ": the visitor changed the output");
+      BOOST_TEST_MESSAGE(name << ": " << v.events.size() / 2 << " stages, " << v.candidates.size() << " candidates");
+    }
   // reflex corners: the metric tree, no star graph, every tagging
-  {
+  for(bool parallel : {true, false}) {
     const Surface_mesh l = fqm_test::to_mesh<Surface_mesh>(fqm_test::l_shape(0.08));
     Recording_visitor v;
     Surface_mesh out;
-    const auto r = CGAL::corner_preserving_foliation_quad_mesh(l, out, FQMP::visitor(std::ref(v)));
+    const auto r = CGAL::corner_preserving_foliation_quad_mesh(l, out, FQMP::parallel_taggings(FQMP::visitor(std::ref(v)), parallel));
     BOOST_REQUIRE_MESSAGE(r.ok() && r.reflex_corners, r.message);
-    check_visits("reflex", v, r, true, false);
+    check_visits(parallel ? "reflex" : "reflex, sequential", v, r, true, !parallel, false);
     for(const auto& x : v.events) BOOST_CHECK(x.stage != FQM::Stage::STAR_GRAPH);
   }
   // no corners: the corner entry point's feasibility, then the plain method's calls
@@ -1039,4 +1071,114 @@ BOOST_AUTO_TEST_CASE(visitor_sees_every_stage)
   BOOST_CHECK(v.events[0].stage == FQM::Stage::FEASIBILITY && v.events[2].stage == FQM::Stage::FEASIBILITY);
   BOOST_CHECK_EQUAL(v.candidates.size(), r.tagging_candidates.size());
   for(const auto& x : v.events) BOOST_CHECK_EQUAL(x.tagging, -1);
+}
+
+namespace {
+
+// A mesh as arrays: the points in the order of vertices(m), each face its vertices' positions there.
+template <typename Mesh>
+std::pair<std::vector<Point_3>, std::vector<std::vector<std::size_t> > > mesh_arrays(const Mesh& m)
+{
+  auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), m);
+  std::vector<Point_3> points;
+  for(auto v : vertices(m)) {
+    put(index, v, points.size());
+    points.push_back(get(CGAL::vertex_point, m, v));
+  }
+  std::vector<std::vector<std::size_t> > polygons;
+  for(auto f : faces(m)) {
+    polygons.emplace_back();
+    for(auto v : vertices_around_face(halfedge(f, m), m)) polygons.back().push_back(get(index, v));
+  }
+  return {points, polygons};
+}
+
+bool same_number(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+// A visitor that throws when tagging 1's cover starts.
+struct Throwing_visitor : FQM::Default_foliation_quad_mesh_visitor
+{
+  void stage_started(FQM::Stage s, int tagging)
+  {
+    if(s == FQM::Stage::COVER && tagging == 1) throw std::runtime_error("stopped by the visitor");
+  }
+};
+
+// The threads the visitor's calls come from.
+struct Thread_visitor : FQM::Default_foliation_quad_mesh_visitor
+{
+  std::set<std::thread::id> threads;
+  void stage_started(FQM::Stage, int) { threads.insert(std::this_thread::get_id()); }
+};
+
+} // namespace
+
+// The candidates of a round at once (parallel_taggings, the default) give the sequential output:
+// the same candidates, the same one kept for the same reason, the same mesh point for point and
+// face for face, on both mesh types; with two taggings (corners) and with four (a plate with a
+// rectangular hole: reflex corners, two cornered loops).
+BOOST_AUTO_TEST_CASE_TEMPLATE(parallel_taggings_give_the_sequential_output, Mesh, fqm_test::Mesh_types)
+{
+  typedef fqm_test::Point_2 P;
+  const std::vector<std::pair<std::string, fqm_test::Soup> > inputs = {
+    {"one hole", one_hole()},
+    {"plate with a rectangular hole",
+     fqm_test::planar_domain({P(0, 0), P(4, 0), P(4, 3), P(0, 3)}, {{P(1, 1), P(1, 2), P(2, 2), P(2, 1)}}, 0.15)}};
+  for(const auto& input : inputs) {
+    const Mesh m = fqm_test::to_mesh<Mesh>(input.second);
+    Mesh a, b;
+    const auto rp = CGAL::corner_preserving_foliation_quad_mesh(m, a);
+    const auto rs = CGAL::corner_preserving_foliation_quad_mesh(m, b, FQMP::parallel_taggings(false));
+    BOOST_REQUIRE_MESSAGE(rp.ok() && rs.ok(), input.first << ": " << rp.message << " / " << rs.message);
+    BOOST_CHECK_GE(rp.tagging_candidates.size(), input.first == "one hole" ? 2u : 4u);
+    BOOST_CHECK(rp.status == rs.status);
+    BOOST_CHECK_EQUAL(rp.message, rs.message);
+    BOOST_CHECK_EQUAL(rp.tagging, rs.tagging);
+    BOOST_CHECK_EQUAL(rp.tagging_reason, rs.tagging_reason);
+    BOOST_CHECK_EQUAL(rp.number_of_quads, rs.number_of_quads);
+    BOOST_CHECK(rp.star_weights == rs.star_weights);
+    BOOST_CHECK(rp.cylinder_heights == rs.cylinder_heights);
+    BOOST_CHECK_EQUAL(rp.min_scaled_jacobian, rs.min_scaled_jacobian);
+    BOOST_REQUIRE_EQUAL(rp.tagging_candidates.size(), rs.tagging_candidates.size());
+    for(std::size_t i = 0; i < rp.tagging_candidates.size(); ++i) {
+      const FQM::Tagging_candidate &p = rp.tagging_candidates[i], &s = rs.tagging_candidates[i];
+      BOOST_CHECK(p.status == s.status);
+      BOOST_CHECK_EQUAL(p.message, s.message);
+      BOOST_CHECK_EQUAL(p.tagging, s.tagging);
+      BOOST_CHECK_EQUAL(p.number_of_quads, s.number_of_quads);
+      BOOST_CHECK(p.star_weights == s.star_weights);
+      BOOST_CHECK(same_number(p.objective, s.objective));
+      BOOST_CHECK(same_number(p.edge_length_variation, s.edge_length_variation));
+      BOOST_CHECK(same_number(p.quality.min_scaled_jacobian, s.quality.min_scaled_jacobian));
+      BOOST_CHECK_EQUAL(p.number_of_size_refinements, s.number_of_size_refinements);
+    }
+    BOOST_CHECK_MESSAGE(mesh_arrays(a) == mesh_arrays(b), input.first << ": the meshes differ");
+    BOOST_TEST_MESSAGE(input.first << ": " << rp.tagging_candidates.size() << " candidates, " << rp.timings.total
+                                   << " s at once, " << rs.timings.total << " s one after the other");
+  }
+}
+
+// An exception in a candidate (here the visitor's) leaves the entry point as in the sequential
+// loop, not through std::terminate; with room in memory_limit for one run only, the candidates
+// run one after the other, on the calling thread.
+BOOST_AUTO_TEST_CASE(parallel_taggings_exceptions_and_memory_limit)
+{
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(one_hole());
+  for(bool parallel : {true, false}) {
+    Surface_mesh out;
+    BOOST_CHECK_THROW(CGAL::corner_preserving_foliation_quad_mesh(
+                        m, out, FQMP::parallel_taggings(FQMP::visitor(Throwing_visitor()), parallel)),
+                      std::runtime_error);
+    BOOST_CHECK(CGAL::is_empty(out));
+  }
+  const double one_run = 3072. * double(m.number_of_faces()); // ep_estimated_memory() at the default size
+  for(double limit : {1.5 * one_run, 8. * (1u << 30)}) {
+    Thread_visitor v;
+    Surface_mesh out;
+    const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, out, FQMP::memory_limit(FQMP::visitor(std::ref(v)), limit));
+    BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+    if(limit < 2 * one_run) BOOST_CHECK(v.threads == std::set<std::thread::id>{std::this_thread::get_id()});
+    BOOST_TEST_MESSAGE("memory_limit " << limit / (1u << 20) << " MiB: the calls came from " << v.threads.size()
+                                       << " thread(s)");
+  }
 }

@@ -28,7 +28,8 @@ The calls, in the order they come:
   output contract), the extraction repeated when the
   default quad size is refined; a configuration that fails stops after the failing stage;
 - `candidate_finished(c)` after each configuration, `c` the entry of
-  `Foliation_quad_mesh_result::tagging_candidates` it becomes, in the same order.
+  `Foliation_quad_mesh_result::tagging_candidates` it becomes, in the same order (but see
+  Threads below).
 
 With reflex corners there is no star graph: the metric graph is made with the map, under
 `Stage::HARMONIC_MAP`, and the graph's stages may run again (sometimes on a configuration tried
@@ -40,6 +41,20 @@ The tagging is that of the configuration (`0`, `1`, or with `k` cornered loops u
 those added to the field of `Foliation_quad_mesh_timings` of the same name, in the result
 (`feasibility`) or in the configuration's `Tagging_candidate::timings` (except for a reflex-corner
 graph that could not be made: the timings leave it out).
+
+<b>Threads.</b> With `parallel_taggings(true)`, the default of
+`CGAL::corner_preserving_foliation_quad_mesh()`, the configurations of a round (the taggings,
+then, if the automatic weights missed the quality bar, those with equal weights) run at once on
+worker threads. The visitor is then called from those threads, but never from two at once: the
+entry point serialises the calls, so a visitor needs no lock of its own (it must not assume the
+thread that called the entry point, nor call back into it). Each configuration's calls still come
+in the order above, its `candidate_finished()` after its last stage; the configurations' calls
+interleave, and `candidate_finished()` comes in the order they end, not in the order of
+`Foliation_quad_mesh_result::tagging_candidates` (the tagging, and the round, tell them apart:
+a round tries each tagging once, and a round starts when the previous one has ended). With
+`parallel_taggings(false)`, for mesh types other than `CGAL::Surface_mesh` and
+`CGAL::Polyhedron_3`, and for `CGAL::foliation_quad_mesh()`, every call comes from the calling
+thread, one configuration after the other.
 
 The entry point takes the visitor out of the named parameters once, by copy, and calls the copy;
 a `std::reference_wrapper` (`std::ref(v)`) makes the calls reach `v` itself.
