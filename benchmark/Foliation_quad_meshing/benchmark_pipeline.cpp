@@ -9,7 +9,10 @@
 // then run once more on their own to count their maps, factorisations, back substitutions and
 // sweeps (the entry point's report counts the evaluations only), on linear models of superposed
 // basis solutions (the default) and with a map per evaluation (weight_search_superposition(false)),
-// and the chosen weights and objectives compared (up to 100k triangles).
+// and the chosen weights and objectives compared (up to 100k triangles). The corner method runs
+// both ways, its taggings at once (parallel_taggings, the default) and one after the other, in
+// the same process: wall and CPU seconds, the peak resident memory of each call, and whether the
+// outputs are identical.
 //
 //   benchmark_pipeline [max_triangles] [quads]      (defaults 1e6 and 2000)
 
@@ -19,14 +22,21 @@
 
 #include <Eigen/SparseCholesky>
 
+#include <sys/resource.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace FQM = CGAL::Foliation_quad_meshing;
 typedef fqm_test::Surface_mesh Mesh;
+typedef fqm_test::Point_3 FQM_point;
 
 namespace {
 
@@ -53,13 +63,51 @@ void compare_searches(const char* what, const FQM::Star_weight_choice& a, const 
               a.objective - b.objective);
 }
 
+// The CPU seconds of the process (every thread), user and system.
+double cpu_seconds()
+{
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+// The process's resident memory in MB, now ("VmRSS") or at its peak ("VmHWM"); -1 if unknown.
+double resident_mb(const std::string& field)
+{
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while(std::getline(in, line))
+    if(line.compare(0, field.size() + 1, field + ":") == 0) return std::atof(line.c_str() + field.size() + 1) / 1024.;
+  return -1;
+}
+
+// Restarts the peak at the current resident memory (Linux 4.0 and later), so that the peak of a
+// call is its own: that of the memory it takes beyond what the process already holds.
+void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+// The points and the faces of a mesh, to compare two outputs exactly.
+std::pair<std::vector<FQM_point>, std::vector<std::vector<std::size_t> > > arrays(const Mesh& m)
+{
+  std::vector<FQM_point> points;
+  for(auto v : vertices(m)) points.push_back(m.point(v));
+  std::vector<std::vector<std::size_t> > polygons;
+  for(auto f : faces(m)) {
+    polygons.emplace_back();
+    for(auto v : vertices_around_face(halfedge(f, m), m)) polygons.back().push_back(std::size_t(v));
+  }
+  return {points, polygons};
+}
+
 void run_case(const std::string& method, double triangles, double quads)
 {
   const Mesh mesh = fqm_benchmark::three_hole_plate<Mesh>(triangles);
   Mesh out;
   const auto np = FQM::parameters::number_of_quads(quads);
+  const double rss0 = resident_mb("VmRSS"), cpu0 = cpu_seconds();
+  reset_peak_memory();
   const auto r = method == "corner" ? CGAL::corner_preserving_foliation_quad_mesh(mesh, out, np)
                                     : CGAL::foliation_quad_mesh(mesh, out, np);
+  const double cpu = cpu_seconds() - cpu0, peak = resident_mb("VmHWM");
   const double t_one = fqm_benchmark::one_factorization_and_solve<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > >(
     fqm_benchmark::input_laplacian_problem(mesh, r.feasibility));
   const auto& t = r.timings;
@@ -75,6 +123,27 @@ void run_case(const std::string& method, double triangles, double quads)
     std::printf("  candidate (tagging %d) weights", c.tagging);
     for(double w : c.star_weights) std::printf(" %.4f", w);
     std::printf(" (%zu evaluations, objective %.6f)\n", c.number_of_weight_evaluations, c.objective);
+  }
+  if(method == "corner") {
+    // the same call with the taggings one after the other
+    Mesh seq_out;
+    const double seq_rss0 = resident_mb("VmRSS"), seq_cpu0 = cpu_seconds();
+    reset_peak_memory();
+    const auto s = CGAL::corner_preserving_foliation_quad_mesh(mesh, seq_out, FQM::parameters::parallel_taggings(np, false));
+    const double seq_cpu = cpu_seconds() - seq_cpu0, seq_peak = resident_mb("VmHWM");
+    bool same = r.status == s.status && r.tagging == s.tagging && r.tagging_reason == s.tagging_reason &&
+                r.tagging_candidates.size() == s.tagging_candidates.size() && arrays(out) == arrays(seq_out);
+    for(std::size_t i = 0; same && i < r.tagging_candidates.size(); ++i) {
+      const auto &a = r.tagging_candidates[i], &b = s.tagging_candidates[i];
+      same = a.status == b.status && a.tagging == b.tagging && a.number_of_quads == b.number_of_quads &&
+             a.star_weights == b.star_weights && a.objective == b.objective;
+    }
+    std::printf("  taggings at once: %.2f s wall, %.2f s CPU, peak %.0f MB (from %.0f MB), total / 1 f+s %.1f\n", t.total, cpu,
+                peak, rss0, t.total / t_one);
+    std::printf("  one after the other: %.2f s wall, %.2f s CPU, peak %.0f MB (from %.0f MB), total / 1 f+s %.1f\n", s.timings.total,
+                seq_cpu, seq_peak, seq_rss0, s.timings.total / t_one);
+    std::printf("  speed-up %.2f; outputs (mesh, kept tagging, candidates) %s\n", s.timings.total / t.total,
+                same ? "identical" : "DIFFERENT");
   }
   // (the map-per-evaluation search takes about 30 maps per tagging: compared up to 100k triangles only)
   if(mesh.number_of_faces() > 200000) return;
