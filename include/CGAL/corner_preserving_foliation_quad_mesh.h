@@ -45,7 +45,6 @@
 #include <deque>
 #include <exception>
 #include <functional>
-#include <memory>
 #include <mutex>
 #include <thread>
 #include <type_traits>
@@ -1290,42 +1289,20 @@ private:
   std::mutex m_;
 };
 
-// The input as a worker thread of parallel_taggings(true) sees it. The stages only read the
-// input, but several read it through dynamic property maps (the cover's input_to_sheet, the
-// smoothing's positions, CGAL::copy_face_graph()'s halfedge map), which a Surface_mesh adds to
-// and removes from its own property containers: from two threads, a data race. So each worker
-// thread gets its own copy of a Surface_mesh (a copy keeps the indices: the feasibility report's
-// descriptors and the named parameters' maps, such as the normalised points, which read the
-// caller's mesh, stay valid; the copy outlives the candidate's cover, which refers to it, and
-// nothing of it reaches the result). A Polyhedron_3 keeps its dynamic and index maps outside
-// the mesh (its vertex ids, if any, are initialised by the feasibility analysis, before the
-// threads): it is shared. Other mesh types are not known to be safe: sequential.
+// Whether the worker threads of parallel_taggings(true) may share the input. They only read it,
+// some through dynamic property maps (the cover's input_to_sheet, the smoothing's positions,
+// CGAL::copy_face_graph()'s halfedge map from the input) and index maps: on a const
+// Surface_mesh CGAL makes those outside the mesh (Dynamic_with_index: a vector per map; only a
+// non-const Surface_mesh gets a property array added to itself, which two threads could not
+// do at once), and so it does for a Polyhedron_3 (its vertex ids, if any, are initialised by
+// the feasibility analysis, before the threads). Checked with ThreadSanitizer on both (benchmark
+// notes). Other mesh types are not known to be safe: sequential.
 template <typename TriangleMesh>
-struct Ep_worker_input
-{
-  static constexpr bool parallel = false;
-  explicit Ep_worker_input(const TriangleMesh& tm) : m(tm) {}
-  const TriangleMesh& mesh() const { return m; }
-  const TriangleMesh& m;
-};
-
+struct Ep_shared_input_is_safe : std::false_type {};
 template <typename P>
-struct Ep_worker_input<Surface_mesh<P> >
-{
-  static constexpr bool parallel = true;
-  explicit Ep_worker_input(const Surface_mesh<P>& tm) : copy(tm) {}
-  const Surface_mesh<P>& mesh() const { return copy; }
-  const Surface_mesh<P> copy;
-};
-
+struct Ep_shared_input_is_safe<Surface_mesh<P> > : std::true_type {};
 template <class Gt, class I, template <class, class, class> class HDS, class A>
-struct Ep_worker_input<Polyhedron_3<Gt, I, HDS, A> >
-{
-  static constexpr bool parallel = true;
-  explicit Ep_worker_input(const Polyhedron_3<Gt, I, HDS, A>& tm) : m(tm) {}
-  const Polyhedron_3<Gt, I, HDS, A>& mesh() const { return m; }
-  const Polyhedron_3<Gt, I, HDS, A>& m;
-};
+struct Ep_shared_input_is_safe<Polyhedron_3<Gt, I, HDS, A> > : std::true_type {};
 
 // How many of `n` candidates run at once: with parallel_taggings(true) (the default), as many
 // as the hardware runs and as the memory limit allows, each needing the memory of one run
@@ -1335,7 +1312,7 @@ std::size_t ep_workers(const NamedParameters& np, std::size_t n, double estimate
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  if(!Ep_worker_input<TriangleMesh>::parallel || !choose_parameter(get_parameter(np, fqm_np::parallel_taggings), true))
+  if(!Ep_shared_input_is_safe<TriangleMesh>::value || !choose_parameter(get_parameter(np, fqm_np::parallel_taggings), true))
     return 1;
   const double limit = double(choose_parameter(get_parameter(np, fqm_np::memory_limit), ep_memory_limit_default()));
   const double by_memory = estimate > 0 ? std::floor(limit / estimate) : double(n);
@@ -1344,30 +1321,28 @@ std::size_t ep_workers(const NamedParameters& np, std::size_t n, double estimate
   return k;
 }
 
-// Runs `task(i, mesh)` for every candidate `i` in [0, n). With `workers < 2`, in order on the
-// calling thread on `tm` itself, exactly the sequential loop. Else on `workers` threads (the
-// calling one among them), each taking the next index and working on its Ep_worker_input. An
+// Runs `task(i)` for every candidate `i` in [0, n). With `workers < 2`, in order on the calling
+// thread, exactly the sequential loop. Else on `workers` threads (the calling one among them),
+// each taking the next index. An
 // exception in a task (std::bad_alloc, or the visitor's) must not reach std::terminate: it is
 // caught, the threads take no new candidate, and after the join the one of the first candidate
 // by index is rethrown, as the sequential loop would have let it out.
-template <typename TriangleMesh, typename Task>
-void ep_run_candidates(const TriangleMesh& tm, std::size_t n, std::size_t workers, Task task)
+template <typename Task>
+void ep_run_candidates(std::size_t n, std::size_t workers, Task task)
 {
   if(workers < 2 || n < 2) {
-    for(std::size_t i = 0; i < n; ++i) task(i, tm);
+    for(std::size_t i = 0; i < n; ++i) task(i);
     return;
   }
   std::atomic<std::size_t> next(0);
   std::atomic<bool> stop(false);
   std::vector<std::exception_ptr> errors(n);
   auto work = [&]() {
-    std::unique_ptr<Ep_worker_input<TriangleMesh> > input; // made for the first candidate the thread takes
     while(!stop) {
       const std::size_t i = next++;
       if(i >= n) break;
       try {
-        if(!input) input.reset(new Ep_worker_input<TriangleMesh>(tm));
-        task(i, input->mesh());
+        task(i);
       } catch(...) {
         errors[i] = std::current_exception();
         stop = true;
@@ -1795,9 +1770,9 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
         most `memory_limit` divided by one run's memory estimate (sequentially if that is below `2`). The output
         (the mesh, the configuration kept, every field of the result) is the same as with `false` except for
         the timings, each the wall clock of its stage in its thread (their sums over the configurations can
-        then exceed `total`). Only for `CGAL::Surface_mesh` inputs (each thread works on its own copy of `tm`,
-        a few percent of a run's memory) and `CGAL::Polyhedron_3` inputs (shared); other mesh types always
-        run sequentially. The `visitor` is then called from the threads, one call at a time (see
+        then exceed `total`). Only for `CGAL::Surface_mesh` and `CGAL::Polyhedron_3` inputs (the threads share
+        `tm`, which they only read); other mesh types always run sequentially. The `visitor` is then called
+        from the threads, one call at a time (see
         `FoliationQuadMeshVisitor`), `candidate_ranking` may be called from several threads at once, and the
         stages' `verbose` lines interleave. An exception in a thread (`std::bad_alloc`) is thrown again by
         this function once every thread has stopped}
@@ -1903,11 +1878,10 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     const std::size_t first = runs.size();
     runs.resize(first + round.size());
     FQM::internal::ep_run_candidates(
-      tm, round.size(), FQM::internal::ep_workers<TriangleMesh>(np, round.size(), estimate),
-      [&](std::size_t i, const TriangleMesh& m) {
+      round.size(), FQM::internal::ep_workers<TriangleMesh>(np, round.size(), estimate), [&](std::size_t i) {
         FQM::internal::Ep_run<QuadMesh>& run = runs[first + i];
-        if(r.reflex_corners) FQM::internal::ep_run_reflex_steps(m, r.feasibility, round[i], input, snp, run, svis);
-        else FQM::internal::ep_run_corner_steps(m, r.feasibility, round[i], weights, input, snp, run, svis);
+        if(r.reflex_corners) FQM::internal::ep_run_reflex_steps(tm, r.feasibility, round[i], input, snp, run, svis);
+        else FQM::internal::ep_run_corner_steps(tm, r.feasibility, round[i], weights, input, snp, run, svis);
         svis.candidate_finished(run.candidate);
       });
   };
