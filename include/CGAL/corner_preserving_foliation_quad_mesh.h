@@ -1756,7 +1756,8 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
         type and coordinates: the weights, the quantisation and the ranking follow it as far as the structure allows
         (user manual, \ref sec_FQM_sizes); with `number_of_quads` it is scaled to that count; not with
         `target_edge_length`; values outside `[1e-6, 1]` times the bounding box diagonal (any scale with
-        `number_of_quads`), or not finite, give `Status::INVALID_PARAMETER`}
+        `number_of_quads`), or not finite, give `Status::INVALID_PARAMETER`; with `parallel_taggings` it is
+        called from several threads at once}
       \cgalParamType{a callable}
       \cgalParamDefault{unused}
     \cgalParamNEnd

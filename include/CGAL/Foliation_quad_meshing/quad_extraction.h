@@ -517,18 +517,12 @@ Quad_extraction_report extract_quad_mesh(const Foliation_structure<Point_3>& fs,
       \cgalParamDefault{unused}
     \cgalParamNEnd
     \cgalParamNBegin{sizing_field}
-      \cgalParamDescription{a callable `s`, `double(s(p))` the wanted edge length at a point `p` of type `Point_3`
-        (evaluated at the centroids of the faces of `fs.refined_mesh`); each cylinder then gets the rows and columns
-        of the quads the field asks for in it, with `number_of_quads` the field scaled to that count (user manual,
-        \ref sec_FQM_sizes); not with `target_edge_length`; a value that is not positive and finite gives
-        `Status::INVALID_PARAMETER`}
+      \cgalParamDescription{as for `extract_quad_mesh()`; the field is averaged over swapped cylinders and edges}
       \cgalParamType{a callable}
       \cgalParamDefault{unused}
     \cgalParamNEnd
     \cgalParamNBegin{local_grid_steps}
-      \cgalParamDescription{if `true`, each cylinder gets the flat step that gives it the quads of its own area,
-        `h sqrt(H L / A_c)` (height `H`, circumference `L`, area `A_c`), instead of `delta` for all (user manual,
-        \ref sec_FQM_sizes); always `true` with a `sizing_field`}
+      \cgalParamDescription{as for `extract_quad_mesh()`}
       \cgalParamType{`bool`}
       \cgalParamDefault{`false`}
     \cgalParamNEnd
