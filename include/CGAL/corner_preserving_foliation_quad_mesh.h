@@ -699,7 +699,7 @@ bool ep_check_size(const TriangleMesh& tm, const Ep_input& in, const NamedParame
       int k = 0;
       for(auto v : vertices_around_face(halfedge(f, tm), tm))
         if(k < 3) p[std::size_t(k++)] = get(vpm, v);
-      const double s = double(field(CGAL::centroid(p[0], p[1], p[2])));
+      const double s = CGAL::to_double(field(CGAL::centroid(p[0], p[1], p[2])));
       if(relative ? !(s > 0 && std::isfinite(s)) : !(s >= lo && s <= hi)) {
         const Point c = CGAL::centroid(p[0], p[1], p[2]);
         msg << "sizing_field is " << s / in.scale << " at (" << CGAL::to_double(c.x()) / in.scale << ", "
@@ -1752,7 +1752,7 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
       \cgalParamDefault{unused}
     \cgalParamNEnd
     \cgalParamNBegin{sizing_field}
-      \cgalParamDescription{a callable `s`, `double(s(p))` the wanted edge length at a point `p` of the input's point
+      \cgalParamDescription{a callable `s`, `CGAL::to_double(s(p))` the wanted edge length at a point `p` of the input's point
         type and coordinates: the weights, the quantisation and the ranking follow it as far as the structure allows
         (user manual, \ref sec_FQM_sizes); with `number_of_quads` it is scaled to that count; not with
         `target_edge_length`; values outside `[1e-6, 1]` times the bounding box diagonal (any scale with

@@ -197,7 +197,7 @@ std::vector<double> sizes_at_face_centroids(const Mesh& mesh, const SizingField&
       c[0] += CGAL::to_double(p.x()); c[1] += CGAL::to_double(p.y()); c[2] += CGAL::to_double(p.z());
       ++n;
     }
-    const double value = double(size(Point(c[0] / n, c[1] / n, c[2] / n)));
+    const double value = CGAL::to_double(size(Point(c[0] / n, c[1] / n, c[2] / n)));
     if(!(value > 0) || !std::isfinite(value)) {
       std::ostringstream m;
       m << "sizing_field must be positive and finite; it is " << value << " at (" << c[0] / n << ", " << c[1] / n << ", "
@@ -411,7 +411,7 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
       \cgalParamDefault{unused}
     \cgalParamNEnd
     \cgalParamNBegin{sizing_field}
-      \cgalParamDescription{a callable `s`, `double(s(p))` the wanted edge length at a point `p` of type `Point_3`
+      \cgalParamDescription{a callable `s`, `CGAL::to_double(s(p))` the wanted edge length at a point `p` of type `Point_3`
         (evaluated at the centroids of the faces of `fs.refined_mesh`); each cylinder then gets the rows and columns
         of the quads the field asks for in it, with `number_of_quads` the field scaled to that count (user manual,
         \ref sec_FQM_sizes); not with `target_edge_length`; a value that is not positive and finite gives

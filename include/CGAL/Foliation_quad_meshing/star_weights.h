@@ -203,7 +203,7 @@ double evaluate_star_weight_objective(const TriangleMesh& tm, StarPointMap phi,
   \tparam PolygonMesh a model of `FaceListGraph`
   \param pm the mesh
   \param np optional named parameters: `vertex_point_map`; `sizing_field` (a callable `s` with
-    `double(s(p))` the wanted edge length at a point `p` of the mesh's point type)
+    `CGAL::to_double(s(p))` the wanted edge length at a point `p` of the mesh's point type)
 */
 template <typename PolygonMesh, typename NamedParameters = parameters::Default_named_parameters>
 double edge_length_variation(const PolygonMesh& pm, const NamedParameters& np = parameters::default_values())
@@ -218,7 +218,7 @@ double edge_length_variation(const PolygonMesh& pm, const NamedParameters& np = 
     const auto& b = get(vpm, target(e, pm));
     double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)));
     if constexpr(!parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value)
-      l /= double(get_parameter(np, fqm_np::sizing_field)(CGAL::midpoint(a, b)));
+      l /= CGAL::to_double(get_parameter(np, fqm_np::sizing_field)(CGAL::midpoint(a, b)));
     s += l; s2 += l * l; ++n;
   }
   if(n == 0 || !(s > 0)) return 0;
@@ -618,7 +618,7 @@ private:
       \cgalParamDefault{`5`}
     \cgalParamNEnd
     \cgalParamNBegin{sizing_field}
-      \cgalParamDescription{a callable `s`, `double(s(p))` the wanted edge length at a point `p` of the surface's
+      \cgalParamDescription{a callable `s`, `CGAL::to_double(s(p))` the wanted edge length at a point `p` of the surface's
         point type: the objective is then the variance of `log(|grad f| s)`, quads proportional to `s` (user manual,
         \ref sec_FQM_sizes); a value that is not positive and finite gives `Status::INVALID_PARAMETER`}
       \cgalParamType{a callable}

@@ -84,7 +84,7 @@ struct Normalised_sizing_field
   double operator()(const Point& p) const
   {
     const double back = 1. / scale;
-    return scale * double(field(UserPoint(back * CGAL::to_double(p.x()), back * CGAL::to_double(p.y()),
+    return scale * CGAL::to_double(field(UserPoint(back * CGAL::to_double(p.x()), back * CGAL::to_double(p.y()),
                                           back * CGAL::to_double(p.z()))));
   }
 };

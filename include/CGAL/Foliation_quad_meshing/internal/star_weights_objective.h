@@ -138,7 +138,7 @@ bool sw_set_sizes(Sw_geometry& g, const SizingField& size)
     double c[3] = {0, 0, 0};
     for(int k = 0; k < 3; ++k)
       for(int i = 0; i < 3; ++i) c[i] += g.point[f][std::size_t(k)][std::size_t(i)] / 3;
-    g.size[f] = double(size(Point(c[0], c[1], c[2])));
+    g.size[f] = CGAL::to_double(size(Point(c[0], c[1], c[2])));
     if(!(g.size[f] > 0) || !std::isfinite(g.size[f])) {
       g.size.clear();
       return false;
