@@ -90,25 +90,6 @@ void row(const std::string& name, const Surface_mesh& m)
   std::fflush(stdout);
 }
 
-// The mean edge length of the quads whose centroid's x lies in [x0, x1].
-double mean_edge_length_in(const Surface_mesh& q, double x0, double x1)
-{
-  double sum = 0;
-  std::size_t n = 0;
-  for(auto f : faces(q)) {
-    double cx = 0;
-    int k = 0;
-    for(auto v : vertices_around_face(halfedge(f, q), q)) { cx += q.point(v).x(); ++k; }
-    cx /= k;
-    if(cx < x0 || cx > x1) continue;
-    for(auto h : halfedges_around_face(halfedge(f, q), q)) {
-      sum += std::sqrt(CGAL::squared_distance(q.point(source(h, q)), q.point(target(h, q))));
-      ++n;
-    }
-  }
-  return n > 0 ? sum / double(n) : 0.;
-}
-
 // The sizing field (user manual, "Size Control"): a field growing linearly along x by a factor 3
 // across the bounding box (2 between the centres of its thirds), scaled to the quad count of the
 // default run; the ratio of the mean edge lengths of the right and left thirds, against the
@@ -130,7 +111,7 @@ void sizing_row(const std::string& name, const Surface_mesh& m)
     std::printf("| %s | %s | failed: %s / %s |\n", name.c_str(), plain ? "plain" : "corner", r0.message.c_str(), r1.message.c_str());
     return;
   }
-  const auto ratio = [&](const Surface_mesh& q) { return mean_edge_length_in(q, x0 + 2 * w / 3, x0 + w) / mean_edge_length_in(q, x0, x0 + w / 3); };
+  const auto ratio = [&](const Surface_mesh& q) { return fqm_test::mean_edge_length_in(q, x0 + 2 * w / 3, x0 + w) / fqm_test::mean_edge_length_in(q, x0, x0 + w / 3); };
   std::printf("| %s | %s | %zu / %zu | %.2f / %.2f | %.3f | %.3f / %.3f | %.2f / %.2f | %s | %.3f / %.3f |\n", name.c_str(),
               plain ? "plain" : "corner", r0.number_of_quads, r1.number_of_quads, ratio(q0), ratio(q1),
               r1.edge_length_variation, r0.min_scaled_jacobian, r1.min_scaled_jacobian, r0.max_aspect_ratio,

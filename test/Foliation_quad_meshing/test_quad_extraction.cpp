@@ -423,35 +423,10 @@ BOOST_AUTO_TEST_CASE(thin_layers_on_the_cover)
   BOOST_CHECK_EQUAL(merged_cases, 1u);
 }
 
-namespace {
-
-// The mean edge length of the quads whose centroid has x in [x0, x1].
-template <typename Mesh>
-double mean_edge_length_in(const Mesh& q, double x0, double x1)
-{
-  double sum = 0;
-  std::size_t n = 0;
-  const auto vpm = get(CGAL::vertex_point, q);
-  for(auto f : faces(q)) {
-    double cx = 0;
-    int k = 0;
-    for(auto v : vertices_around_face(halfedge(f, q), q)) { cx += get(vpm, v).x(); ++k; }
-    cx /= k;
-    if(cx < x0 || cx > x1) continue;
-    for(auto h : halfedges_around_face(halfedge(f, q), q)) {
-      sum += std::sqrt(CGAL::squared_distance(get(vpm, source(h, q)), get(vpm, target(h, q))));
-      ++n;
-    }
-  }
-  return n > 0 ? sum / double(n) : 0.;
-}
-
-} // namespace
-
 // The sizing field in the quantisation (user manual, "Size Control"). On a rectangle the conformal
 // factor is constant, so a constant field h (a step per cylinder) is the target edge length h with
-// one step for the whole surface: the same rows and columns. A field graded across it gives about the quads it asks for in total, the integral of
-// 1 / s^2. On plates with a hole (flat and curved, both methods, unit weights) each cylinder has
+// one step for the whole surface: the same rows and columns. A field graded across it gives about
+// the quads it asks for in total, the integral of 1 / s^2. On plates with a hole (flat and curved, both methods, unit weights) each cylinder has
 // its own step: the quads grow where the field does when the cylinders separate small from large
 // sizes, and cannot when the cylinders are symmetric across the grading. Unusable fields are refused.
 BOOST_AUTO_TEST_CASE(sizing_field_in_the_quantisation)
@@ -519,8 +494,8 @@ BOOST_AUTO_TEST_CASE(sizing_field_in_the_quantisation)
       const std::string name = std::string("one hole, ") + shape_names[k] + (method == 0 ? ", plain" : ", corner, tagging ") +
                                (method == 0 ? "" : std::to_string(method - 1));
       BOOST_REQUIRE_MESSAGE(re.ok() && rs.ok(), name << ": " << re.message << " / " << rs.message);
-      const double ratio_even = mean_edge_length_in(even, 2, 3) / mean_edge_length_in(even, 0, 1);
-      const double ratio_sized = mean_edge_length_in(sized, 2, 3) / mean_edge_length_in(sized, 0, 1);
+      const double ratio_even = fqm_test::mean_edge_length_in(even, 2, 3) / fqm_test::mean_edge_length_in(even, 0, 1);
+      const double ratio_sized = fqm_test::mean_edge_length_in(sized, 2, 3) / fqm_test::mean_edge_length_in(sized, 0, 1);
       const auto qs = FQM::evaluate_quad_mesh_quality(sized, m, method == 0 ? FQM::Method::PLAIN : FQM::Method::CORNER_PRESERVING);
       print(name + ", sized", rs, qs);
       BOOST_TEST_MESSAGE("  right / left third mean edge: " << ratio_sized << " (target_edge_length: " << ratio_even << ")");

@@ -360,27 +360,6 @@ BOOST_AUTO_TEST_CASE(explicit_weights_are_kept)
 
 namespace {
 
-// The mean edge length of the quads whose centroid has x in [x0, x1].
-template <typename Mesh>
-double mean_edge_length_in(const Mesh& q, double x0, double x1)
-{
-  double sum = 0;
-  std::size_t n = 0;
-  const auto vpm = get(CGAL::vertex_point, q);
-  for(auto f : faces(q)) {
-    double cx = 0;
-    int k = 0;
-    for(auto v : vertices_around_face(halfedge(f, q), q)) { cx += CGAL::to_double(get(vpm, v).x()); ++k; }
-    cx /= k;
-    if(cx < x0 || cx > x1) continue;
-    for(auto h : halfedges_around_face(halfedge(f, q), q)) {
-      sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(h, q)), get(vpm, target(h, q)))));
-      ++n;
-    }
-  }
-  return n > 0 ? sum / double(n) : 0.;
-}
-
 template <typename Mesh>
 void check_sizing_field_entry_point(const std::string& name)
 {
@@ -392,8 +371,8 @@ void check_sizing_field_entry_point(const std::string& name)
   const auto rs = CGAL::corner_preserving_foliation_quad_mesh(m, sized, FQMP::sizing_field(field));
   const auto rn = CGAL::corner_preserving_foliation_quad_mesh(m, counted, FQMP::number_of_quads(FQMP::sizing_field(field), 300));
   BOOST_REQUIRE_MESSAGE(re.ok() && rs.ok() && rn.ok(), name << ": " << re.message << " / " << rs.message << " / " << rn.message);
-  const double ratio_even = mean_edge_length_in(even, 2, 3) / mean_edge_length_in(even, 0, 1);
-  const double ratio_sized = mean_edge_length_in(sized, 2, 3) / mean_edge_length_in(sized, 0, 1);
+  const double ratio_even = fqm_test::mean_edge_length_in(even, 2, 3) / fqm_test::mean_edge_length_in(even, 0, 1);
+  const double ratio_sized = fqm_test::mean_edge_length_in(sized, 2, 3) / fqm_test::mean_edge_length_in(sized, 0, 1);
   BOOST_TEST_MESSAGE(name << ": sizing field, " << rs.number_of_quads << " quads (tagging " << rs.tagging
                           << "), right / left third mean edge " << ratio_sized << " (target_edge_length 0.2: "
                           << ratio_even << "), min SJ " << rs.min_scaled_jacobian << ", max aspect " << rs.max_aspect_ratio

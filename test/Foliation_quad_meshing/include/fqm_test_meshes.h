@@ -257,6 +257,28 @@ inline Soup grid_with_nan()
   return s;
 }
 
+// The mean length of the edges of the faces whose centroid has x in [x0, x1] (how the size of a
+// mesh varies along x).
+template <typename Mesh>
+double mean_edge_length_in(const Mesh& q, double x0, double x1)
+{
+  double sum = 0;
+  std::size_t n = 0;
+  const auto vpm = get(CGAL::vertex_point, q);
+  for(auto f : faces(q)) {
+    double cx = 0;
+    int k = 0;
+    for(auto v : vertices_around_face(halfedge(f, q), q)) { cx += CGAL::to_double(get(vpm, v).x()); ++k; }
+    cx /= k;
+    if(cx < x0 || cx > x1) continue;
+    for(auto h : halfedges_around_face(halfedge(f, q), q)) {
+      sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(h, q)), get(vpm, target(h, q)))));
+      ++n;
+    }
+  }
+  return n > 0 ? sum / double(n) : 0.;
+}
+
 } // namespace fqm_test
 
 // ---- added for the harmonic map tests and benchmark ----
