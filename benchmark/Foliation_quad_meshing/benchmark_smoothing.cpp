@@ -5,7 +5,7 @@
 // smooth_quad_mesh(false) and with the pass (the default), side by side, on plates with holes
 // (generated flat and curved, and the bundled files). Time = the whole call, the faster of two.
 // A second table: the sizing field (a grading along x) against the uniform size.
-// Usage: benchmark_smoothing [--local-grid-steps] [file.off|.stl ...]   (files meshed by the plain method when the
+// Usage: benchmark_smoothing [--grid-steps one|local] [file.off|.stl ...]   (files meshed by the plain method when the
 // corner-preserving one refuses them; data/*.geo are Gmsh plates: gmsh -2 F.geo -format stl -o F.stl)
 
 #include <CGAL/corner_preserving_foliation_quad_mesh.h>
@@ -30,7 +30,7 @@ namespace {
 
 typedef FQM::Foliation_quad_mesh_result<Surface_mesh> Result;
 
-bool local_grid_steps = false; // --local-grid-steps: every call with local_grid_steps(true)
+int grid_steps = -1; // --grid-steps one|local: every call with local_grid_steps(false|true); else the default (both tried)
 
 // The symmetric Hausdorff distance between the input and the quad mesh (split into triangles),
 // sampled, relative to the input's bounding box diagonal.
@@ -51,10 +51,12 @@ double hausdorff(const Surface_mesh& m, Surface_mesh quads)
 template <typename Call>
 Result run(const Surface_mesh& m, Call call, bool smooth, double& distance)
 {
+  const auto np = FQMP::smooth_quad_mesh(smooth);
+  const auto once = [&](Surface_mesh& q) { return grid_steps < 0 ? call(q, np) : call(q, FQMP::local_grid_steps(np, grid_steps == 1)); };
   Surface_mesh quads;
-  Result r = call(quads, FQMP::local_grid_steps(FQMP::smooth_quad_mesh(smooth), local_grid_steps));
+  Result r = once(quads);
   Surface_mesh again;
-  const Result t = call(again, FQMP::local_grid_steps(FQMP::smooth_quad_mesh(smooth), local_grid_steps));
+  const Result t = once(again);
   if(t.timings.total < r.timings.total) r.timings = t.timings; // the timings of the faster call, all of them
   distance = r.ok() ? hausdorff(m, quads) : -1;
   return r;
@@ -78,6 +80,11 @@ void row(const std::string& name, const Surface_mesh& m)
   }
   const auto& s = on.smoothing;
   const double pass = on.timings.smoothing; // every candidate and size tried
+  // the stages' seconds summed over the candidates (which run on two threads at once, so this is
+  // the work, not the wall time of `total`)
+  const auto& t = on.timings;
+  const double work = t.feasibility + t.cover + t.star_weights + t.star_graph + t.harmonic_map + t.foliation +
+                      t.quad_extraction + t.smoothing + t.quality;
   std::printf("| %s (%zu tri) | %s | %zu / %zu | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.2f / %.2f | %.3f -> %.3f, %.3f -> %.3f, "
               "%.2f -> %.2f | %.1e | %.1e / %.1e | %zu | %.3f | %.3f / %.3f | %.0f%% |\n",
               name.c_str(), faces(m).size(), plain ? "plain" : "corner", off.number_of_quads, on.number_of_quads,
@@ -86,7 +93,7 @@ void row(const std::string& name, const Surface_mesh& m)
               s.edge_length_variation_before, s.edge_length_variation_after, s.min_scaled_jacobian_before,
               s.min_scaled_jacobian_after, s.max_aspect_ratio_before, s.max_aspect_ratio_after, on.quality.max_distance_to_surface,
               d_off, d_on,
-              s.iterations, pass, off.timings.total, on.timings.total, 100. * pass / on.timings.total);
+              s.iterations, pass, off.timings.total, on.timings.total, 100. * pass / work);
   std::fflush(stdout);
 }
 
@@ -124,11 +131,11 @@ void sizing_row(const std::string& name, const Surface_mesh& m)
 int main(int argc, char** argv)
 {
   std::printf("| input | method | quads off / on | edge CV off / on | SJ min off / on | SJ mean off / on | aspect max off / on "
-              "| pass on the kept mesh: CV, SJ min, aspect | max distance / diag | Hausdorff / diag off / on | sweeps | pass, all candidates [s] | total off / on [s] | pass share |\n");
+              "| pass on the kept mesh: CV, SJ min, aspect | max distance / diag | Hausdorff / diag off / on | sweeps | pass, all candidates [s] | total off / on [s] | pass share of the stages' work |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<std::string> files;
   for(int i = 1; i < argc; ++i) {
-    if(std::string(argv[i]) == "--local-grid-steps") local_grid_steps = true;
+    if(std::string(argv[i]) == "--grid-steps" && i + 1 < argc) grid_steps = std::string(argv[++i]) == "local" ? 1 : 0;
     else files.push_back(argv[i]);
   }
   for(const auto& in : fqm_benchmark::plates_with_holes()) row(in.first, fqm_test::to_mesh<Surface_mesh>(in.second));

@@ -254,6 +254,7 @@ bool write_json(const std::string& file, const Options& opt, const Result& r)
       << ", \"weight_search_evaluations\": " << c.number_of_weight_evaluations
       << ", \"weight_search_maps\": " << c.number_of_weight_maps
       << ", \"size_refinements\": " << c.number_of_size_refinements
+      << ", \"local_grid_steps\": " << (c.local_grid_steps ? "true" : "false")
       << ", \"edge_length_variation\": " << jn(c.edge_length_variation) << ", \"quads\": " << c.number_of_quads
       << ", \"target_quads\": " << jn(c.target_number_of_quads) << ", \"quality\": " << jquality(c.quality) << "}";
   }
@@ -396,7 +397,8 @@ void print_summary(const Options& opt, const Result& r)
     }
     std::cout << ", " << c.number_of_quads << " quads, contract " << (c.quality.satisfies_output_contract() ? "passed" : "failed")
               << ", min SJ " << c.quality.min_scaled_jacobian << ", max aspect " << c.quality.max_aspect_ratio
-              << ", edge CV " << c.edge_length_variation << ", weights";
+              << ", edge CV " << c.edge_length_variation << (c.local_grid_steps ? ", a grid step per cylinder" : "")
+              << ", weights";
     for(double w : c.star_weights) std::cout << " " << w;
     std::cout << "\n";
   }

@@ -143,6 +143,11 @@ struct Tagging_candidate
   /// the mesh had an inverted quad corner or missed the quality bar, each refinement kept only if
   /// better (`0` when `target_edge_length` or `number_of_quads` is given)
   std::size_t number_of_size_refinements = 0;
+  /// `true` iff its quad mesh was quantised with a grid step per cylinder (`local_grid_steps`), the
+  /// default; `false` if the user asked for one step for the whole surface, or if that was tried
+  /// because the per-cylinder mesh missed the shape targets, and the ranking preferred it (user
+  /// manual, "Size Control")
+  bool local_grid_steps = false;
   /// `Status::OK` if steps 3 to 7 succeeded, else the status of the first failing step
   Status status = Status::INVALID_PARAMETER;
   /// the message of the last step run
@@ -400,6 +405,14 @@ inline bool ep_exact_reflex_corners(const Tagging_candidate& c) { return c.metri
 // is_better_tagging(): the shape targets a candidate's every quad should meet
 constexpr double ep_target_scaled_jacobian = 0.6;
 constexpr double ep_target_aspect_ratio = 3;
+
+// `true` iff `c` succeeded with a quad mesh that passes the output contract and has every quad
+// within the shape targets above
+inline bool ep_on_shape_targets(const Tagging_candidate& c)
+{
+  return c.ok() && c.quality.satisfies_output_contract() && c.quality.min_scaled_jacobian >= ep_target_scaled_jacobian &&
+         c.quality.max_aspect_ratio <= ep_target_aspect_ratio;
+}
 
 } // namespace internal
 
@@ -765,16 +778,24 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
                              Visitor& vis)
 {
   const int tagging = run.candidate.tagging;
+  constexpr bool no_field = parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value;
   const bool default_size = parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value &&
-                            parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value &&
-                            parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value;
+                            parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value && no_field;
+  // Unless the user chose (a sizing field always has a step per cylinder), a step per cylinder
+  // first, and one step for the whole surface if that mesh misses the shape targets: the first
+  // gives more even sizes on most inputs, the second is safer where the steps differ much
+  // between cylinders (user manual, "Size Control").
+  constexpr bool fall_back_to_one_step =
+    no_field && parameters::is_default_parameter<NamedParameters, fqm_np::local_grid_steps_t>::value;
+  bool local = parameters::choose_parameter(parameters::get_parameter(np, fqm_np::local_grid_steps), true) || !no_field;
   auto run_at = [&](double h) {
     vis.stage_started(Stage::QUAD_EXTRACTION, tagging);
     auto t = std::chrono::steady_clock::now();
     CGAL::clear(run.quads);
     run.quad_cylinder.clear();
     run.vertex_kind.clear();
-    run.quad_extraction = extract(run.quads, h);
+    run.candidate.local_grid_steps = local;
+    run.quad_extraction = extract(run.quads, h, local);
     const double extraction_seconds = ep_seconds(t);
     run.candidate.timings.quad_extraction += extraction_seconds;
     vis.stage_finished(Stage::QUAD_EXTRACTION, tagging, extraction_seconds);
@@ -829,14 +850,32 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
     if(!run_at(h)) return;
     break;
   }
-  run.candidate.number_of_quads = faces(run.quads).size();
-  run.candidate.target_number_of_quads = ep_target_number_of_quads(np, run.quad_extraction, input.area);
-  // with a sizing field, how evenly the quads follow it (the ranking compares this)
-  if constexpr(parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value)
-    run.candidate.edge_length_variation = edge_length_variation(run.quads);
-  else
-    run.candidate.edge_length_variation =
-      edge_length_variation(run.quads, parameters::sizing_field(parameters::get_parameter(np, fqm_np::sizing_field)));
+  auto measure = [&]() {
+    run.candidate.number_of_quads = faces(run.quads).size();
+    run.candidate.target_number_of_quads = ep_target_number_of_quads(np, run.quad_extraction, input.area);
+    // with a sizing field, how evenly the quads follow it (the ranking compares this)
+    if constexpr(no_field)
+      run.candidate.edge_length_variation = edge_length_variation(run.quads);
+    else
+      run.candidate.edge_length_variation =
+        edge_length_variation(run.quads, parameters::sizing_field(parameters::get_parameter(np, fqm_np::sizing_field)));
+  };
+  measure();
+  if constexpr(fall_back_to_one_step) {
+    if(ep_on_shape_targets(run.candidate)) return;
+    // The same size with one step, kept if the ranking prefers it; else the first mesh is rebuilt
+    // (deterministic; a run's meshes cannot be copied, see ep_run_reflex_steps()).
+    const Tagging_candidate per_cylinder = run.candidate;
+    local = false;
+    if(run_at(h)) {
+      measure();
+      if(ep_ranking(np)(run.candidate, per_cylinder, nullptr)) return;
+    }
+    local = true;
+    if(!run_at(h)) return;
+    measure();
+    CGAL_assertion(run.candidate.number_of_quads == per_cylinder.number_of_quads);
+  }
 }
 
 // Where the star weights of a run come from.
@@ -915,8 +954,9 @@ void ep_extract_on_cover(const TriangleMesh& tm, const Feasibility_report<Triang
                          const CoverParameters& cnp, Ep_run<QuadMesh>& run, Visitor& vis)
 {
   ep_extract_and_evaluate(tm, report, input, tolerated, np,
-                          [&](QuadMesh& out, double h) {
-                            const auto onp = run.output_maps(cnp.vertex_point_map(get(CGAL::vertex_point, out)));
+                          [&](QuadMesh& out, double h, bool local) {
+                            const auto onp = parameters::local_grid_steps(
+                              run.output_maps(cnp.vertex_point_map(get(CGAL::vertex_point, out))), local);
                             return h > 0 ? extract_corner_preserving_quad_mesh(cover, fs, out,
                                                                                parameters::target_edge_length(onp, h))
                                          : extract_corner_preserving_quad_mesh(cover, fs, out, onp);
@@ -1196,8 +1236,9 @@ void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<Triangl
 
   // Step 7: the trajectories traced into quads.
   ep_extract_and_evaluate(tm, report, input, 0, np,
-                          [&](QuadMesh& out, double h) {
-                            const auto onp = run.output_maps(np.vertex_point_map(get(CGAL::vertex_point, out)));
+                          [&](QuadMesh& out, double h, bool local) {
+                            const auto onp = parameters::local_grid_steps(
+                              run.output_maps(np.vertex_point_map(get(CGAL::vertex_point, out))), local);
                             return h > 0 ? extract_quad_mesh(fs, out, parameters::target_edge_length(onp, h))
                                          : extract_quad_mesh(fs, out, onp);
                           },
@@ -1500,6 +1541,12 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
     r.timings.total = FQM::internal::ep_seconds(t0);
     return r;
   }
+  // one AABB tree of the input for every smoothing pass and quality check of the run
+  // (internal/shared_input_surface.h; counted in the total only)
+  typedef FQM::internal::Input_surface_of<TriangleMesh, std::decay_t<decltype(snp)> > Input_of;
+  double unit = 1;
+  const typename Input_of::type surface(tm, Input_of::point_map(tm, snp, unit));
+  const auto qnp = FQM::parameters::input_surface(snp, &surface);
 
   // Steps 4 to 7 (no step 3: the input itself is foliated), with the automatic weights by
   // default; if they are not all equal, with equal weights as well, the better mesh kept.
@@ -1512,12 +1559,12 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
     vis.stage_finished(Stage::STAR_WEIGHTS, -1, w.time);
   }
   std::deque<FQM::internal::Ep_run<QuadMesh> > runs(1);
-  FQM::internal::ep_run_plain_steps(tm, r.feasibility, mode, &w, input, snp, runs[0], vis);
+  FQM::internal::ep_run_plain_steps(tm, r.feasibility, mode, &w, input, qnp, runs[0], vis);
   vis.candidate_finished(runs[0].candidate);
   if(mode == FQM::internal::Ep_weights::AUTOMATIC &&
      (!w.ok() || !FQM::internal::ep_all_weights_one(w.weights))) {
     runs.emplace_back();
-    FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, &w, input, snp, runs.back(), vis);
+    FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, &w, input, qnp, runs.back(), vis);
     vis.candidate_finished(runs.back().candidate);
   }
   for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
@@ -1761,6 +1808,14 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
       \cgalParamType{a callable}
       \cgalParamDefault{unused}
     \cgalParamNEnd
+    \cgalParamNBegin{local_grid_steps}
+      \cgalParamDescription{`true`: each cylinder gets the flat grid step of its own area (`Foliation_quad_meshing::extract_quad_mesh()`);
+        `false`: one step for the whole surface; by default the first, and for a candidate whose mesh then misses
+        the shape targets (minimum scaled Jacobian 0.6, maximum aspect ratio 3) also the second, the ranking
+        choosing (user manual, \ref sec_FQM_sizes; `Tagging_candidate::local_grid_steps` says which was kept)}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{both, as described}
+    \cgalParamNEnd
     \cgalParamNBegin{merge_threshold}
       \cgalParamDescription{in units of the flat grid size: critical edges shorter than this get no column}
       \cgalParamType{`double` in `[0, 1)`}
@@ -1908,6 +1963,12 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     r.timings.total = ep_seconds(t0);
     return r;
   }
+  // one AABB tree of the input for every smoothing pass and quality check of the run, shared by
+  // the threads (its queries are const; CGAL builds it under a mutex; counted in the total only)
+  typedef FQM::internal::Input_surface_of<TriangleMesh, std::decay_t<decltype(snp)> > Input_of;
+  double unit = 1;
+  const typename Input_of::type surface(tm, Input_of::point_map(tm, snp, unit));
+  const auto qnp = FQM::parameters::input_surface(snp, &surface);
 
   // Steps 3 to 7 for the forced tagging, or for both, with the automatic weights by default;
   // if no configuration meets the quality bar, with equal weights as well.
@@ -1933,8 +1994,8 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     FQM::internal::ep_run_candidates(
       round.size(), FQM::internal::ep_workers<TriangleMesh>(np, round.size(), estimate), [&](std::size_t i) {
         FQM::internal::Ep_run<QuadMesh>& run = runs[first + i];
-        if(r.reflex_corners) FQM::internal::ep_run_reflex_steps(tm, r.feasibility, round[i], input, snp, run, svis);
-        else FQM::internal::ep_run_corner_steps(tm, r.feasibility, round[i], weights, input, snp, run, svis);
+        if(r.reflex_corners) FQM::internal::ep_run_reflex_steps(tm, r.feasibility, round[i], input, qnp, run, svis);
+        else FQM::internal::ep_run_corner_steps(tm, r.feasibility, round[i], weights, input, qnp, run, svis);
         svis.candidate_finished(run.candidate);
       });
   };

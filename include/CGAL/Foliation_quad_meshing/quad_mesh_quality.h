@@ -13,6 +13,7 @@
 #include <CGAL/Foliation_quad_meshing/internal/mesh_checks.h>
 #include <CGAL/Foliation_quad_meshing/internal/quad_shape.h>
 #include <CGAL/Foliation_quad_meshing/internal/scale_normalisation.h>
+#include <CGAL/Foliation_quad_meshing/internal/shared_input_surface.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -22,6 +23,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -165,14 +167,11 @@ Quad_mesh_quality evaluate_quad_mesh_quality_against(const QuadMesh& quads, cons
   using parameters::get_parameter;
   typedef typename internal::Get_traits<TriangleMesh, NamedParametersT>::type GT;
   typedef typename GT::Point_3 Point_3;
-  typedef typename GetVertexPointMap<TriangleMesh, NamedParametersT>::const_type VPM_T_user;
   // both meshes scaled by the input's normalising power of two (exact, see
   // internal/scale_normalisation.h), so that no square over- or underflows at any scale
-  typedef internal::Scaled_point_map<VPM_T_user> VPM_T;
-  const VPM_T_user vpm_t_user = choose_parameter(get_parameter(np_tm, internal_np::vertex_point),
-                                                 get_const_property_map(vertex_point, tm));
-  const double scale = internal::normalising_scale(tm, vpm_t_user);
-  const VPM_T vpm_t(vpm_t_user, scale);
+  typedef internal::Input_surface_of<TriangleMesh, NamedParametersT> Input_of;
+  double scale = 1;
+  const typename Input_of::Point_map vpm_t = Input_of::point_map(tm, np_tm, scale);
   const auto vpm_q = choose_parameter(get_parameter(np_quads, internal_np::vertex_point),
                                       get_const_property_map(vertex_point, quads));
   auto point_q = [&](typename boost::graph_traits<QuadMesh>::vertex_descriptor v) {
@@ -211,18 +210,17 @@ Quad_mesh_quality evaluate_quad_mesh_quality_against(const QuadMesh& quads, cons
   q.number_of_boundary_loops = internal::ordered_boundary_loops(quads, vim).size();
 
   // Geometry of the input: the diagonal, the surface and the boundary as AABB trees.
-  const internal::Input_surface<TriangleMesh, VPM_T, GT> surface(tm, vpm_t);
+  std::unique_ptr<const typename Input_of::type> own_surface;
+  const auto& surface = internal::input_surface_from(tm, vpm_t, np_tm, own_surface);
   const double diagonal = surface.diagonal;
-  const auto& face_tree = surface.face_tree;
-  const auto& edge_tree = surface.edge_tree;
 
   for(auto v : vertices(quads)) {
     const Point_3 p = point_q(v);
     q.max_distance_to_surface = (std::max)(q.max_distance_to_surface,
-      std::sqrt(CGAL::to_double(face_tree.squared_distance(p))) / diagonal);
+      std::sqrt(surface.squared_distance(p)) / diagonal);
     if(is_border(v, quads))
       q.max_boundary_distance = (std::max)(q.max_boundary_distance,
-        std::sqrt(CGAL::to_double(edge_tree.squared_distance(p))) / diagonal);
+        std::sqrt(surface.squared_border_distance(p)) / diagonal);
   }
 
   // Corners: the quad mesh vertex nearest to each input corner (vertices sorted for lookup).

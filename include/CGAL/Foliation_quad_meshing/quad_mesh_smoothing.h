@@ -15,6 +15,7 @@
 #include <CGAL/Foliation_quad_meshing/internal/mesh_checks.h>
 #include <CGAL/Foliation_quad_meshing/internal/quad_shape.h>
 #include <CGAL/Foliation_quad_meshing/internal/scale_normalisation.h>
+#include <CGAL/Foliation_quad_meshing/internal/shared_input_surface.h>
 
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -23,6 +24,7 @@
 #include <CGAL/property_map.h>
 
 #include <algorithm>
+#include <memory>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -136,7 +138,7 @@ public:
   // the loop and the arc length parameter of the boundary point nearest to `p`, and its distance
   std::pair<std::size_t, double> locate(const Point_3& p, double& distance) const
   {
-    const auto cp = surface_.edge_tree.closest_point_and_primitive(p);
+    const auto cp = surface_.nearest_on_border(p);
     auto h = halfedge(cp.second, tm_);
     if(!is_border(h, tm_)) h = opposite(h, tm_);
     const std::pair<std::size_t, std::size_t> at = get(position_, h);
@@ -284,9 +286,9 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
   typedef typename internal::Get_traits<TriangleMesh, NamedParametersT>::type GT;
   typedef typename GT::Point_3 Point_3;
   typedef typename GT::Vector_3 Vector_3;
-  typedef typename GetVertexPointMap<TriangleMesh, NamedParametersT>::const_type VPM_T_user;
-  typedef internal::Scaled_point_map<VPM_T_user> VPM_T;
-  typedef internal::Input_surface<TriangleMesh, VPM_T, GT> Surface;
+  typedef internal::Input_surface_of<TriangleMesh, NamedParametersT> Input_of;
+  typedef typename Input_of::Point_map VPM_T;
+  typedef typename Input_of::type Surface;
   const auto t0 = std::chrono::steady_clock::now();
   Quad_mesh_smoothing_report r;
   auto finish = [&]() {
@@ -305,11 +307,10 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
     }
 
   // Both meshes in the input's normalised frame (internal/scale_normalisation.h), as the checker sees them.
-  const VPM_T_user vpm_t_user = choose_parameter(get_parameter(np_tm, internal_np::vertex_point),
-                                                 get_const_property_map(vertex_point, tm));
-  const double scale = internal::normalising_scale(tm, vpm_t_user);
-  const VPM_T vpm_t(vpm_t_user, scale);
-  const Surface surface(tm, vpm_t);
+  double scale = 1;
+  const VPM_T vpm_t = Input_of::point_map(tm, np_tm, scale);
+  std::unique_ptr<const Surface> own_surface;
+  const Surface& surface = internal::input_surface_from(tm, vpm_t, np_tm, own_surface);
   const internal::Qs_boundary<TriangleMesh, Surface> boundary(tm, vpm_t, get_initialized_vertex_index_map(tm, np_tm), surface);
   auto vpm_q = choose_parameter(get_parameter(np_quads, internal_np::vertex_point), get_property_map(vertex_point, quads));
   typedef typename boost::property_traits<decltype(vpm_q)>::value_type Quad_point;
@@ -365,7 +366,7 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
   // current positions: a trial move then recomputes only the quads around the vertex.
   auto point = [&](vertex_descriptor v) { return pos[get(index, v)]; };
   auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), quads);
-  typedef typename Surface::Face_tree::Point_and_primitive_id Nearest;
+  typedef typename Surface::Nearest Nearest;
   std::vector<Vector_3> face_normal;
   std::vector<double> face_min, face_aspect;
   std::vector<Nearest> face_nearest; // the input point nearest to the quad's centroid
@@ -376,7 +377,7 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
     corners.clear();
     for(vertex_descriptor w : vertices_around_face(halfedge(f, quads), quads)) corners.push_back(point(w));
     const Point_3 c = internal::polygon_centroid(corners);
-    nearest = hint ? surface.face_tree.closest_point_and_primitive(c, *hint) : surface.face_tree.closest_point_and_primitive(c);
+    nearest = hint ? surface.nearest(c, *hint) : surface.nearest(c);
     normal = surface.normal_of(nearest.second);
     internal::Polygon_shape s;
     const double sj = s.add(corners, normal);
@@ -500,7 +501,7 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
       const double spread = edge_spread(v);
       bool accepted = false;
       for(double lambda : {1., 0.5, 0.25}) {
-        if(role[i] == FREE) pos[i] = surface.face_tree.closest_point(p + lambda * tangent, p);
+        if(role[i] == FREE) pos[i] = surface.closest_point(p + lambda * tangent, p);
         else pos[i] = boundary.point(loop[i], from + s_now + lambda * (s_goal - s_now));
         trial_normal.resize(around.size());
         trial_min.resize(around.size());
@@ -560,7 +561,7 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
   const double back = 1. / scale;
   for(std::size_t i = 0; i < verts.size(); ++i) {
     r.max_distance_to_surface = (std::max)(r.max_distance_to_surface,
-                                           std::sqrt(CGAL::to_double(surface.face_tree.squared_distance(pos[i]))) / surface.diagonal);
+                                           std::sqrt(surface.squared_distance(pos[i])) / surface.diagonal);
     if(pos[i] == start[i]) continue;
     r.max_displacement = (std::max)(r.max_displacement,
                                     std::sqrt(CGAL::to_double(CGAL::squared_distance(pos[i], start[i]))) / surface.diagonal);

@@ -13,6 +13,8 @@
 #include <CGAL/AABB_halfedge_graph_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/property_map.h>
 #include <CGAL/bounding_box.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -28,7 +30,10 @@ namespace Foliation_quad_meshing {
 namespace internal {
 
 // The input triangle mesh as seen by the quad measures: its bounding box diagonal, its surface
-// and its border edges as AABB trees (built once, queries are then logarithmic).
+// and its border edges as AABB trees (built once, queries are then logarithmic). The trees hold
+// the points in Simple_cartesian<double>: nearest points are computed in double whatever the
+// kernel (as Epick computes them too), and the traversal's sphere-box tests, filtered predicates
+// with Epick (and far slower with exact constructions), were half of a smoothing pass's time.
 template <typename TriangleMesh, typename VertexPointMap, typename GT>
 class Input_surface
 {
@@ -36,28 +41,59 @@ public:
   typedef typename GT::Point_3 Point_3;
   typedef typename GT::Vector_3 Vector_3;
   typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
-  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap> Face_primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<typename GT::Kernel, Face_primitive> > Face_tree;
-  typedef CGAL::AABB_halfedge_graph_segment_primitive<TriangleMesh, VertexPointMap> Edge_primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<typename GT::Kernel, Edge_primitive> > Edge_tree;
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  typedef CGAL::Simple_cartesian<double> Query_kernel;
+  typedef Query_kernel::Point_3 Query_point;
+  typedef CGAL::Cartesian_converter_property_map<Query_point, VertexPointMap> Query_point_map;
+  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, Query_point_map> Face_primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<Query_kernel, Face_primitive> > Face_tree;
+  typedef CGAL::AABB_halfedge_graph_segment_primitive<TriangleMesh, Query_point_map> Edge_primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<Query_kernel, Edge_primitive> > Edge_tree;
+  // a point of the input and its face, as the face tree returns it (usable as a search hint)
+  typedef typename Face_tree::Point_and_primitive_id Nearest;
 
   Input_surface(const TriangleMesh& tm, VertexPointMap vpm)
-    : tm_(tm), vpm_(vpm), border_edges_(border_edges(tm)), face_tree(faces(tm).first, faces(tm).second, tm, vpm),
-      edge_tree(border_edges_.begin(), border_edges_.end(), tm, vpm)
+    : tm_(tm), vpm_(vpm), border_edges_(border_edges(tm)),
+      face_tree_(faces(tm).first, faces(tm).second, tm, Query_point_map(vpm)),
+      edge_tree_(border_edges_.begin(), border_edges_.end(), tm, Query_point_map(vpm))
   {
     std::vector<Point_3> points;
     for(auto v : vertices(tm)) points.push_back(get(vpm, v));
     const auto box = CGAL::bounding_box(points.begin(), points.end());
     diagonal = std::sqrt(CGAL::to_double(CGAL::squared_distance(box.min(), box.max())));
-    face_tree.accelerate_distance_queries();
-    edge_tree.accelerate_distance_queries();
+    face_tree_.accelerate_distance_queries();
+    edge_tree_.accelerate_distance_queries();
+  }
+
+  static Query_point query(const Point_3& p)
+  {
+    return Query_point(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  static Point_3 point(const Query_point& q) { return Point_3(q.x(), q.y(), q.z()); }
+
+  // the input point nearest to `p`, and its face (from the search hint `hint` if given)
+  Nearest nearest(const Point_3& p) const { return face_tree_.closest_point_and_primitive(query(p)); }
+  Nearest nearest(const Point_3& p, const Nearest& hint) const { return face_tree_.closest_point_and_primitive(query(p), hint); }
+  // the input point nearest to `p`, searched from `hint`
+  Point_3 closest_point(const Point_3& p, const Point_3& hint) const
+  {
+    return point(face_tree_.closest_point(query(p), query(hint)));
+  }
+  double squared_distance(const Point_3& p) const { return face_tree_.squared_distance(query(p)); }
+  // the squared distance from `p` to the input's boundary
+  double squared_border_distance(const Point_3& p) const { return edge_tree_.squared_distance(query(p)); }
+  // the boundary point nearest to `p`, and its edge
+  std::pair<Point_3, edge_descriptor> nearest_on_border(const Point_3& p) const
+  {
+    const auto cp = edge_tree_.closest_point_and_primitive(query(p));
+    return std::make_pair(point(cp.first), cp.second);
   }
 
   // the unit normal of the input face nearest to `p`
-  Vector_3 normal_near(const Point_3& p) const { return normal_of(face_tree.closest_point_and_primitive(p).second); }
+  Vector_3 normal_near(const Point_3& p) const { return normal_of(nearest(p).second); }
 
   // the unit normal of the input face `f`
-  Vector_3 normal_of(typename boost::graph_traits<TriangleMesh>::face_descriptor f) const
+  Vector_3 normal_of(face_descriptor f) const
   {
     const auto th = halfedge(f, tm_);
     const Point_3 a = get(vpm_, source(th, tm_)), b = get(vpm_, target(th, tm_)), c = get(vpm_, target(next(th, tm_), tm_));
@@ -77,10 +113,10 @@ private:
   const TriangleMesh& tm_;
   VertexPointMap vpm_;
   std::vector<edge_descriptor> border_edges_;
+  Face_tree face_tree_;
+  Edge_tree edge_tree_;
 
 public:
-  Face_tree face_tree;
-  Edge_tree edge_tree;
   double diagonal = 0;
 };
 
