@@ -21,6 +21,7 @@
 #include <CGAL/Foliation_quad_meshing/tree_valued_harmonic_map.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
 #include <CGAL/Foliation_quad_meshing/internal/scale_normalisation.h>
+#include <CGAL/Foliation_quad_meshing/internal/vertex_sizing_field.h>
 
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/Polyhedron_3_fwd.h>
@@ -702,7 +703,11 @@ bool ep_check_size(const TriangleMesh& tm, const Ep_input& in, const NamedParame
       const double s = CGAL::to_double(field(CGAL::centroid(p[0], p[1], p[2])));
       if(relative ? !(s > 0 && std::isfinite(s)) : !(s >= lo && s <= hi)) {
         const Point c = CGAL::centroid(p[0], p[1], p[2]);
-        msg << "sizing_field is " << s / in.scale << " at (" << CGAL::to_double(c.x()) / in.scale << ", "
+        // a vertex_sizing_map is the field here (internal/vertex_sizing_field.h): say so
+        msg << (parameters::is_default_parameter<NamedParameters, fqm_np::vertex_sizing_map_t>::value
+                  ? "sizing_field is "
+                  : "vertex_sizing_map, interpolated, is ")
+            << s / in.scale << " at (" << CGAL::to_double(c.x()) / in.scale << ", "
             << CGAL::to_double(c.y()) / in.scale << ", " << CGAL::to_double(c.z()) / in.scale << "), ";
         if(relative) msg << "not positive and finite";
         else
@@ -1480,13 +1485,22 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
   FQM::Foliation_quad_mesh_result<TriangleMesh> r;
   r.method = FQM::Method::PLAIN;
 
+  // A vertex_sizing_map given with another size, or with a value that is not a length: refused
+  // before any work.
+  r.message = FQM::internal::vertex_sizing_map_error(tm, np);
+  if(!r.message.empty()) {
+    r.status = FQM::Status::INVALID_PARAMETER;
+    r.timings.total = FQM::internal::ep_seconds(t0);
+    return r;
+  }
+
   // Every stage sees the points scaled by a power of two into the unit range (exact).
   double scale = 1;
-  const auto snp = FQM::internal::with_normalised_points(tm, np, scale);
+  const auto pnp = FQM::internal::with_normalised_points(tm, np, scale);
 
   // Step 2 (there is no step 1: no corners): the topology, Q = 2 chi, and the conditions.
   vis.stage_started(Stage::FEASIBILITY, -1);
-  r.feasibility = FQM::analyze_plain_foliation_feasibility(tm, snp);
+  r.feasibility = FQM::analyze_plain_foliation_feasibility(tm, pnp);
   r.timings.feasibility = FQM::internal::ep_seconds(t0);
   vis.stage_finished(Stage::FEASIBILITY, -1, r.timings.feasibility);
   if(!r.feasibility.ok()) {
@@ -1495,6 +1509,8 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
     r.timings.total = FQM::internal::ep_seconds(t0);
     return r;
   }
+  // the vertex_sizing_map, if any, as the sizing field from here on (its tree built once)
+  const auto snp = FQM::internal::with_vertex_sizing_field(tm, pnp, scale);
   const FQM::internal::Ep_input input = FQM::internal::ep_input(tm, scale, snp);
   if(!FQM::internal::ep_check_size(tm, input, snp, r)) {
     r.timings.total = FQM::internal::ep_seconds(t0);
@@ -1548,6 +1564,10 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
   `Foliation_quad_meshing::is_better_tagging()` (the size objective does not always follow the
   measured edge lengths, so the automatic weights never make the output worse by that criterion).
   `boundary_weights` and `automatic_star_weights(false)` as for the corner-preserving method.
+
+  <b>Sizes.</b> `target_edge_length`, `number_of_quads`, `sizing_field` and `vertex_sizing_map` (a
+  wanted edge length per input vertex, interpolated linearly on the faces) as for the corner-preserving
+  method, with the same refusals.
 
   The steps: (2) `Foliation_quad_meshing::analyze_plain_foliation_feasibility()`,
   (4) `Foliation_quad_meshing::make_plain_metric_star_graph()`,
@@ -1761,6 +1781,16 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
       \cgalParamType{a callable}
       \cgalParamDefault{unused}
     \cgalParamNEnd
+    \cgalParamNBegin{vertex_sizing_map}
+      \cgalParamDescription{the wanted edge length at each vertex of `tm` (`CGAL::to_double()` of the value, in the input's
+        units), interpolated linearly on each face into a `sizing_field` that is then used as above (user manual,
+        \ref sec_FQM_sizes); not with `sizing_field` or `target_edge_length`, and a vertex value that is not positive
+        and finite gives `Status::INVALID_PARAMETER` before any step runs, the message naming the vertex's index and
+        value; the map is read only before the steps run, on the calling thread}
+      \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+                     as key type and a number type as value type}
+      \cgalParamDefault{unused}
+    \cgalParamNEnd
     \cgalParamNBegin{merge_threshold}
       \cgalParamDescription{in units of the flat grid size: critical edges shorter than this get no column}
       \cgalParamType{`double` in `[0, 1)`}
@@ -1858,14 +1888,23 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
                                                    FQM::Default_foliation_quad_mesh_visitor());
   auto& vis = FQM::internal::ep_visitor_ref(visitor);
 
+  // A vertex_sizing_map given with another size, or with a value that is not a length: refused
+  // before any work.
+  r.message = FQM::internal::vertex_sizing_map_error(tm, np);
+  if(!r.message.empty()) {
+    r.status = FQM::Status::INVALID_PARAMETER;
+    r.timings.total = ep_seconds(t0);
+    return r;
+  }
+
   // Every stage sees the points scaled by a power of two into the unit range (exact).
   double scale = 1;
-  const auto snp = FQM::internal::with_normalised_points(tm, np, scale);
+  const auto pnp = FQM::internal::with_normalised_points(tm, np, scale);
 
   // Steps 1 and 2: the corner classes (curvature thresholds or the user's map), Q, and every
   // condition of the method; the analysis checks the mesh before classifying its corners.
   vis.stage_started(Stage::FEASIBILITY, -1);
-  r.feasibility = FQM::analyze_corner_preserving_feasibility(tm, snp);
+  r.feasibility = FQM::analyze_corner_preserving_feasibility(tm, pnp);
   r.timings.feasibility = ep_seconds(t0);
   vis.stage_finished(Stage::FEASIBILITY, -1, r.timings.feasibility);
 
@@ -1890,7 +1929,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   // three quads); other concave configurations stay refused.
   std::string unsupported;
   if(FQM::internal::ep_reflex_corners_supported(r.feasibility, unsupported)) {
-    r.feasibility = FQM::analyze_corner_preserving_feasibility(tm, FQM::parameters::allow_concave_corners(snp, true));
+    r.feasibility = FQM::analyze_corner_preserving_feasibility(tm, FQM::parameters::allow_concave_corners(pnp, true));
     r.reflex_corners = r.feasibility.ok();
   } else if((r.feasibility.status == FQM::Status::CONCAVE_CORNERS ||
               r.feasibility.status == FQM::Status::SEVERAL_CORNERED_LOOPS) && !unsupported.empty()) {
@@ -1902,6 +1941,9 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     r.timings.total = ep_seconds(t0);
     return r;
   }
+  // the vertex_sizing_map, if any, as the sizing field from here on (its tree built once, after
+  // the hand-over to the plain method above, which builds its own)
+  const auto snp = FQM::internal::with_vertex_sizing_field(tm, pnp, scale);
   const FQM::internal::Ep_input input = FQM::internal::ep_input(tm, scale, snp);
   double estimate = 0; // the memory of one run
   if(!FQM::internal::ep_check_size(tm, input, snp, r, &estimate)) {

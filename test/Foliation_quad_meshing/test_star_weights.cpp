@@ -13,9 +13,17 @@
 
 #include "fqm_test_meshes.h"
 
+#include <boost/property_map/property_map.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <sstream>
 #include <string>
+#include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace FQM = CGAL::Foliation_quad_meshing;
@@ -421,4 +429,166 @@ BOOST_AUTO_TEST_CASE(sizing_field_through_the_entry_point)
 {
   check_sizing_field_entry_point<Surface_mesh>("Surface_mesh");
   check_sizing_field_entry_point<fqm_test::Polyhedron>("Polyhedron_3");
+}
+
+namespace {
+
+// The wanted size of check_sizing_field_entry_point(): from 0.1 at x = 0 to 0.3 at x = 3.
+double linear_size(double x) { return 0.1 * (1 + 2 * x / 3); }
+
+// `Mesh`'s vertex_descriptor -> double, `f` of the vertex's point, in a std::map (the storage
+// behind a boost::associative_property_map).
+template <typename Mesh, typename F>
+std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, double> vertex_values(const Mesh& m, F f)
+{
+  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, double> values;
+  for(auto v : vertices(m)) values[v] = f(get(CGAL::vertex_point, m, v));
+  return values;
+}
+
+// The interpolation itself, without the pipeline: exact for a linear function on a flat plate,
+// the vertex value at a vertex, the mean of the three at a face's centroid, between the face's
+// values anywhere on it, and the same values queried from four threads at once.
+template <typename Mesh, typename Map>
+void check_vertex_sizing_field_values(const std::string& name, const Mesh& m, const Map& linear_map)
+{
+  typedef fqm_test::Point_3 Point;
+  const auto vpm = get(CGAL::vertex_point, m);
+  const FQM::internal::Vertex_sizing_field linear = FQM::internal::make_vertex_sizing_field(m, vpm, linear_map, 1.);
+  auto curved_values = vertex_values(m, [](const Point& p) { return 1 + p.x() * p.x() + std::sin(3 * p.y()); });
+  const auto curved_map = boost::make_assoc_property_map(curved_values);
+  const FQM::internal::Vertex_sizing_field curved = FQM::internal::make_vertex_sizing_field(m, vpm, curved_map, 1.);
+  const FQM::internal::Vertex_sizing_field copy = curved; // shares the tree
+  double worst_linear = 0, worst_vertex = 0, worst_centroid = 0;
+  std::size_t outside = 0;
+  std::vector<Point> queries;
+  for(auto f : faces(m)) {
+    std::vector<Point> p;
+    std::vector<double> s;
+    for(auto v : vertices_around_face(halfedge(f, m), m)) {
+      p.push_back(get(vpm, v));
+      s.push_back(curved_values.at(v));
+    }
+    BOOST_REQUIRE_EQUAL(p.size(), 3u);
+    // a point inside (barycentric 0.2, 0.3, 0.5) and the centroid
+    const Point q(0.2 * p[0].x() + 0.3 * p[1].x() + 0.5 * p[2].x(), 0.2 * p[0].y() + 0.3 * p[1].y() + 0.5 * p[2].y(), 0.);
+    const Point c = CGAL::centroid(p[0], p[1], p[2]);
+    queries.push_back(q);
+    worst_linear = (std::max)(worst_linear, std::abs(linear(q) / linear_size(q.x()) - 1));
+    worst_centroid = (std::max)(worst_centroid, std::abs(copy(c) - (s[0] + s[1] + s[2]) / 3));
+    const double sq = curved(q);
+    if(sq < *std::min_element(s.begin(), s.end()) - 1e-12 || sq > *std::max_element(s.begin(), s.end()) + 1e-12) ++outside;
+  }
+  for(auto v : vertices(m)) worst_vertex = (std::max)(worst_vertex, std::abs(curved(get(vpm, v)) - curved_values.at(v)));
+  BOOST_TEST_MESSAGE(name << ": interpolation errors: linear " << worst_linear << " (relative), at vertices " << worst_vertex
+                          << ", at centroids " << worst_centroid);
+  BOOST_CHECK_LT(worst_linear, 1e-12);
+  BOOST_CHECK_LT(worst_vertex, 1e-12);
+  BOOST_CHECK_LT(worst_centroid, 1e-12);
+  BOOST_CHECK_EQUAL(outside, 0u);
+  // concurrent const queries (the candidates of parallel_taggings): the sequential values
+  std::vector<double> sequential;
+  for(const Point& q : queries) sequential.push_back(curved(q));
+  std::vector<std::vector<double> > parallel(4);
+  std::vector<std::thread> threads;
+  for(std::size_t t = 0; t < parallel.size(); ++t)
+    threads.emplace_back([&, t]() {
+      const FQM::internal::Vertex_sizing_field mine = curved; // each thread its copy, one tree
+      for(const Point& q : queries) parallel[t].push_back(mine(q));
+    });
+  for(auto& t : threads) t.join();
+  for(const auto& p : parallel) BOOST_CHECK(p == sequential);
+}
+
+template <typename Mesh>
+void check_vertex_sizing_map_entry_point(const std::string& name)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  typedef fqm_test::Point_3 Point;
+  Mesh m = fqm_test::to_mesh<Mesh>(one_hole());
+  const auto field = [](const Point& p) { return linear_size(CGAL::to_double(p.x())); };
+  std::map<vertex_descriptor, double> values = vertex_values(m, field);
+
+  // the map: CGAL's dynamic vertex property on a Surface_mesh, a boost::associative_property_map
+  // over a std::map on a Polyhedron_3
+  Mesh by_field, by_map, counted;
+  FQM::Foliation_quad_mesh_result<Mesh> rf, rm, rn;
+  rf = CGAL::corner_preserving_foliation_quad_mesh(m, by_field, FQMP::sizing_field(field));
+  if constexpr(std::is_same<Mesh, Surface_mesh>::value) {
+    auto dynamic = get(CGAL::dynamic_vertex_property_t<double>(), m);
+    for(auto v : vertices(m)) put(dynamic, v, values.at(v));
+    check_vertex_sizing_field_values(name, m, dynamic);
+    rm = CGAL::corner_preserving_foliation_quad_mesh(m, by_map, FQMP::vertex_sizing_map(dynamic));
+    rn = CGAL::corner_preserving_foliation_quad_mesh(m, counted, FQMP::number_of_quads(FQMP::vertex_sizing_map(dynamic), 300));
+  } else {
+    const auto assoc = boost::make_assoc_property_map(values);
+    check_vertex_sizing_field_values(name, m, assoc);
+    rm = CGAL::corner_preserving_foliation_quad_mesh(m, by_map, FQMP::vertex_sizing_map(assoc));
+    rn = CGAL::corner_preserving_foliation_quad_mesh(m, counted, FQMP::number_of_quads(FQMP::vertex_sizing_map(assoc), 300));
+  }
+  BOOST_REQUIRE_MESSAGE(rf.ok() && rm.ok() && rn.ok(), name << ": " << rf.message << " / " << rm.message << " / " << rn.message);
+  const double ratio_field = fqm_test::mean_edge_length_in(by_field, 2, 3) / fqm_test::mean_edge_length_in(by_field, 0, 1);
+  const double ratio_map = fqm_test::mean_edge_length_in(by_map, 2, 3) / fqm_test::mean_edge_length_in(by_map, 0, 1);
+  BOOST_TEST_MESSAGE(name << ": vertex_sizing_map, " << rm.number_of_quads << " quads (tagging " << rm.tagging
+                          << "), right / left third mean edge " << ratio_map << "; sizing_field: " << rf.number_of_quads
+                          << " quads, ratio " << ratio_field << "; with number_of_quads 300: " << rn.number_of_quads
+                          << "; " << rm.timings.total << " s");
+  // a linear function interpolated on flat triangles is the function: the callable's behaviour
+  BOOST_CHECK(rm.quality.satisfies_output_contract());
+  BOOST_CHECK(rm.all_corners_preserved);
+  BOOST_CHECK_EQUAL(faces(by_map).size(), rm.number_of_quads);
+  BOOST_CHECK_GT(ratio_map, 1.5);
+  BOOST_CHECK_LT(std::abs(ratio_map - ratio_field), 0.05);
+  BOOST_CHECK_CLOSE(double(rm.number_of_quads), double(rf.number_of_quads), 3.);
+  BOOST_CHECK_CLOSE(double(rm.number_of_quads), rm.tagging_candidates[std::size_t(rm.tagging)].target_number_of_quads, 20.);
+  BOOST_CHECK_CLOSE(double(rn.number_of_quads), 300., 15.);
+  BOOST_CHECK(rn.quality.satisfies_output_contract());
+
+  // refused before any work, never a mesh: both kinds of field, a map with target_edge_length,
+  // a vertex value that is not a length (named by its vertex index), and interpolated values out
+  // of range (the sizing field's own check at the face centroids)
+  const auto refused = [&](const auto& np, const char* what, const std::string& expected, bool before_any_work) {
+    Mesh out, plain_out;
+    const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, out, np);
+    const auto p = CGAL::foliation_quad_mesh(m, plain_out, np);
+    BOOST_TEST_MESSAGE("  refused (" << what << "): " << r.message);
+    for(const auto* x : {&r, &p}) {
+      BOOST_CHECK_MESSAGE(x->status == FQM::Status::INVALID_PARAMETER, name << ", " << what << ": " << x->message);
+      BOOST_CHECK_MESSAGE(x->message.find(expected) != std::string::npos, name << ", " << what << ": " << x->message);
+      if(before_any_work) BOOST_CHECK_EQUAL(x->timings.feasibility, 0.);
+    }
+    BOOST_CHECK_EQUAL(faces(out).size(), 0u);
+    BOOST_CHECK_EQUAL(faces(plain_out).size(), 0u);
+  };
+  const auto assoc = boost::make_assoc_property_map(values);
+  refused(FQMP::sizing_field(FQMP::vertex_sizing_map(assoc), field), "with sizing_field",
+          "give vertex_sizing_map or sizing_field, not both", true);
+  refused(FQMP::target_edge_length(FQMP::vertex_sizing_map(assoc), 0.2), "with target_edge_length",
+          "give vertex_sizing_map or target_edge_length, not both", true);
+  const std::size_t k = 17; // the 17th vertex: its index in both mesh types
+  const vertex_descriptor bad = *std::next(vertices(m).begin(), std::ptrdiff_t(k));
+  for(const double x : {-0.2, 0., std::nan(""), std::numeric_limits<double>::infinity()}) {
+    std::map<vertex_descriptor, double> wrong = values;
+    wrong[bad] = x;
+    std::ostringstream expected;
+    expected << "vertex_sizing_map is " << x << " at vertex " << k << " (";
+    refused(FQMP::vertex_sizing_map(boost::make_assoc_property_map(wrong)), "a vertex not a length", expected.str(), true);
+    // with number_of_quads too (there, any positive scale is accepted)
+    refused(FQMP::number_of_quads(FQMP::vertex_sizing_map(boost::make_assoc_property_map(wrong)), 100), "with number_of_quads",
+            expected.str(), true);
+  }
+  std::map<vertex_descriptor, double> tiny = vertex_values(m, [](const Point&) { return 1e-12; });
+  refused(FQMP::vertex_sizing_map(boost::make_assoc_property_map(tiny)), "too small",
+          "vertex_sizing_map, interpolated, is 1e-12", false);
+}
+
+} // namespace
+
+// The property-map form of the sizing field (vertex_sizing_map, issue 16): the interpolation's
+// mathematics, the same quads as the callable of the same linear function on a flat plate, and
+// the refusals.
+BOOST_AUTO_TEST_CASE(vertex_sizing_map_through_the_entry_points)
+{
+  check_vertex_sizing_map_entry_point<Surface_mesh>("Surface_mesh");
+  check_vertex_sizing_map_entry_point<fqm_test::Polyhedron>("Polyhedron_3");
 }

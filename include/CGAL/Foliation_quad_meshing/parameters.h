@@ -28,6 +28,9 @@ enum tagging_t { tagging };
 enum boundary_weights_t { boundary_weights };
 // the wanted edge length at a point (step 7 and the automatic star weights)
 enum sizing_field_t { sizing_field };
+// the wanted edge length per input vertex (the entry points turn it into a sizing field:
+// internal/vertex_sizing_field.h)
+enum vertex_sizing_map_t { vertex_sizing_map };
 } // namespace fqm_np
 
 namespace parameters {
@@ -61,6 +64,7 @@ CGAL_FQM_ADD_NAMED_PARAMETER(allow_concave_corners, allow_concave_corners)
 CGAL_FQM_ADD_NAMED_PARAMETER(tagging, tagging)
 CGAL_FQM_ADD_NAMED_PARAMETER(boundary_weights, boundary_weights)
 CGAL_FQM_ADD_NAMED_PARAMETER(sizing_field, sizing_field)
+CGAL_FQM_ADD_NAMED_PARAMETER(vertex_sizing_map, vertex_sizing_map)
 // The macro stays defined: the header of each later stage declares its own tags in
 // `fqm_np` and their functions here, in `Foliation_quad_meshing::parameters`.
 
