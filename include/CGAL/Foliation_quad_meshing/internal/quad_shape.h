@@ -14,7 +14,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Simple_cartesian.h>
-#include <CGAL/property_map.h>
+#include <boost/property_map/property_map.hpp>
 #include <CGAL/bounding_box.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -28,6 +28,28 @@
 namespace CGAL {
 namespace Foliation_quad_meshing {
 namespace internal {
+
+// `VertexPointMap` read as Simple_cartesian<double> points (the AABB primitives default-construct
+// their point map, which CGAL::Cartesian_converter_property_map does not allow).
+template <typename VertexPointMap>
+struct Double_point_map
+{
+  typedef typename boost::property_traits<VertexPointMap>::key_type key_type;
+  typedef CGAL::Simple_cartesian<double>::Point_3 value_type;
+  typedef value_type reference;
+  typedef boost::readable_property_map_tag category;
+
+  VertexPointMap points;
+
+  Double_point_map() = default;
+  explicit Double_point_map(VertexPointMap m) : points(m) {}
+
+  friend value_type get(const Double_point_map& m, const key_type& k)
+  {
+    const auto& p = get(m.points, k);
+    return value_type(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+};
 
 // The input triangle mesh as seen by the quad measures: its bounding box diagonal, its surface
 // and its border edges as AABB trees (built once, queries are then logarithmic). The trees hold
@@ -44,7 +66,7 @@ public:
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
   typedef CGAL::Simple_cartesian<double> Query_kernel;
   typedef Query_kernel::Point_3 Query_point;
-  typedef CGAL::Cartesian_converter_property_map<Query_point, VertexPointMap> Query_point_map;
+  typedef Double_point_map<VertexPointMap> Query_point_map;
   typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, Query_point_map> Face_primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<Query_kernel, Face_primitive> > Face_tree;
   typedef CGAL::AABB_halfedge_graph_segment_primitive<TriangleMesh, Query_point_map> Edge_primitive;
