@@ -576,7 +576,10 @@ BOOST_AUTO_TEST_CASE(no_corners_runs_the_plain_method)
 }
 
 // The smoothing pass of the entry points (issue 16), on by default: against the same run with
-// smooth_quad_mesh(false) (same tagging, explicit size, so the same extraction), the connectivity
+// smooth_quad_mesh(false) (same tagging, equal weights, explicit size and grid steps, so the same
+// extraction: by default a candidate that misses the quality bar, or the shape targets, is also
+// run with equal weights, or one grid step, and the unsmoothed mesh may miss them where the
+// smoothed one does not), the connectivity
 // is identical, the corners and zeros have not moved, every vertex is on the input to 1e-9, the
 // report's "before" is the unsmoothed mesh's measures and its "after" the result's, and the
 // minimum scaled Jacobian has not dropped below the smaller of its value before and 0.9.
@@ -592,19 +595,22 @@ BOOST_AUTO_TEST_CASE(smoothing_is_on_by_default)
       const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(in.second);
       Surface_mesh q_on, q_off;
       std::map<vertex_descriptor, FQM::Quad_vertex_kind> kind;
-      const auto size = FQMP::quad_vertex_kind_map(FQMP::number_of_quads(300.), boost::make_assoc_property_map(kind));
+      const auto grid = FQMP::automatic_star_weights(FQMP::local_grid_steps(FQMP::number_of_quads(300.), true), false);
+      const auto size = FQMP::quad_vertex_kind_map(grid, boost::make_assoc_property_map(kind));
       const auto on = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, q_on, FQMP::tagging(size, 0))
                              : CGAL::foliation_quad_mesh(m, q_on, size);
-      const auto off = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, q_off, FQMP::smooth_quad_mesh(FQMP::tagging(FQMP::number_of_quads(300.), 0), false))
-                              : CGAL::foliation_quad_mesh(m, q_off, FQMP::smooth_quad_mesh(FQMP::number_of_quads(300.), false));
+      const auto off = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, q_off, FQMP::smooth_quad_mesh(FQMP::tagging(grid, 0), false))
+                              : CGAL::foliation_quad_mesh(m, q_off, FQMP::smooth_quad_mesh(grid, false));
       BOOST_REQUIRE_MESSAGE(on.ok() && off.ok(), name << ": " << on.message << " / " << off.message);
       const FQM::Quad_mesh_smoothing_report& s = on.smoothing;
       BOOST_CHECK_MESSAGE(s.ran, name << ": " << s.message);
       BOOST_CHECK(!off.smoothing.ran);
       for(const auto& c : off.tagging_candidates) BOOST_CHECK(!c.smoothing.ran);
       // same connectivity
-      BOOST_REQUIRE_EQUAL(q_on.number_of_vertices(), q_off.number_of_vertices());
-      BOOST_REQUIRE_EQUAL(q_on.number_of_faces(), q_off.number_of_faces());
+      BOOST_REQUIRE_MESSAGE(q_on.number_of_vertices() == q_off.number_of_vertices() &&
+                              q_on.number_of_faces() == q_off.number_of_faces(),
+                            name << ": " << q_on.number_of_vertices() << " / " << q_off.number_of_vertices() << " vertices; "
+                                 << on.tagging_reason << " / " << off.tagging_reason);
       bool same = true;
       for(auto f : faces(q_on)) {
         std::vector<std::size_t> a, b;
