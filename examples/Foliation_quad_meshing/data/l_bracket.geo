@@ -1,5 +1,5 @@
 // An L bracket (2 x 2, arms 1 wide; 5 convex corners and 1 reflex, Q = 0), meshed by Gmsh
-// (unstructured): gmsh -2 l_bracket.geo -format msh22 (foliation_quad_mesh reads the
+// (unstructured): gmsh -2 l_bracket.geo -format msh22 (foliation_quad_mesher reads the
 // .msh as is; l_bracket.off holds the same triangles)
 h = 0.08;
 Point(1) = {0, 0, 0, h}; Point(2) = {2, 0, 0, h}; Point(3) = {2, 1, 0, h}; Point(4) = {1, 1, 0, h};

@@ -1,6 +1,6 @@
 // An L bracket (2 x 2, arms 1 wide; 5 convex corners and 1 reflex) with a round hole of radius
 // 0.25 in its lower arm (a corner-free loop: Q = -2), meshed by Gmsh (unstructured):
-// gmsh -2 l_bracket_with_hole.geo -format msh22 (foliation_quad_mesh reads the .msh as is;
+// gmsh -2 l_bracket_with_hole.geo -format msh22 (foliation_quad_mesher reads the .msh as is;
 // l_bracket_with_hole.off holds the same triangles)
 h = 0.08;
 Point(1) = {0, 0, 0, h}; Point(2) = {2, 0, 0, h}; Point(3) = {2, 1, 0, h}; Point(4) = {1, 1, 0, h};

@@ -1,5 +1,5 @@
 // A 4 x 3 plate with an off-centre 1.5 x 1 rectangular hole (4 convex and 4 reflex corners, Q = 0),
-// meshed by Gmsh (unstructured): gmsh -2 plate_with_rectangular_hole.geo -format msh22 (foliation_quad_mesh reads the
+// meshed by Gmsh (unstructured): gmsh -2 plate_with_rectangular_hole.geo -format msh22 (foliation_quad_mesher reads the
 // .msh as is; plate_with_rectangular_hole.off holds the same triangles)
 h = 0.12;
 Point(1) = {0, 0, 0, h}; Point(2) = {4, 0, 0, h}; Point(3) = {4, 3, 0, h}; Point(4) = {0, 3, 0, h};

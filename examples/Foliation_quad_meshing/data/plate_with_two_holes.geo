@@ -1,6 +1,6 @@
 // A 4 x 2 plate with a 1 x 1 rectangular hole (4 reflex corners) and a round hole of radius 0.3
 // (a corner-free loop): corners on two loops, Q = -2. Meshed by Gmsh (unstructured):
-// gmsh -2 plate_with_two_holes.geo -format msh22 (foliation_quad_mesh reads the .msh as is;
+// gmsh -2 plate_with_two_holes.geo -format msh22 (foliation_quad_mesher reads the .msh as is;
 // plate_with_two_holes.off holds the same triangles)
 h = 0.1;
 Point(1) = {0, 0, 0, h}; Point(2) = {4, 0, 0, h}; Point(3) = {4, 2, 0, h}; Point(4) = {0, 2, 0, h};

@@ -1,5 +1,5 @@
 // A U channel (3 x 2, slot 1 wide and 1 deep; 6 convex and 2 reflex corners, Q = 0), meshed by
-// Gmsh (unstructured): gmsh -2 u_channel.geo -format msh22 (foliation_quad_mesh reads the
+// Gmsh (unstructured): gmsh -2 u_channel.geo -format msh22 (foliation_quad_mesher reads the
 // .msh as is; u_channel.off holds the same triangles)
 h = 0.1;
 Point(1) = {0, 0, 0, h}; Point(2) = {3, 0, 0, h}; Point(3) = {3, 2, 0, h}; Point(4) = {2, 2, 0, h};
