@@ -575,6 +575,56 @@ BOOST_AUTO_TEST_CASE(no_corners_runs_the_plain_method)
   BOOST_CHECK_EQUAL(r.number_of_singularities, 0u);
 }
 
+// The default grid steps of the entry points (user manual, "Size Control"): a step per cylinder,
+// and for a candidate whose per-cylinder mesh misses the shape targets (scaled Jacobian 0.6,
+// aspect ratio 3, the output contract) one step for the whole surface as well, the ranking
+// keeping one. Checked against the two choices imposed with local_grid_steps(true) and (false),
+// candidate by candidate: a candidate that kept its per-cylinder mesh is the imposed per-cylinder
+// one; a candidate that kept one step is the imposed one-step one, and its imposed per-cylinder
+// mesh misses the targets. On holes.off (plain method) local steps make quads of scaled Jacobian
+// below 0.6, so a fallback must happen; on the plate with a hole every candidate meets the
+// targets with local steps, so none may.
+template <typename Mesh>
+void check_default_grid_steps(const std::string& name, const Mesh& m, bool plain, bool expect_fallback)
+{
+  auto call = [&](Mesh& q, const auto& np) {
+    return plain ? CGAL::foliation_quad_mesh(m, q, np) : CGAL::corner_preserving_foliation_quad_mesh(m, q, np);
+  };
+  Mesh q_default, q_local, q_one;
+  const auto d = call(q_default, FQMP::smooth_quad_mesh(true));
+  const auto local = call(q_local, FQMP::local_grid_steps(true));
+  const auto one = call(q_one, FQMP::local_grid_steps(false));
+  BOOST_REQUIRE_MESSAGE(d.ok() && local.ok() && one.ok(), name << ": " << d.message << " / " << local.message << " / " << one.message);
+  BOOST_REQUIRE_EQUAL(d.tagging_candidates.size(), local.tagging_candidates.size());
+  BOOST_REQUIRE_EQUAL(d.tagging_candidates.size(), one.tagging_candidates.size());
+  std::size_t fallbacks = 0;
+  for(std::size_t i = 0; i < d.tagging_candidates.size(); ++i) {
+    const FQM::Tagging_candidate& c = d.tagging_candidates[i];
+    const FQM::Tagging_candidate& l = local.tagging_candidates[i];
+    const FQM::Tagging_candidate& o = one.tagging_candidates[i];
+    BOOST_CHECK(l.local_grid_steps);
+    BOOST_CHECK(!o.local_grid_steps);
+    const bool l_on_targets = l.ok() && l.quality.satisfies_output_contract() && l.quality.min_scaled_jacobian >= 0.6 &&
+                              l.quality.max_aspect_ratio <= 3;
+    const FQM::Tagging_candidate& same = c.local_grid_steps ? l : o;
+    BOOST_CHECK_MESSAGE(c.local_grid_steps || !l_on_targets, name << ", candidate " << i << ": one step kept though local steps meet the targets");
+    BOOST_CHECK_EQUAL(c.number_of_quads, same.number_of_quads);
+    BOOST_CHECK_EQUAL(c.edge_length_variation, same.edge_length_variation);
+    BOOST_CHECK_EQUAL(c.quality.min_scaled_jacobian, same.quality.min_scaled_jacobian);
+    if(!c.local_grid_steps) ++fallbacks;
+  }
+  BOOST_CHECK_MESSAGE((fallbacks > 0) == expect_fallback, name << ": " << fallbacks << " candidate(s) kept one step");
+  BOOST_CHECK(d.quality.satisfies_output_contract());
+}
+
+BOOST_AUTO_TEST_CASE(default_grid_steps_fall_back_to_one_step)
+{
+  check_default_grid_steps("holes.off, Surface_mesh", read_data<Surface_mesh>("holes.off"), true, true);
+  check_default_grid_steps("holes.off, Polyhedron_3", read_data<Polyhedron>("holes.off"), true, true);
+  check_default_grid_steps("one hole, Surface_mesh", fqm_test::to_mesh<Surface_mesh>(one_hole()), false, false);
+  check_default_grid_steps("one hole, Polyhedron_3", fqm_test::to_mesh<Polyhedron>(one_hole()), false, false);
+}
+
 // The smoothing pass of the entry points (issue 16), on by default: against the same run with
 // smooth_quad_mesh(false) (same tagging, equal weights, explicit size and grid steps, so the same
 // extraction: by default a candidate that misses the quality bar, or the shape targets, is also
