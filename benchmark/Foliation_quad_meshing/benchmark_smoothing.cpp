@@ -3,7 +3,8 @@
 //
 // Benchmark of the smoothing post-pass (issue 16): the entry points at their defaults with
 // smooth_quad_mesh(false) and with the pass (the default), side by side, on plates with holes
-// (generated flat and curved, and the bundled files). Time = the whole call, the faster of two.
+// (generated flat and curved, and the bundled files). Times: of the call with the candidates one
+// after the other.
 // A second table: the sizing field (a grading along x) against the uniform size.
 // Usage: benchmark_smoothing [--grid-steps one|local] [file.off|.stl ...]   (files meshed by the plain method when the
 // corner-preserving one refuses them; data/*.geo are Gmsh plates: gmsh -2 F.geo -format stl -o F.stl)
@@ -46,18 +47,25 @@ double hausdorff(const Surface_mesh& m, Surface_mesh quads)
   return d / diag;
 }
 
-// The faster of two identical calls (the output is deterministic; the machine is not quiet), and
-// the Hausdorff distance of its mesh.
+// Two calls: the default one (the candidates on two threads at once), whose mesh and measures the
+// row reports, and the same call with the candidates one after the other (the same output), whose
+// wall time is the call's work and gives the timings (the faster of two such calls). And the
+// Hausdorff distance of the mesh.
 template <typename Call>
 Result run(const Surface_mesh& m, Call call, bool smooth, double& distance)
 {
   const auto np = FQMP::smooth_quad_mesh(smooth);
-  const auto once = [&](Surface_mesh& q) { return grid_steps < 0 ? call(q, np) : call(q, FQMP::local_grid_steps(np, grid_steps == 1)); };
+  const auto once = [&](Surface_mesh& q, bool parallel) {
+    const auto pnp = FQMP::parallel_taggings(np, parallel);
+    return grid_steps < 0 ? call(q, pnp) : call(q, FQMP::local_grid_steps(pnp, grid_steps == 1));
+  };
   Surface_mesh quads;
-  Result r = once(quads);
-  Surface_mesh again;
-  const Result t = once(again);
-  if(t.timings.total < r.timings.total) r.timings = t.timings; // the timings of the faster call, all of them
+  Result r = once(quads, true);
+  for(int i = 0; i < 2; ++i) { // the faster of two (the machine is not quiet)
+    Surface_mesh again;
+    const Result t = once(again, false);
+    if(i == 0 || t.timings.total < r.timings.total) r.timings = t.timings;
+  }
   distance = r.ok() ? hausdorff(m, quads) : -1;
   return r;
 }
@@ -80,11 +88,9 @@ void row(const std::string& name, const Surface_mesh& m)
   }
   const auto& s = on.smoothing;
   const double pass = on.timings.smoothing; // every candidate and size tried
-  // the stages' seconds summed over the candidates (which run on two threads at once, so this is
-  // the work, not the wall time of `total`)
-  const auto& t = on.timings;
-  const double work = t.feasibility + t.cover + t.star_weights + t.star_graph + t.harmonic_map + t.foliation +
-                      t.quad_extraction + t.smoothing + t.quality;
+  // the share of the sequential call's wall time (the stages' timings cannot serve: steps 3 to 7
+  // count the kept configuration only, the pass every one tried)
+  const double work = on.timings.total;
   std::printf("| %s (%zu tri) | %s | %zu / %zu | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.2f / %.2f | %.3f -> %.3f, %.3f -> %.3f, "
               "%.2f -> %.2f | %.1e | %.1e / %.1e | %zu | %.3f | %.3f / %.3f | %.0f%% |\n",
               name.c_str(), faces(m).size(), plain ? "plain" : "corner", off.number_of_quads, on.number_of_quads,
@@ -131,7 +137,7 @@ void sizing_row(const std::string& name, const Surface_mesh& m)
 int main(int argc, char** argv)
 {
   std::printf("| input | method | quads off / on | edge CV off / on | SJ min off / on | SJ mean off / on | aspect max off / on "
-              "| pass on the kept mesh: CV, SJ min, aspect | max distance / diag | Hausdorff / diag off / on | sweeps | pass, all candidates [s] | total off / on [s] | pass share of the stages' work |\n");
+              "| pass on the kept mesh: CV, SJ min, aspect | max distance / diag | Hausdorff / diag off / on | sweeps | pass, all candidates [s] | total off / on [s], sequential | pass share of the sequential call |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<std::string> files;
   for(int i = 1; i < argc; ++i) {

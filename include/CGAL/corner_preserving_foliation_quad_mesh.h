@@ -793,7 +793,8 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
   constexpr bool fall_back_to_one_step =
     no_field && parameters::is_default_parameter<NamedParameters, fqm_np::local_grid_steps_t>::value;
   bool local = parameters::choose_parameter(parameters::get_parameter(np, fqm_np::local_grid_steps), true) || !no_field;
-  auto run_at = [&](double h) {
+  // step 7 alone, at edge length `h`
+  auto extract_at = [&](double h) {
     vis.stage_started(Stage::QUAD_EXTRACTION, tagging);
     auto t = std::chrono::steady_clock::now();
     CGAL::clear(run.quads);
@@ -806,10 +807,14 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
     vis.stage_finished(Stage::QUAD_EXTRACTION, tagging, extraction_seconds);
     run.candidate.status = run.quad_extraction.status;
     run.candidate.message = run.quad_extraction.message;
-    if(!run.quad_extraction.ok()) return false;
+    return run.quad_extraction.ok();
+  };
+  // step 7, the quality check and the smoothing pass, at edge length `h`
+  auto run_at = [&](double h) {
+    if(!extract_at(h)) return false;
     auto evaluate = [&]() {
       vis.stage_started(Stage::QUALITY, tagging);
-      t = std::chrono::steady_clock::now();
+      const auto t = std::chrono::steady_clock::now();
       run.candidate.quality = evaluate_quad_mesh_quality_against(run.quads, tm, report, parameters::default_values(), np);
       const double quality_seconds = ep_seconds(t);
       run.candidate.timings.quality += quality_seconds;
@@ -868,18 +873,30 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
   measure();
   if constexpr(fall_back_to_one_step) {
     if(ep_on_shape_targets(run.candidate)) return;
-    // The same size with one step, kept if the ranking prefers it; else the first mesh is rebuilt
-    // (deterministic; a run's meshes cannot be copied, see ep_run_reflex_steps()).
+    // The same size with one step, kept if the ranking prefers it. Else the first mesh is
+    // extracted again (deterministic; a run's meshes cannot be copied, see ep_run_reflex_steps())
+    // and given back its smoothed points and its measures: it is not smoothed twice.
     const Tagging_candidate per_cylinder = run.candidate;
+    const auto vpm = get(CGAL::vertex_point, run.quads);
+    std::vector<typename boost::property_traits<decltype(vpm)>::value_type> smoothed;
+    for(auto v : vertices(run.quads)) smoothed.push_back(get(vpm, v));
     local = false;
     if(run_at(h)) {
       measure();
       if(ep_ranking(np)(run.candidate, per_cylinder, nullptr)) return;
     }
     local = true;
-    if(!run_at(h)) return;
-    measure();
-    CGAL_assertion(run.candidate.number_of_quads == per_cylinder.number_of_quads);
+    if(!extract_at(h)) return;
+    CGAL_assertion(vertices(run.quads).size() == smoothed.size());
+    if(vertices(run.quads).size() != smoothed.size()) { // (the extraction is deterministic: unreachable)
+      if(run_at(h)) measure();
+      return;
+    }
+    std::size_t i = 0;
+    for(auto v : vertices(run.quads)) put(vpm, v, smoothed[i++]);
+    const Foliation_quad_mesh_timings timings = run.candidate.timings;
+    run.candidate = per_cylinder;
+    run.candidate.timings = timings;
   }
 }
 
@@ -1559,10 +1576,8 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
   }
   // one AABB tree of the input for every smoothing pass and quality check of the run
   // (internal/shared_input_surface.h; counted in the total only)
-  typedef FQM::internal::Input_surface_of<TriangleMesh, std::decay_t<decltype(snp)> > Input_of;
-  double unit = 1;
-  const typename Input_of::type surface(tm, Input_of::point_map(tm, snp, unit));
-  const auto qnp = FQM::parameters::input_surface(snp, &surface);
+  const FQM::internal::Shared_input_surface<TriangleMesh, std::decay_t<decltype(snp)> > surface(tm, snp);
+  const auto qnp = surface.parameters(snp);
 
   // Steps 4 to 7 (no step 3: the input itself is foliated), with the automatic weights by
   // default; if they are not all equal, with equal weights as well, the better mesh kept.
@@ -2007,10 +2022,8 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   }
   // one AABB tree of the input for every smoothing pass and quality check of the run, shared by
   // the threads (its queries are const; CGAL builds it under a mutex; counted in the total only)
-  typedef FQM::internal::Input_surface_of<TriangleMesh, std::decay_t<decltype(snp)> > Input_of;
-  double unit = 1;
-  const typename Input_of::type surface(tm, Input_of::point_map(tm, snp, unit));
-  const auto qnp = FQM::parameters::input_surface(snp, &surface);
+  const FQM::internal::Shared_input_surface<TriangleMesh, std::decay_t<decltype(snp)> > surface(tm, snp);
+  const auto qnp = surface.parameters(snp);
 
   // Steps 3 to 7 for the forced tagging, or for both, with the automatic weights by default;
   // if no configuration meets the quality bar, with equal weights as well.

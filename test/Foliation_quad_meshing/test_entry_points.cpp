@@ -583,9 +583,13 @@ BOOST_AUTO_TEST_CASE(no_corners_runs_the_plain_method)
 // one; a candidate that kept one step is the imposed one-step one, and its imposed per-cylinder
 // mesh misses the targets. On holes.off (plain method) local steps make quads of scaled Jacobian
 // below 0.6, so a fallback must happen; on the plate with a hole every candidate meets the
-// targets with local steps, so none may.
+// targets with local steps, so none may. A candidate that kept local steps although they miss
+// the targets was rebuilt after the one-step mesh lost, and given back its smoothed points: on
+// the L bracket with a hole tagging 0 must be one (`expect_restore`), and equal the imposed
+// per-cylinder candidate all the same.
 template <typename Mesh>
-void check_default_grid_steps(const std::string& name, const Mesh& m, bool plain, bool expect_fallback)
+void check_default_grid_steps(const std::string& name, const Mesh& m, bool plain, bool expect_fallback,
+                              bool expect_restore = false)
 {
   auto call = [&](Mesh& q, const auto& np) {
     return plain ? CGAL::foliation_quad_mesh(m, q, np) : CGAL::corner_preserving_foliation_quad_mesh(m, q, np);
@@ -597,7 +601,7 @@ void check_default_grid_steps(const std::string& name, const Mesh& m, bool plain
   BOOST_REQUIRE_MESSAGE(d.ok() && local.ok() && one.ok(), name << ": " << d.message << " / " << local.message << " / " << one.message);
   BOOST_REQUIRE_EQUAL(d.tagging_candidates.size(), local.tagging_candidates.size());
   BOOST_REQUIRE_EQUAL(d.tagging_candidates.size(), one.tagging_candidates.size());
-  std::size_t fallbacks = 0;
+  std::size_t fallbacks = 0, restores = 0;
   for(std::size_t i = 0; i < d.tagging_candidates.size(); ++i) {
     const FQM::Tagging_candidate& c = d.tagging_candidates[i];
     const FQM::Tagging_candidate& l = local.tagging_candidates[i];
@@ -612,8 +616,10 @@ void check_default_grid_steps(const std::string& name, const Mesh& m, bool plain
     BOOST_CHECK_EQUAL(c.edge_length_variation, same.edge_length_variation);
     BOOST_CHECK_EQUAL(c.quality.min_scaled_jacobian, same.quality.min_scaled_jacobian);
     if(!c.local_grid_steps) ++fallbacks;
+    else if(!l_on_targets) ++restores;
   }
   BOOST_CHECK_MESSAGE((fallbacks > 0) == expect_fallback, name << ": " << fallbacks << " candidate(s) kept one step");
+  BOOST_CHECK_MESSAGE((restores > 0) == expect_restore, name << ": " << restores << " candidate(s) kept local steps after the fallback");
   BOOST_CHECK(d.quality.satisfies_output_contract());
 }
 
@@ -623,6 +629,12 @@ BOOST_AUTO_TEST_CASE(default_grid_steps_fall_back_to_one_step)
   check_default_grid_steps("holes.off, Polyhedron_3", read_data<Polyhedron>("holes.off"), true, true);
   check_default_grid_steps("one hole, Surface_mesh", fqm_test::to_mesh<Surface_mesh>(one_hole()), false, false);
   check_default_grid_steps("one hole, Polyhedron_3", fqm_test::to_mesh<Polyhedron>(one_hole()), false, false);
+  const std::string bracket = "../../examples/Foliation_quad_meshing/data/l_bracket_with_hole.off";
+  Surface_mesh sm;
+  Polyhedron ph;
+  BOOST_REQUIRE(CGAL::IO::read_polygon_mesh(bracket, sm) && CGAL::IO::read_polygon_mesh(bracket, ph));
+  check_default_grid_steps("L bracket with a hole, Surface_mesh", sm, false, false, true);
+  check_default_grid_steps("L bracket with a hole, Polyhedron_3", ph, false, false, true);
 }
 
 // The smoothing pass of the entry points (issue 16), on by default: against the same run with

@@ -499,27 +499,36 @@ Quad_mesh_smoothing_report smooth_quad_mesh(QuadMesh& quads, const TriangleMesh&
       // and quads at most this elongated may get more elongated, up to the ceiling
       const double ceiling = (std::max)(worst_aspect, internal::smoothing_aspect_ratio_ceiling);
       const double spread = edge_spread(v);
+      // only a move around a quad below the floor or above the ceiling may repair it
+      const bool may_repair =
+        worst < internal::smoothing_scaled_jacobian_floor || worst_aspect > internal::smoothing_aspect_ratio_ceiling;
       bool accepted = false;
       for(double lambda : {1., 0.5, 0.25}) {
         if(role[i] == FREE) pos[i] = surface.closest_point(p + lambda * tangent, p);
         else pos[i] = boundary.point(loop[i], from + s_now + lambda * (s_goal - s_now));
+        // kept if no quad around drops below the floor or rises above the ceiling, and the edges
+        // at the vertex get more even (or, for bad quads, the worst one gets better): the centroid
+        // is only an approximation of the even position on a curved, faceted input, and an exact
+        // grid of it must not drift. The cheap tests come first, and the quads' shapes (a nearest
+        // point query each) stop at the first one out of bounds: the outcome is the same.
+        const bool evens = edge_spread(v) <= spread;
+        if(!evens && !may_repair) continue;
         trial_normal.resize(around.size());
         trial_min.resize(around.size());
         trial_aspect.resize(around.size());
         trial_nearest.resize(around.size());
-        for(std::size_t k = 0; k < around.size(); ++k) {
+        bool within = true;
+        for(std::size_t k = 0; k < around.size() && within; ++k) {
           const std::size_t fk = get(face_index, around[k]);
           std::tie(trial_min[k], trial_aspect[k]) = shape(around[k], trial_nearest[k], trial_normal[k], &face_nearest[fk], nullptr);
+          within = trial_min[k] >= floor && trial_aspect[k] <= ceiling;
         }
-        // kept if no quad around drops below the floor or rises above the ceiling, and the edges
-        // at the vertex get more even (or, for bad quads, the worst one gets better): the centroid
-        // is only an approximation of the even position on a curved, faceted input, and an exact
-        // grid of it must not drift
+        if(!within) continue;
         const double trial_worst = *std::min_element(trial_min.begin(), trial_min.end());
         const double trial_worst_aspect = *std::max_element(trial_aspect.begin(), trial_aspect.end());
         const bool repairs = (worst < internal::smoothing_scaled_jacobian_floor && trial_worst > worst) ||
                              (worst_aspect > internal::smoothing_aspect_ratio_ceiling && trial_worst_aspect < worst_aspect);
-        if(trial_worst >= floor && trial_worst_aspect <= ceiling && (edge_spread(v) <= spread || repairs)) {
+        if(evens || repairs) {
           accepted = true;
           if(lambda == 1.) ++r.accepted_moves;
           else ++r.shortened_moves;

@@ -16,10 +16,12 @@
 #include <CGAL/Simple_cartesian.h>
 #include <boost/property_map/property_map.hpp>
 #include <CGAL/bounding_box.h>
+#include <CGAL/Dynamic_property_map.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -67,18 +69,24 @@ public:
   typedef CGAL::Simple_cartesian<double> Query_kernel;
   typedef Query_kernel::Point_3 Query_point;
   typedef Double_point_map<VertexPointMap> Query_point_map;
-  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, Query_point_map> Face_primitive;
+  // The primitives cache their triangle and segment (CacheDatum): without it each visit of a leaf
+  // walked the mesh and converted three points (benchmark notes, "A cheaper smoothing pass").
+  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, Query_point_map, CGAL::Tag_true, CGAL::Tag_true>
+    Face_primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<Query_kernel, Face_primitive> > Face_tree;
-  typedef CGAL::AABB_halfedge_graph_segment_primitive<TriangleMesh, Query_point_map> Edge_primitive;
+  typedef CGAL::AABB_halfedge_graph_segment_primitive<TriangleMesh, Query_point_map, CGAL::Tag_true, CGAL::Tag_true>
+    Edge_primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<Query_kernel, Edge_primitive> > Edge_tree;
   // a point of the input and its face, as the face tree returns it (usable as a search hint)
   typedef typename Face_tree::Point_and_primitive_id Nearest;
 
   Input_surface(const TriangleMesh& tm, VertexPointMap vpm)
-    : tm_(tm), vpm_(vpm), border_edges_(border_edges(tm)),
-      face_tree_(faces(tm).first, faces(tm).second, tm, Query_point_map(vpm)),
-      edge_tree_(border_edges_.begin(), border_edges_.end(), tm, Query_point_map(vpm))
+    : tm_(tm), vpm_(vpm), query_vpm_(vpm), border_edges_(border_edges(tm)),
+      face_tree_(faces(tm).first, faces(tm).second, tm, query_vpm_),
+      edge_tree_(border_edges_.begin(), border_edges_.end(), tm, query_vpm_),
+      normals_(get(CGAL::dynamic_face_property_t<Vector_3>(), tm))
   {
+    for(face_descriptor f : faces(tm)) put(normals_, f, face_normal(f));
     std::vector<Point_3> points;
     for(auto v : vertices(tm)) points.push_back(get(vpm, v));
     const auto box = CGAL::bounding_box(points.begin(), points.end());
@@ -114,8 +122,12 @@ public:
   // the unit normal of the input face nearest to `p`
   Vector_3 normal_near(const Point_3& p) const { return normal_of(nearest(p).second); }
 
-  // the unit normal of the input face `f`
-  Vector_3 normal_of(face_descriptor f) const
+  // the unit normal of the input face `f` (computed once: the smoothing pass asks for one per
+  // trial quad)
+  Vector_3 normal_of(face_descriptor f) const { return get(normals_, f); }
+
+private:
+  Vector_3 face_normal(face_descriptor f) const
   {
     const auto th = halfedge(f, tm_);
     const Point_3 a = get(vpm_, source(th, tm_)), b = get(vpm_, target(th, tm_)), c = get(vpm_, target(next(th, tm_), tm_));
@@ -123,7 +135,6 @@ public:
     return normal / std::sqrt(CGAL::to_double(normal.squared_length()));
   }
 
-private:
   static std::vector<edge_descriptor> border_edges(const TriangleMesh& tm)
   {
     std::vector<edge_descriptor> border;
@@ -134,9 +145,15 @@ private:
 
   const TriangleMesh& tm_;
   VertexPointMap vpm_;
+  // passed to the trees as an lvalue: CGAL's AABB_tree forwards its extra arguments to every
+  // primitive, and a temporary would be moved from by the first (a Surface_mesh point map is
+  // then empty)
+  Query_point_map query_vpm_;
   std::vector<edge_descriptor> border_edges_;
   Face_tree face_tree_;
   Edge_tree edge_tree_;
+  // (CGAL keeps a dynamic map of a const mesh outside it: the surface is shared by threads)
+  decltype(get(CGAL::dynamic_face_property_t<Vector_3>(), std::declval<const TriangleMesh&>())) normals_;
 
 public:
   double diagonal = 0;
@@ -149,14 +166,17 @@ Point_3 polygon_centroid(const std::vector<Point_3>& p)
   // whichever corner a face's cycle starts at: a copy of the mesh (copy_face_graph) may start
   // it elsewhere, and on a folded input a centroid one ulp away can be nearest to the other
   // side of the fold, whose normal flips the sign of the scaled Jacobians.
+  // (A quad's coordinates are sorted on the stack: this runs for every trial move of the pass.)
   const std::size_t k = p.size();
   double c[3];
-  std::vector<double> v(k);
+  std::array<double, 8> small;
+  std::vector<double> large(k > small.size() ? k : 0);
+  double* v = k > small.size() ? large.data() : small.data();
   for(int axis = 0; axis < 3; ++axis) {
     for(std::size_t i = 0; i < k; ++i) v[i] = CGAL::to_double(p[i][axis]);
-    std::sort(v.begin(), v.end());
+    std::sort(v, v + k);
     c[axis] = 0;
-    for(double x : v) c[axis] += x;
+    for(std::size_t i = 0; i < k; ++i) c[axis] += v[i];
     c[axis] /= double(k);
   }
   return Point_3(c[0], c[1], c[2]);

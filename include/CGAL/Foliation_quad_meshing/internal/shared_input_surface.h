@@ -26,11 +26,10 @@ namespace fqm_np {
 enum input_surface_t { input_surface };
 } // namespace fqm_np
 
-namespace parameters {
-CGAL_FQM_ADD_NAMED_PARAMETER(input_surface, input_surface)
-} // namespace parameters
-
 namespace internal {
+
+// internal named parameter: kept out of `parameters`, users never pass it
+CGAL_FQM_ADD_NAMED_PARAMETER(input_surface, with_input_surface)
 
 // The input `tm` with the named parameters `np` (point map, traits) as the quality check and the
 // smoothing pass measure it: its points scaled by the normalising power of two (exact; see
@@ -70,6 +69,24 @@ input_surface_from(const TriangleMesh& tm, const typename Input_surface_of<Trian
     return *own;
   }
 }
+
+// The input surface of one entry-point call, built once (after the checks that may refuse the
+// input), and the named parameters that hand it to every quality check and smoothing pass.
+template <typename TriangleMesh, typename NamedParameters>
+class Shared_input_surface
+{
+public:
+  typedef Input_surface_of<TriangleMesh, NamedParameters> Of;
+
+  // `np`'s points are already normalised, so the scale found for them is 1
+  Shared_input_surface(const TriangleMesh& tm, const NamedParameters& np) : surface_(tm, Of::point_map(tm, np, scale_)) {}
+
+  auto parameters(const NamedParameters& np) const { return with_input_surface(np, &surface_); }
+
+private:
+  double scale_ = 1; // (declared before surface_, which is built with it)
+  typename Of::type surface_;
+};
 
 } // namespace internal
 } // namespace Foliation_quad_meshing
