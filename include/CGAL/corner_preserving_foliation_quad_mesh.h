@@ -845,19 +845,48 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
     if(a.inverted_corners != b.inverted_corners) return a.inverted_corners < b.inverted_corners;
     return a.min_scaled_jacobian > b.min_scaled_jacobian + 0.02;
   };
+  // A mesh to come back to after a try that loses: its smoothed points and its candidate. A run's
+  // meshes cannot be copied (see ep_run_reflex_steps()), but the extraction is deterministic: the
+  // same size gives the same mesh again, which then takes back its points and measures instead of
+  // being smoothed and measured a second time.
+  typedef typename boost::property_traits<typename boost::property_map<QuadMesh, CGAL::vertex_point_t>::type>::value_type
+    Quad_point;
+  struct Kept
+  {
+    Tagging_candidate candidate;
+    std::vector<Quad_point> points;
+  };
+  auto keep = [&]() {
+    Kept k{run.candidate, {}};
+    const auto vpm = get(CGAL::vertex_point, run.quads);
+    for(auto v : vertices(run.quads)) k.points.push_back(get(vpm, v));
+    return k;
+  };
+  auto restore = [&](double h, const Kept& k) {
+    if(!extract_at(h)) return false;
+    CGAL_assertion(vertices(run.quads).size() == k.points.size());
+    if(vertices(run.quads).size() != k.points.size()) return run_at(h); // (unreachable: deterministic)
+    const auto vpm = get(CGAL::vertex_point, run.quads);
+    std::size_t i = 0;
+    for(auto v : vertices(run.quads)) put(vpm, v, k.points[i++]);
+    const Foliation_quad_mesh_timings timings = run.candidate.timings;
+    run.candidate = k.candidate;
+    run.candidate.timings = timings;
+    return true;
+  };
   double h = input.edge_length; // the user's edge length in the normalised frame, or 0
   if(!run_at(h)) return;
   while(default_size && run.candidate.number_of_size_refinements < 3 && wants_finer() &&
         run.quad_extraction.target_edge_length > 0) {
-    const Quad_mesh_quality coarser = run.candidate.quality;
+    const Kept coarser = keep();
     const double finer = run.quad_extraction.target_edge_length / std::sqrt(2.);
-    if(run_at(finer) && better(run.candidate.quality, coarser)) {
+    if(run_at(finer) && better(run.candidate.quality, coarser.candidate.quality)) {
       h = finer;
       ++run.candidate.number_of_size_refinements;
       continue;
     }
-    // not better (or failed): back to the coarser mesh, deterministic to rebuild
-    if(!run_at(h)) return;
+    // not better (or failed): back to the coarser mesh
+    if(!restore(h, coarser)) return;
     break;
   }
   auto measure = [&]() {
@@ -873,30 +902,15 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
   measure();
   if constexpr(fall_back_to_one_step) {
     if(ep_on_shape_targets(run.candidate)) return;
-    // The same size with one step, kept if the ranking prefers it. Else the first mesh is
-    // extracted again (deterministic; a run's meshes cannot be copied, see ep_run_reflex_steps())
-    // and given back its smoothed points and its measures: it is not smoothed twice.
-    const Tagging_candidate per_cylinder = run.candidate;
-    const auto vpm = get(CGAL::vertex_point, run.quads);
-    std::vector<typename boost::property_traits<decltype(vpm)>::value_type> smoothed;
-    for(auto v : vertices(run.quads)) smoothed.push_back(get(vpm, v));
+    // The same size with one step, kept if the ranking prefers it; else back to the first mesh.
+    const Kept per_cylinder = keep();
     local = false;
     if(run_at(h)) {
       measure();
-      if(ep_ranking(np)(run.candidate, per_cylinder, nullptr)) return;
+      if(ep_ranking(np)(run.candidate, per_cylinder.candidate, nullptr)) return;
     }
     local = true;
-    if(!extract_at(h)) return;
-    CGAL_assertion(vertices(run.quads).size() == smoothed.size());
-    if(vertices(run.quads).size() != smoothed.size()) { // (the extraction is deterministic: unreachable)
-      if(run_at(h)) measure();
-      return;
-    }
-    std::size_t i = 0;
-    for(auto v : vertices(run.quads)) put(vpm, v, smoothed[i++]);
-    const Foliation_quad_mesh_timings timings = run.candidate.timings;
-    run.candidate = per_cylinder;
-    run.candidate.timings = timings;
+    if(restore(h, per_cylinder)) measure();
   }
 }
 

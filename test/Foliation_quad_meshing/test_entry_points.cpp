@@ -620,6 +620,21 @@ void check_default_grid_steps(const std::string& name, const Mesh& m, bool plain
   }
   BOOST_CHECK_MESSAGE((fallbacks > 0) == expect_fallback, name << ": " << fallbacks << " candidate(s) kept one step");
   BOOST_CHECK_MESSAGE((restores > 0) == expect_restore, name << ": " << restores << " candidate(s) kept local steps after the fallback");
+  // the measures reported are those of the mesh returned, also when it is a mesh extracted again
+  // and given back its smoothed points (after a lost fallback or a finer size that was not better)
+  const auto same_measures = [&](const auto& r, const Mesh& q, const std::string& run) {
+    const FQM::Quad_mesh_quality again = FQM::evaluate_quad_mesh_quality(q, m, r.method);
+    BOOST_CHECK_MESSAGE(std::abs(again.min_scaled_jacobian - r.quality.min_scaled_jacobian) <= 1e-12 &&
+                          std::abs(again.max_aspect_ratio - r.quality.max_aspect_ratio) <= 1e-12 &&
+                          std::abs(FQM::edge_length_variation(q) - r.edge_length_variation) <= 1e-12,
+                        name << ", " << run << ": reported min SJ " << r.quality.min_scaled_jacobian << ", aspect "
+                             << r.quality.max_aspect_ratio << ", CV " << r.edge_length_variation << "; the mesh has "
+                             << again.min_scaled_jacobian << ", " << again.max_aspect_ratio << ", "
+                             << FQM::edge_length_variation(q));
+  };
+  same_measures(d, q_default, "default");
+  same_measures(local, q_local, "local steps");
+  same_measures(one, q_one, "one step");
   BOOST_CHECK(d.quality.satisfies_output_contract());
 }
 
