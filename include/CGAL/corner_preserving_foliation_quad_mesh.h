@@ -1528,9 +1528,10 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
 
   // A vertex_sizing_map given with another size, or with a value that is not a length: refused
   // before any work.
-  r.message = FQM::internal::vertex_sizing_map_error(tm, np);
-  if(!r.message.empty()) {
-    r.status = FQM::Status::INVALID_PARAMETER;
+  const FQM::internal::Step_outcome sizes_usable = FQM::internal::check_vertex_sizing_map(tm, np);
+  if(!sizes_usable.ok()) {
+    r.status = sizes_usable.status;
+    r.message = sizes_usable.message;
     r.timings.total = FQM::internal::ep_seconds(t0);
     return r;
   }
@@ -1945,9 +1946,10 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
 
   // A vertex_sizing_map given with another size, or with a value that is not a length: refused
   // before any work.
-  r.message = FQM::internal::vertex_sizing_map_error(tm, np);
-  if(!r.message.empty()) {
-    r.status = FQM::Status::INVALID_PARAMETER;
+  const FQM::internal::Step_outcome sizes_usable = FQM::internal::check_vertex_sizing_map(tm, np);
+  if(!sizes_usable.ok()) {
+    r.status = sizes_usable.status;
+    r.message = sizes_usable.message;
     r.timings.total = ep_seconds(t0);
     return r;
   }

@@ -180,7 +180,7 @@ BOOST_AUTO_TEST_CASE(linear_model_is_the_map_at_its_labelling)
   BOOST_REQUIRE_EQUAL(partner.size(), 3u);
   FQM::internal::Reusable_star_map_problem<Solver_traits> R;
   std::vector<vertex_descriptor> vd;
-  BOOST_REQUIRE(FQM::internal::build_graph_valued_problem(p, partner.size(), FQM::internal::plain_fixed_map(p, rep), np, vd, R).empty());
+  BOOST_REQUIRE(FQM::internal::build_graph_valued_problem(p, partner.size(), FQM::internal::plain_fixed_map(p, rep), np, vd, R).ok());
   std::vector<std::size_t> index(p.number_of_vertices());
   for(std::size_t i = 0; i < vd.size(); ++i) index[std::size_t(vd[i])] = i;
   const auto G = FQM::internal::sw_geometry(p, p.points(), [&](vertex_descriptor v) { return index[std::size_t(v)]; });

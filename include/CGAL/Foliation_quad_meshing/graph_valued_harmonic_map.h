@@ -257,8 +257,8 @@ Harmonic_map_report solve_star_map_problem(
   return r;
 }
 
-// Checks the star and returns "" or an error message.
-inline std::string check_star(const Metric_star_graph& star, std::size_t expected_edges)
+// Checks the star; fails with INVALID_PARAMETER.
+inline Step_outcome check_star(const Metric_star_graph& star, std::size_t expected_edges)
 {
   std::ostringstream msg;
   if(star.status != Status::OK) msg << "the star graph is not usable: " << star.message;
@@ -274,7 +274,9 @@ inline std::string check_star(const Metric_star_graph& star, std::size_t expecte
       const double w = found.second ? get(boost::edge_weight, star.graph, found.first) : 0.;
       if(!found.second || !(w > 0) || !(std::isfinite)(w)) { msg << "leg " << e << " of the star graph is missing or has a non-positive weight"; break; }
     }
-  return msg.str();
+  // every failed check writes its reason: no text, no failure
+  const std::string reason = msg.str();
+  return reason.empty() ? Step_outcome() : step_failure(Status::INVALID_PARAMETER, reason);
 }
 
 inline void fill_legs(const Metric_star_graph& star, Star_map_problem& P)
@@ -417,12 +419,12 @@ struct Reusable_star_map_problem
 
 // The problem of compute_graph_valued_harmonic_map() on `tm`: vertex i is vd[i], in the order
 // of vertices(tm) (a Surface_mesh holding garbage has indices past its live vertex count).
-// Returns "" or what is wrong with `fixed`.
+// Fails with INVALID_PARAMETER, saying what is wrong with `fixed`.
 template <typename TriangleMesh, typename FixedMap, typename NamedParameters, typename SolverTraits>
-std::string build_graph_valued_problem(const TriangleMesh& tm, std::size_t number_of_legs, FixedMap fixed,
-                                       const NamedParameters& np,
-                                       std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vd,
-                                       Reusable_star_map_problem<SolverTraits>& R)
+Step_outcome build_graph_valued_problem(const TriangleMesh& tm, std::size_t number_of_legs, FixedMap fixed,
+                                        const NamedParameters& np,
+                                        std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vd,
+                                        Reusable_star_map_problem<SolverTraits>& R)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -441,18 +443,19 @@ std::string build_graph_valued_problem(const TriangleMesh& tm, std::size_t numbe
   bool any_fixed = false;
   for(std::size_t i = 0; i < n; ++i) {
     const long f = long(get(fixed, vd[i]));
-    if(f < -1 || f >= long(number_of_legs)) return "the fixed map gives a leg outside [-1, number of star edges)";
+    if(f < -1 || f >= long(number_of_legs))
+      return step_failure(Status::INVALID_PARAMETER, "the fixed map gives a leg outside [-1, number of star edges)");
     P.fixed[i] = int(f);
     any_fixed = any_fixed || f >= 0;
   }
-  if(!any_fixed) return "no vertex is fixed: the harmonic map is not defined";
+  if(!any_fixed) return step_failure(Status::INVALID_PARAMETER, "no vertex is fixed: the harmonic map is not defined");
   const auto restricted = choose_parameter(get_parameter(np, fqm_np::invariant_legs_only_map),
                                            CGAL::Constant_property_map<vertex_descriptor, bool>(false));
   for(std::size_t i = 0; i < n; ++i) P.restricted[i] = get(restricted, vd[i]) ? 1 : 0;
   std::vector<Weighted_edge> edges = intrinsic_delaunay_weights(
     tm, parameters::combine(np, CGAL::parameters::vertex_index_map(compact_index)), R.flips);
   R.set_graph(n, edges, np, t0);
-  return "";
+  return Step_outcome();
 }
 } // namespace internal
 
@@ -590,12 +593,12 @@ Harmonic_map_report compute_graph_valued_harmonic_map(const TriangleMesh& tm, co
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   const auto t0 = std::chrono::steady_clock::now();
   Harmonic_map_report r;
-  r.message = internal::check_star(star, std::size_t(-1));
-  if(!r.message.empty()) return r;
+  const internal::Step_outcome usable = internal::check_star(star, std::size_t(-1));
+  if(!usable.ok()) { r.status = usable.status; r.message = usable.message; return r; }
   std::vector<vertex_descriptor> vd;
   internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > R;
-  r.message = internal::build_graph_valued_problem(tm, star.number_of_edges(), fixed, np, vd, R);
-  if(!r.message.empty()) return r;
+  const internal::Step_outcome built = internal::build_graph_valued_problem(tm, star.number_of_edges(), fixed, np, vd, R);
+  if(!built.ok()) { r.status = built.status; r.message = built.message; return r; }
   internal::Star_map_state s;
   r = R.template solve<vertex_descriptor>(star, [&](std::size_t i) { return vd[i]; }, s, np);
   if(r.status == Status::OK || r.status == Status::NOT_CONVERGED)
@@ -645,8 +648,8 @@ Harmonic_map_report compute_plain_harmonic_map(const TriangleMesh& tm, const Fea
                                                const NamedParameters& np = parameters::default_values())
 {
   Harmonic_map_report r;
-  r.message = internal::check_star(star, report.boundary_loops.size());
-  if(!r.message.empty()) return r;
+  const internal::Step_outcome usable = internal::check_star(star, report.boundary_loops.size());
+  if(!usable.ok()) { r.status = usable.status; r.message = usable.message; return r; }
   return compute_graph_valued_harmonic_map(tm, star, internal::plain_fixed_map(tm, report), out, np);
 }
 
@@ -662,15 +665,18 @@ std::vector<Weighted_edge> sheet_weights(const Cover& cover, const NamedParamete
                                     flips);
 }
 
+// Checks that the star fits the cover; fails with INVALID_PARAMETER.
 template <typename Cover>
-std::string check_cover(const Cover& cover, const Metric_star_graph& star)
+Step_outcome check_cover(const Cover& cover, const Metric_star_graph& star)
 {
-  if(cover.status() != Status::OK) return "the partial double cover is not usable: " + cover.message();
-  std::string m = check_star(star, cover.number_of_boundaries());
-  if(!m.empty()) return m;
+  if(cover.status() != Status::OK)
+    return step_failure(Status::INVALID_PARAMETER, "the partial double cover is not usable: " + cover.message());
+  Step_outcome star_usable = check_star(star, cover.number_of_boundaries());
+  if(!star_usable.ok()) return star_usable;
   for(std::size_t i = 0; i < cover.number_of_boundaries(); ++i)
-    if(star.partner[i] != cover.boundaries()[i].partner) return "the star's partners are not the cover's";
-  return "";
+    if(star.partner[i] != cover.boundaries()[i].partner)
+      return step_failure(Status::INVALID_PARAMETER, "the star's partners are not the cover's");
+  return Step_outcome();
 }
 
 // The one-sheet problem on S (vertex i is S's vertex i): Dirichlet on sheet_boundary_of >= 0,
@@ -735,8 +741,8 @@ Harmonic_map_report compute_one_sheet_harmonic_map(const Partial_double_cover<Tr
   typedef typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex Vertex;
   const auto t0 = std::chrono::steady_clock::now();
   Harmonic_map_report r;
-  r.message = internal::check_cover(cover, star);
-  if(!r.message.empty()) return r;
+  const internal::Step_outcome usable = internal::check_cover(cover, star);
+  if(!usable.ok()) { r.status = usable.status; r.message = usable.message; return r; }
   internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > R;
   internal::build_one_sheet_problem(cover, np, R);
   internal::Star_map_state s;
@@ -797,8 +803,8 @@ Harmonic_map_report compute_cover_harmonic_map(const Partial_double_cover<Triang
   typedef typename Cover::Vertex Vertex;
   const auto t0 = std::chrono::steady_clock::now();
   Harmonic_map_report r;
-  r.message = internal::check_cover(cover, star);
-  if(!r.message.empty()) return r;
+  const internal::Step_outcome usable = internal::check_cover(cover, star);
+  if(!usable.ok()) { r.status = usable.status; r.message = usable.message; return r; }
   const auto& D = cover.mesh();
   const bool one_sheet = choose_parameter(get_parameter(np, fqm_np::solve_on_one_sheet), true);
   auto swapped = [&star](Star_point p) {

@@ -254,7 +254,7 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
   Quad_extraction_soup<Point_3> soup;
   Quad_extraction_numbers num;
   Quad_extractor<Point_3> x(fs, opt, face_sheet);
-  const std::string err = x.run(soup, num);
+  const Step_outcome extracted = x.run(soup, num);
   r.target_edge_length = num.target_edge_length;
   r.delta = num.delta;
   r.flat_area = num.flat_area;
@@ -272,7 +272,7 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
   r.time_quantization = num.time_quantization;
   r.time_construction = num.time_construction;
   r.time_placement = num.time_placement;
-  if(!err.empty()) return finish(Status::QUAD_EXTRACTION_FAILED, err);
+  if(!extracted.ok()) return finish(extracted.status, extracted.message);
   r.number_of_built_quads = soup.quads.size();
 
   // output: the kept quads and the vertices they use

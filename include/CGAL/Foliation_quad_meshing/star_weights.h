@@ -693,12 +693,12 @@ Star_weight_choice choose_plain_star_weights(const TriangleMesh& tm, const Feasi
   for(std::size_t i = 0; i < partner.size(); ++i) partner[i] = i;
   internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > R;
   std::vector<vertex_descriptor> vd;
-  const std::string error =
+  const internal::Step_outcome built =
     internal::build_graph_valued_problem(tm, partner.size(), internal::plain_fixed_map(tm, report), np, vd, R);
-  if(!error.empty()) {
+  if(!built.ok()) {
     Star_weight_choice c;
-    c.status = Status::INVALID_PARAMETER;
-    c.message = error;
+    c.status = built.status;
+    c.message = built.message;
     return c;
   }
   auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);

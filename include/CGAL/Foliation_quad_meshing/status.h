@@ -4,6 +4,9 @@
 #ifndef CGAL_FOLIATION_QUAD_MESHING_STATUS_H
 #define CGAL_FOLIATION_QUAD_MESHING_STATUS_H
 
+#include <string>
+#include <utility>
+
 namespace CGAL {
 namespace Foliation_quad_meshing {
 
@@ -71,6 +74,22 @@ inline const char* status_name(Status s)
   }
   return "UNKNOWN";
 }
+
+namespace internal {
+
+// The outcome of an internal step: success, or the status and message of the failure. Each
+// step fails with the status its caller reports, so the caller forwards the pair unchanged
+// and internal steps speak the same convention as the public reports.
+struct Step_outcome
+{
+  Status status = Status::OK;
+  std::string message;
+  bool ok() const { return status == Status::OK; }
+};
+
+inline Step_outcome step_failure(Status s, std::string message) { return Step_outcome{s, std::move(message)}; }
+
+} // namespace internal
 
 } // namespace Foliation_quad_meshing
 } // namespace CGAL

@@ -370,17 +370,18 @@ struct Reflex_corner_chart
 };
 
 // The reflex corners of the cornered loops as vertices of S, with the neighbour of each along
-// its untagged segment. Returns "" or why the input is outside the supported class.
+// its untagged segment. Fails with INVALID_PARAMETER, saying why the input is outside the
+// supported class.
 template <typename TriangleMesh, typename Cover>
-std::string reflex_corners_of_cover(const Feasibility_report<TriangleMesh>& report, const Cover& cover,
-                                    std::vector<std::array<std::size_t, 3> >& corners) // (p, q, boundary)
+Step_outcome reflex_corners_of_cover(const Feasibility_report<TriangleMesh>& report, const Cover& cover,
+                                     std::vector<std::array<std::size_t, 3> >& corners) // (p, q, boundary)
 {
   corners.clear();
   const auto& S = cover.sheet();
   for(std::size_t l : cover.cornered_loops()) {
     const auto& loop = report.boundary_loops[l];
     for(std::size_t c : loop.corners) {
-      if(loop.targets[c] == -2) return "a corner has n = -2 (slit): not supported";
+      if(loop.targets[c] == -2) return step_failure(Status::INVALID_PARAMETER, "a corner has n = -2 (slit): not supported");
       if(loop.targets[c] != -1) continue;
       const auto p = cover.sheet_vertex_of_input(loop.vertices[c]);
       bool found = false;
@@ -391,15 +392,15 @@ std::string reflex_corners_of_cover(const Feasibility_report<TriangleMesh>& repo
         else if(seg.last_corner == c) q = std::size_t(source(seg.halfedges.back(), S));
         else continue;
         const int b = cover.sheet_boundary_of(p);
-        if(b < 0) return "internal: a reflex corner is not on a boundary of the cover";
+        if(b < 0) return step_failure(Status::INVALID_PARAMETER, "internal: a reflex corner is not on a boundary of the cover");
         corners.push_back({{std::size_t(p), q, std::size_t(b)}});
         found = true;
         break;
       }
-      if(!found) return "internal: no untagged segment found at a reflex corner";
+      if(!found) return step_failure(Status::INVALID_PARAMETER, "internal: no untagged segment found at a reflex corner");
     }
   }
-  return "";
+  return Step_outcome();
 }
 
 // The leaf space of the height u on S, for a height whose critical levels are the boundary
@@ -592,15 +593,17 @@ bool has_corner_free_loops(const Cover& cover)
 }
 
 // Checks that the cover is in the class handled here: every boundary swap-invariant (no
-// corner-free loop), so the sheet swap acts trivially on the tree.
+// corner-free loop), so the sheet swap acts trivially on the tree. Fails with INVALID_PARAMETER.
 template <typename Cover>
-std::string check_tree_cover(const Cover& cover)
+Step_outcome check_tree_cover(const Cover& cover)
 {
-  if(cover.status() != Status::OK) return "the partial double cover is not usable: " + cover.message();
+  if(cover.status() != Status::OK)
+    return step_failure(Status::INVALID_PARAMETER, "the partial double cover is not usable: " + cover.message());
   if(has_corner_free_loops(cover))
-    return "the cover has corner-free loops (holes): their two copies need partnered legs, see "
-           "compute_reflex_corner_foliation_with_holes()";
-  return "";
+    return step_failure(Status::INVALID_PARAMETER,
+                        "the cover has corner-free loops (holes): their two copies need partnered legs, see "
+                        "compute_reflex_corner_foliation_with_holes()");
+  return Step_outcome();
 }
 
 // u on S for the boundary heights of `target`, its leaf-space tree, and the map into `target`.
@@ -670,8 +673,8 @@ bool reflex_corner_heights(const Feasibility_report<TriangleMesh>& report, const
   using parameters::get_parameter;
   const std::size_t rings = choose_parameter(get_parameter(np, fqm_np::reflex_fit_rings), std::size_t(3));
   const double level_tol = choose_parameter(get_parameter(np, fqm_np::reflex_level_tolerance), 1e-3);
-  r.message = reflex_corners_of_cover(report, cover, corners);
-  if(!r.message.empty()) return false;
+  const Step_outcome found = reflex_corners_of_cover(report, cover, corners);
+  if(!found.ok()) { r.status = found.status; r.message = found.message; return false; }
   std::vector<std::size_t> active;
   for(std::size_t b = 0; b < cover.number_of_boundaries(); ++b)
     if(b >= neumann.size() || !neumann[b]) active.push_back(b);
@@ -840,7 +843,7 @@ std::vector<Reflex_corner_fit> estimate_reflex_corner_coefficients(const Feasibi
   const std::size_t rings = choose_parameter(get_parameter(np, fqm_np::reflex_fit_rings), std::size_t(3));
   std::vector<std::array<std::size_t, 3> > corners;
   std::vector<Reflex_corner_fit> out;
-  if(!internal::reflex_corners_of_cover(report, cover, corners).empty()) return out;
+  if(!internal::reflex_corners_of_cover(report, cover, corners).ok()) return out;
   for(const auto& c : corners) {
     internal::Reflex_corner_chart chart;
     chart.build(cover.sheet(), Vertex(typename Vertex::size_type(c[0])), Vertex(typename Vertex::size_type(c[1])), rings);
@@ -890,8 +893,8 @@ Tree_harmonic_map_report compute_one_sheet_tree_harmonic_map(const Feasibility_r
 {
   const auto t0 = std::chrono::steady_clock::now();
   Tree_harmonic_map_report r;
-  r.message = internal::check_tree_cover(cover);
-  if(!r.message.empty()) return r;
+  const internal::Step_outcome usable = internal::check_tree_cover(cover);
+  if(!usable.ok()) { r.status = usable.status; r.message = usable.message; return r; }
   if(target.boundary_node.size() != cover.number_of_boundaries()) {
     r.message = "the tree does not have one boundary node per boundary of the cover";
     return r;
@@ -960,8 +963,8 @@ Tree_harmonic_map_report compute_reflex_corner_foliation(const Feasibility_repor
 {
   const auto t0 = std::chrono::steady_clock::now();
   Tree_harmonic_map_report r;
-  r.message = internal::check_tree_cover(cover);
-  if(!r.message.empty()) return r;
+  const internal::Step_outcome usable = internal::check_tree_cover(cover);
+  if(!usable.ok()) { r.status = usable.status; r.message = usable.message; return r; }
   std::vector<std::array<std::size_t, 3> > corners;
   internal::Sheet_height_problem H;
   std::vector<internal::Reflex_corner_chart> charts;
@@ -1030,8 +1033,8 @@ Tree_harmonic_map_report compute_cover_tree_harmonic_map(const Partial_double_co
   typedef typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex Vertex;
   const auto t0 = std::chrono::steady_clock::now();
   Tree_harmonic_map_report r;
-  r.message = internal::check_tree_cover(cover);
-  if(!r.message.empty()) return r;
+  const internal::Step_outcome usable = internal::check_tree_cover(cover);
+  if(!usable.ok()) { r.status = usable.status; r.message = usable.message; return r; }
   const auto& D = cover.mesh();
   const std::size_t n = D.number_of_vertices();
   const bool one_sheet = choose_parameter(get_parameter(np, fqm_np::solve_on_one_sheet), true);

@@ -259,10 +259,10 @@ private:
   bool compute_conjugates()
   {
     for(std::size_t c = 0; c < m_out.cylinders.size(); ++c) {
-      const std::string error = conjugate_on_cylinder(c);
-      if(!error.empty()) {
+      const Step_outcome conjugate = conjugate_on_cylinder(c);
+      if(!conjugate.ok()) {
         m_out.refined_mesh = R;
-        return fail(Status::INVALID_FOLIATION, error);
+        return fail(conjugate.status, conjugate.message);
       }
     }
     return true;
@@ -276,11 +276,12 @@ private:
     std::vector<double> f;               // the height at each local vertex
   };
 
-  std::string conjugate_on_cylinder(std::size_t c)
+  // fails with INVALID_FOLIATION
+  Step_outcome conjugate_on_cylinder(std::size_t c)
   {
     Cylinder& C = m_out.cylinders[c];
     Local_cylinder lc;
-    if(!make_local_cylinder(C, lc)) return "a cylinder is not a manifold surface";
+    if(!make_local_cylinder(C, lc)) return step_failure(Status::INVALID_FOLIATION, "a cylinder is not a manifold surface");
     const auto tc = std::chrono::steady_clock::now();
     Cylinder_conjugate<Point_3> cc;
     const bool ok = cc.compute(lc.L, lc.f);
@@ -288,7 +289,7 @@ private:
     if(!ok) {
       std::ostringstream e;
       e << cc.error << " (cylinder " << c << ", " << C.faces.size() << " faces, leg " << C.leg << ")";
-      return e.str();
+      return step_failure(Status::INVALID_FOLIATION, e.str());
     }
     C.period = cc.period;
     C.circumference = std::abs(cc.period);
@@ -303,7 +304,7 @@ private:
            lc.local[m_corner.find(std::size_t(prev(h, R)))] == source(hl, lc.L))
           C.seam.push_back(h);
     }
-    return std::string();
+    return Step_outcome();
   }
 
   // builds `lc` and the cylinder's leg, height range, boundary and vertices; `false` if a

@@ -8,6 +8,7 @@
 #define CGAL_FOLIATION_QUAD_MESHING_INTERNAL_QUAD_EXTRACTION_BUILDER_H
 
 #include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
+#include <CGAL/Foliation_quad_meshing/status.h>
 #include <CGAL/Foliation_quad_meshing/internal/indexed_union_find.h>
 #include <CGAL/Foliation_quad_meshing/internal/quad_extraction_locator.h>
 
@@ -102,20 +103,20 @@ public:
     : fs(fs), R(fs.refined_mesh), opt(o), base_face_sheet(face_sheet), corner(!face_sheet.empty())
   {}
 
-  // Returns an empty string on success, the reason of the failure otherwise.
-  std::string run(Quad_extraction_soup<Point_3>& soup, Quad_extraction_numbers& num)
+  // Success, or QUAD_EXTRACTION_FAILED with the reason.
+  Step_outcome run(Quad_extraction_soup<Point_3>& soup, Quad_extraction_numbers& num)
   {
     out = &soup;
     nums = &num;
     auto t0 = std::chrono::steady_clock::now();
-    std::string e = prepare();
-    if(e.empty()) e = measure_sizes();
-    if(e.empty()) e = quantize();
+    Step_outcome e = prepare();
+    if(e.ok()) e = measure_sizes();
+    if(e.ok()) e = quantize();
     num.time_quantization = qx_seconds(t0);
-    if(!e.empty()) return e;
+    if(!e.ok()) return e;
     t0 = std::chrono::steady_clock::now();
     e = build();
-    if(e == layers_not_mergeable) {
+    if(e.message == layers_not_mergeable) {
       // identifying the two sides of the thin layers does not give a manifold: one row each
       for(std::size_t& r : rows) r = (std::max)(r, std::size_t(1));
       num.rows = rows;
@@ -169,6 +170,12 @@ private:
   Indexed_union_find zuf;                  // clusters of zeros, each represented by its smallest zero
   static constexpr const char* layers_not_mergeable = "merged layers make a non-manifold mesh";
 
+  // every step of the extraction fails with the status quad_extraction() reports for it
+  static Step_outcome failure(std::string message)
+  {
+    return step_failure(Status::QUAD_EXTRACTION_FAILED, std::move(message));
+  }
+
   // quad vertices
   struct Node
   {
@@ -217,21 +224,21 @@ private:
   int side_of(std::size_t e, std::size_t c) const { return fs.critical_edges[e].cylinders[0] == c ? 0 : 1; }
 
   // ------------------------------------------------------------------ (1) preparation
-  std::string prepare()
+  Step_outcome prepare()
   {
-    if(!fs.ok()) return "the foliation structure is not valid: " + fs.message;
+    if(!fs.ok()) return failure("the foliation structure is not valid: " + fs.message);
     const std::size_t nf = R.number_of_faces(), nv = R.number_of_vertices();
     if(R.has_garbage() || fs.face_cylinder.size() != nf || fs.vertex_origins.size() != nv)
-      return "the foliation structure is inconsistent (refined mesh and its maps differ in size)";
-    if(fs.cylinders.empty()) return "the foliation structure has no cylinder";
+      return failure("the foliation structure is inconsistent (refined mesh and its maps differ in size)");
+    if(fs.cylinders.empty()) return failure("the foliation structure has no cylinder");
     face_local.assign(nf, 0);
     for(std::size_t c = 0; c < fs.cylinders.size(); ++c) {
       const auto& C = fs.cylinders[c];
-      if(C.corner_zeta.size() != C.faces.size()) return "a cylinder has no natural coordinate";
-      if(!(C.circumference > 0) || !(C.height() > 0)) return "a cylinder has zero circumference or height";
+      if(C.corner_zeta.size() != C.faces.size()) return failure("a cylinder has no natural coordinate");
+      if(!(C.circumference > 0) || !(C.height() > 0)) return failure("a cylinder has zero circumference or height");
       for(std::size_t k = 0; k < C.faces.size(); ++k) face_local[std::size_t(C.faces[k])] = k;
-      if(C.lower_edges.empty()) return "a cylinder has no critical edge on its lower side";
-      if(C.upper_edges.empty() && C.boundary < 0) return "a cylinder has neither critical edges nor a boundary on its upper side";
+      if(C.lower_edges.empty()) return failure("a cylinder has no critical edge on its lower side");
+      if(C.upper_edges.empty() && C.boundary < 0) return failure("a cylinder has neither critical edges nor a boundary on its upper side");
     }
     hz.assign(R.number_of_halfedges(), Complex(0, 0));
     for(Face f : faces(R)) {
@@ -270,7 +277,7 @@ private:
       }
       h = opt.default_length_factor * sum / double((std::max)(n, std::size_t(1)));
     }
-    if(!(h > 0) || !(area > 0) || !(flat > 0)) return "the target edge length or an area is not positive";
+    if(!(h > 0) || !(area > 0) || !(flat > 0)) return failure("the target edge length or an area is not positive");
     nums->target_edge_length = h;
     delta = h * std::sqrt(flat / area);
     nums->delta = delta;
@@ -281,7 +288,7 @@ private:
       rface_sheet.assign(nf, 0);
       for(Face f : faces(R)) {
         const std::size_t b = fs.face_origins[std::size_t(f)];
-        if(b >= base_face_sheet.size()) return "the foliation structure does not belong to this partial double cover";
+        if(b >= base_face_sheet.size()) return failure("the foliation structure does not belong to this partial double cover");
         rface_sheet[std::size_t(f)] = base_face_sheet[b];
       }
       for(Vertex v : vertices(R)) {
@@ -301,12 +308,12 @@ private:
     for(std::size_t e = 0; e < fs.critical_edges.size(); ++e) {
       const auto& E = fs.critical_edges[e];
       Edge_profile& P = prof[e];
-      if(E.halfedges.empty()) return "a critical edge has no halfedge";
+      if(E.halfedges.empty()) return failure("a critical edge has no halfedge");
       // a critical edge on the boundary of T (a pinned boundary, at a reflex corner) has one
       // side: its halfedges are interior, the cylinder on their left, read for both sides
       const bool one_sided = is_border(opposite(E.halfedges.front(), R), R);
-      if(E.cylinders[0] == E.cylinders[1] && !one_sided) return "a critical edge has the same cylinder on both sides";
-      if(one_sided && is_border(E.halfedges.front(), R)) return "a boundary critical edge is not oriented with its cylinder on the left";
+      if(E.cylinders[0] == E.cylinders[1] && !one_sided) return failure("a critical edge has the same cylinder on both sides");
+      if(one_sided && is_border(E.halfedges.front(), R)) return failure("a boundary critical edge is not oriented with its cylinder on the left");
       P.nh = E.halfedges.size();
       for(Halfedge g : E.halfedges) P.vs.push_back(source(g, R));
       P.vs.push_back(target(E.halfedges.back(), R));
@@ -343,12 +350,12 @@ private:
       if(!E.closed) {
         P.start_zero = zero_of_vertex[std::size_t(P.vs.front())];
         P.end_zero = zero_of_vertex[std::size_t(P.vs.back())];
-        if(P.start_zero < 0 || P.end_zero < 0) return "a critical edge does not end at zeros";
+        if(P.start_zero < 0 || P.end_zero < 0) return failure("a critical edge does not end at zeros");
       }
       P.partner = e;
     }
     if(corner) return match_swapped_edges();
-    return std::string();
+    return Step_outcome();
   }
 
   // The sheet swap preserves positions: swapped critical edges have coinciding polylines
@@ -376,7 +383,7 @@ private:
     return false;
   }
 
-  std::string match_swapped_edges()
+  Step_outcome match_swapped_edges()
   {
     const std::size_t ne = prof.size();
     std::vector<char> done(ne, 0);
@@ -407,7 +414,7 @@ private:
       for(std::size_t i = closed ? 0 : 1; i < P.nh; ++i)
         if(vfixed[std::size_t(P.vs[i])]) fixed.push_back(i);
       if(fixed.empty() || (closed && fixed.size() < 2))
-        return "a critical edge is neither swapped with another nor crossed by a glued segment";
+        return failure("a critical edge is neither swapped with another nor crossed by a glued segment");
       if(!closed) {
         std::size_t best = fixed.front();
         for(std::size_t i : fixed)
@@ -437,8 +444,8 @@ private:
       cyl_swap[c] = Ep.cylinders[std::size_t(P.same_direction ? 1 - s : s)];
     }
     for(std::size_t c = 0; c < fs.cylinders.size(); ++c)
-      if(cyl_swap[cyl_swap[c]] != c) return "the cylinders are not swapped consistently by the sheet swap";
-    return std::string();
+      if(cyl_swap[cyl_swap[c]] != c) return failure("the cylinders are not swapped consistently by the sheet swap");
+    return Step_outcome();
   }
 
   // ------------------------------------------------------------------ (2) quantisation
@@ -468,12 +475,12 @@ private:
   // `delta = h sqrt(A_flat / A)` gives the whole surface `A / h^2` quads. A critical edge's columns are
   // shared by both of its sides (consistent_column_densities()); two swapped cylinders or edges
   // get the mean of both, as their heights and lengths do.
-  std::string measure_sizes()
+  Step_outcome measure_sizes()
   {
-    if(opt.face_size.empty() && !opt.local_steps) return std::string();
+    if(opt.face_size.empty() && !opt.local_steps) return Step_outcome();
     if(opt.face_size.empty()) opt.face_size.assign(R.number_of_faces(), nums->target_edge_length); // h everywhere
     const std::size_t nf = R.number_of_faces(), nc = fs.cylinders.size();
-    if(opt.face_size.size() != nf) return "the sizing field was not evaluated on the refined mesh";
+    if(opt.face_size.size() != nf) return failure("the sizing field was not evaluated on the refined mesh");
     std::vector<double> wanted(nf, 0.); // quads wanted in each face: its area / s^2
     double expected = 0, area = 0;
     for(Face f : faces(R)) {
@@ -485,7 +492,7 @@ private:
       expected += wanted[std::size_t(f)];
     }
     if(corner) { area *= 0.5; expected *= 0.5; } // the input's half of the cover
-    if(!(expected > 0) || !std::isfinite(expected)) return "the sizing field gives no quad count";
+    if(!(expected > 0) || !std::isfinite(expected)) return failure("the sizing field gives no quad count");
     // number_of_quads scales the field by one factor
     const double k = opt.number_of_quads > 0 ? opt.number_of_quads / expected : 1.;
     // the uniform size with the same number of quads, reported as the target edge length
@@ -501,7 +508,7 @@ private:
       if(N > 0) cylinder_step[c] = std::sqrt(C.height() * C.circumference / N);
     }
     consistent_column_densities();
-    return std::string();
+    return Step_outcome();
   }
   // The columns per unit of flat length of each critical edge: the mean of the densities `1 / d`
   // its two cylinders ask for, then moved as little as possible (least squares weighted by the
@@ -555,7 +562,7 @@ private:
     const double x = uy * vz - uz * vy, y = uz * vx - ux * vz, z = ux * vy - uy * vx;
     return 0.5 * std::sqrt(x * x + y * y + z * z);
   }
-  std::string quantize()
+  Step_outcome quantize()
   {
     const std::size_t ne = prof.size(), nc = fs.cylinders.size();
     // rows
@@ -602,7 +609,7 @@ private:
     // an edge with both ends merged into one vertex by other merges keeps >= 3 columns, even if short
     for(std::size_t e = 0; e < ne; ++e)
       if(edge_class(e) == e && m[e] == 0 && zuf.find(std::size_t(prof[e].start_zero)) != zuf.find(std::size_t(prof[e].end_zero)))
-        return "internal error: a merged edge joins two clusters";
+        return failure("internal error: a merged edge joins two clusters");
     // no two one-column edges between the same pair of clusters (they would be one quad edge)
     for(bool changed = true; changed;) {
       changed = false;
@@ -622,14 +629,14 @@ private:
       }
     }
     // bridges: equal column totals on both sides
-    std::string err = balance_bridges(raw);
-    if(!err.empty()) return err;
+    const Step_outcome balanced = balance_bridges(raw);
+    if(!balanced.ok()) return balanced;
     for(std::size_t z = 0; z < fs.zeros.size(); ++z)
       if(zuf.find(z) != z) ++nums->merged_zeros;
     for(std::size_t e = 0; e < ne; ++e) nums->merged_edges += (m[e] == 0);
     nums->rows = rows;
     nums->columns.assign(m.begin(), m.end());
-    return std::string();
+    return Step_outcome();
   }
 
   // The nodes of a closed loop are straight-line (chordal) quad edges on the surface. On a thin
@@ -691,7 +698,7 @@ private:
     return t;
   }
 
-  std::string balance_bridges(const std::vector<double>& raw)
+  Step_outcome balance_bridges(const std::vector<double>& raw)
   {
     const std::size_t nc = fs.cylinders.size();
     auto imbalance = [&](std::size_t c) -> long {
@@ -703,7 +710,7 @@ private:
       std::size_t c = nc;
       for(std::size_t k = 0; k < nc && c == nc; ++k)
         if(imbalance(k) != 0) c = k;
-      if(c == nc) return std::string();
+      if(c == nc) return Step_outcome();
       const long D = imbalance(c);
       const auto& C = fs.cylinders[c];
       // candidate changes: one class, by one unit up or down
@@ -735,12 +742,12 @@ private:
       if(!(best_cost < std::numeric_limits<double>::infinity())) {
         std::ostringstream s;
         s << "the column counts of cylinder " << c << " (critical edges on both sides) cannot be balanced";
-        return s.str();
+        return failure(s.str());
       }
       set_class(best_e, best_value);
       ++nums->adjusted_edges;
     }
-    return "the column counts of the bridges could not be balanced";
+    return failure("the column counts of the bridges could not be balanced");
   }
 
   // ------------------------------------------------------------------ (3) construction
@@ -869,7 +876,7 @@ private:
     double period = 0;
   };
 
-  std::string make_row(std::size_t c, bool lower, Row& row)
+  Step_outcome make_row(std::size_t c, bool lower, Row& row)
   {
     const auto& C = fs.cylinders[c];
     const std::vector<std::size_t>& side = lower ? C.lower_edges : C.upper_edges;
@@ -896,7 +903,7 @@ private:
         std::ostringstream s;
         s << "the conjugate decreases along critical edge " << it.e << " seen from cylinder " << c
           << " (natural coordinate not orientation-preserving)";
-        return s.str();
+        return failure(s.str());
       }
     if(items.size() == 1 && fs.critical_edges[items[0].e].closed) {
       // entries in polyline order, g monotone along them (one branch of the unwrapped profile)
@@ -911,10 +918,10 @@ private:
       }
       const double shift = modp(row.g[0], P) - row.g[0];
       for(double& g : row.g) g += shift;
-      return std::string();
+      return Step_outcome();
     }
     for(const Item& it : items)
-      if(fs.critical_edges[it.e].closed) return "a cylinder side mixes a closed critical loop with other critical edges";
+      if(fs.critical_edges[it.e].closed) return failure("a cylinder side mixes a closed critical loop with other critical edges");
     std::vector<char> used(items.size(), 0);
     std::size_t cur = 0;
     for(std::size_t k = 1; k < items.size(); ++k)
@@ -937,7 +944,7 @@ private:
       gcur = it.g1 + offset;
       // next: an unused edge starting at this end vertex, the nearest in g
       if(count + 1 == items.size()) {
-        if(it.v1 != vstart) return "the critical edges of a cylinder side do not form a closed chain";
+        if(it.v1 != vstart) return failure("the critical edges of a cylinder side do not form a closed chain");
         break;
       }
       std::size_t next = items.size();
@@ -947,7 +954,7 @@ private:
         const double d = std::abs(wrap(items[k].g0 - gcur, P));
         if(d < bd) { bd = d; next = k; }
       }
-      if(next == items.size()) return "the critical edges of a cylinder side do not form a closed chain";
+      if(next == items.size()) return failure("the critical edges of a cylinder side do not form a closed chain");
       cur = next;
     }
     nums->max_closure_error = (std::max)(nums->max_closure_error, std::abs(gcur - gstart - P) / P);
@@ -966,7 +973,7 @@ private:
     // the first entry might duplicate the last one (a merged edge at the end of the chain)
     while(r2.nodes.size() > 1 && r2.nodes.back() == r2.nodes.front()) { r2.nodes.pop_back(); r2.g.pop_back(); }
     row = r2;
-    return std::string();
+    return Step_outcome();
   }
 
   // Glued polyline inside an invariant cylinder: the refined edges with both faces in it and on
@@ -1115,7 +1122,7 @@ private:
     return CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(out->quads);
   }
 
-  std::string build()
+  Step_outcome build()
   {
     nodes.clear();
     layer_merges.clear();
@@ -1132,13 +1139,13 @@ private:
       const bool invariant = corner && cyl_swap[c] == c;
       nums->invariant_cylinders += invariant;
       Row low, up;
-      std::string err = make_row(c, true, low);
-      if(!err.empty()) return err;
+      Step_outcome err = make_row(c, true, low);
+      if(!err.ok()) return err;
       const std::size_t M = low.nodes.size();
       if(M < 3) {
         std::ostringstream s;
         s << "cylinder " << c << " has " << M << " columns (at least 3 needed)";
-        return s.str();
+        return failure(s.str());
       }
       const bool bridge = !C.upper_edges.empty();
       std::vector<double> gup(M);
@@ -1146,11 +1153,11 @@ private:
       long twist = 0;
       if(bridge) {
         err = make_row(c, false, up);
-        if(!err.empty()) return err;
+        if(!err.ok()) return err;
         if(up.nodes.size() != M) {
           std::ostringstream s;
           s << "cylinder " << c << " has " << M << " columns below and " << up.nodes.size() << " above";
-          return s.str();
+          return failure(s.str());
         }
         // the twist: shift k minimising the shear, fixed columns onto fixed columns if invariant
         double best = std::numeric_limits<double>::infinity();
@@ -1212,7 +1219,7 @@ private:
           const double g = 0.5 * (low.g[j] + gup[j]);
           Point_3 p;
           if(!(glued_column[j] && glued_point(c, g, f, p)) && !locate(L, c, g, f, p))
-            return "a point of a merged layer could not be located in its cylinder";
+            return failure("a point of a merged layer could not be located in its cylinder");
           layer_merges.push_back(Layer_merge{low.nodes[j], upnodes[j], p});
         }
         nums->time_placement += qx_seconds(tp);
@@ -1233,9 +1240,9 @@ private:
           bool fixed = false;
           if(glued_column[j] && glued_point(c, g, f, p)) { fixed = true; ++nums->glued_columns; }
           else if(r == n) {
-            if(!boundary_point(c, g, p)) return "a boundary point could not be located on its cylinder's boundary";
+            if(!boundary_point(c, g, p)) return failure("a boundary point could not be located on its cylinder's boundary");
           }
-          else if(!locate(L, c, g, f, p)) return "a grid point could not be located in its cylinder";
+          else if(!locate(L, c, g, f, p)) return failure("a grid point could not be located in its cylinder");
           // on the input: a glued segment is boundary, its end on D's boundary a corner
           const unsigned char kind = fixed ? (r == n ? QX_CORNER : QX_BOUNDARY) : (r == n ? QX_BOUNDARY : QX_REGULAR);
           grid[r][j] = add_node(p, fixed, kind);
@@ -1256,7 +1263,7 @@ private:
           int sheet = -1;
           if(corner) {
             Point_3 dummy;
-            if(!locate(L, c, gc, fc, dummy, &sheet)) return "a quad centre could not be located in its cylinder";
+            if(!locate(L, c, gc, fc, dummy, &sheet)) return failure("a quad centre could not be located in its cylinder");
           }
           out->quads.push_back(q);
           out->quad_sheet.push_back(sheet);
@@ -1264,13 +1271,13 @@ private:
         }
       nums->time_placement += qx_seconds(tp);
     }
-    if(!layer_merges.empty() && !merge_layers()) return layers_not_mergeable;
+    if(!layer_merges.empty() && !merge_layers()) return failure(layers_not_mergeable);
     out->points.reserve(nodes.size());
     for(const Node& v : nodes) {
       out->points.push_back(v.p);
       out->point_kind.push_back(v.kind);
     }
-    return std::string();
+    return Step_outcome();
   }
 };
 

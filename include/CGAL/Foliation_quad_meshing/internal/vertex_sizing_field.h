@@ -15,6 +15,7 @@
 
 #include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Foliation_quad_meshing/quad_extraction.h> // the tag target_edge_length
+#include <CGAL/Foliation_quad_meshing/status.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
@@ -109,7 +110,7 @@ private:
 // The field of `sizes` (a readable map from `g`'s vertices to a length in the user's units) on
 // `g` with the normalised points `vpm` (points x `scale`), values x `scale` (as
 // Normalised_sizing_field scales a callable's). The values are checked beforehand by
-// vertex_sizing_map_error(); faces with a non-finite point are left out (the feasibility
+// check_vertex_sizing_map(); faces with a non-finite point are left out (the feasibility
 // analysis refuses such an input before the field is called).
 template <typename Graph, typename VPM, typename SizingMap>
 Vertex_sizing_field make_vertex_sizing_field(const Graph& g, const VPM& vpm, const SizingMap& sizes, double scale)
@@ -150,19 +151,20 @@ Vertex_sizing_field make_vertex_sizing_field(const Graph& g, const VPM& vpm, con
   return Vertex_sizing_field(std::move(data));
 }
 
-// Empty if `np`'s vertex_sizing_map (if any) can be used on `g`, else why not: it is given with
-// sizing_field or target_edge_length, or a vertex's value is not positive and finite (every
-// vertex is checked, once; the first bad one is named by its index in `vertex_index_map`).
+// Success if `np`'s vertex_sizing_map (if any) can be used on `g`, else INVALID_PARAMETER and why
+// not: it is given with sizing_field or target_edge_length, or a vertex's value is not positive
+// and finite (every vertex is checked, once; the first bad one is named by its index in
+// `vertex_index_map`).
 template <typename Graph, typename NamedParameters>
-std::string vertex_sizing_map_error(const Graph& g, const NamedParameters& np)
+Step_outcome check_vertex_sizing_map(const Graph& g, const NamedParameters& np)
 {
   if constexpr(parameters::is_default_parameter<NamedParameters, fqm_np::vertex_sizing_map_t>::value)
-    return std::string();
+    return Step_outcome();
   else {
     if(!parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value)
-      return "give vertex_sizing_map or sizing_field, not both";
+      return step_failure(Status::INVALID_PARAMETER, "give vertex_sizing_map or sizing_field, not both");
     if(!parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value)
-      return "give vertex_sizing_map or target_edge_length, not both";
+      return step_failure(Status::INVALID_PARAMETER, "give vertex_sizing_map or target_edge_length, not both");
     const auto sizes = parameters::get_parameter(np, fqm_np::vertex_sizing_map);
     const auto vim = get_initialized_vertex_index_map(g, np);
     const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
@@ -174,9 +176,9 @@ std::string vertex_sizing_map_error(const Graph& g, const NamedParameters& np)
       std::ostringstream m;
       m << "vertex_sizing_map is " << s << " at vertex " << get(vim, v) << " (" << CGAL::to_double(p.x()) << ", "
         << CGAL::to_double(p.y()) << ", " << CGAL::to_double(p.z()) << "), not positive and finite";
-      return m.str();
+      return step_failure(Status::INVALID_PARAMETER, m.str());
     }
-    return std::string();
+    return Step_outcome();
   }
 }
 
@@ -184,7 +186,7 @@ std::string vertex_sizing_map_error(const Graph& g, const NamedParameters& np)
 // if it holds a vertex_sizing_map, that map as its sizing_field: built here, once per call of an
 // entry point, and from then on the pipeline's ordinary sizing field (validation in
 // ep_check_size(), scaling by number_of_quads, quantisation, weights, ranking). The map itself
-// is read only here and in vertex_sizing_map_error(), on the calling thread.
+// is read only here and in check_vertex_sizing_map(), on the calling thread.
 template <typename Graph, typename NamedParameters>
 auto with_vertex_sizing_field(const Graph& g, const NamedParameters& snp, double scale)
 {
