@@ -1545,6 +1545,18 @@ void ep_corner_outcomes(const TriangleMesh& tm, const QuadMesh& quads, const Nam
 
 namespace Foliation_quad_meshing {
 namespace internal {
+// A vertex_sizing_map given with another size, or with a value that is not a length, is refused
+// before any work: `false`, with the result's status and message.
+template <typename TriangleMesh, typename NamedParameters>
+bool ep_vertex_sizing_map_usable(const TriangleMesh& tm, const NamedParameters& np, Foliation_quad_mesh_result<TriangleMesh>& r)
+{
+  const Step_outcome usable = check_vertex_sizing_map(tm, np);
+  if(usable.ok()) return true;
+  r.status = usable.status;
+  r.message = usable.message;
+  return false;
+}
+
 // The body of CGAL::foliation_quad_mesh(), with its visitor already taken from `np` (the corner
 // entry point, on an input without corners, calls it with its own visitor).
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Visitor>
@@ -1557,12 +1569,7 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
   FQM::Foliation_quad_mesh_result<TriangleMesh> r;
   r.method = FQM::Method::PLAIN;
 
-  // A vertex_sizing_map given with another size, or with a value that is not a length: refused
-  // before any work.
-  const FQM::internal::Step_outcome sizes_usable = FQM::internal::check_vertex_sizing_map(tm, np);
-  if(!sizes_usable.ok()) {
-    r.status = sizes_usable.status;
-    r.message = sizes_usable.message;
+  if(!FQM::internal::ep_vertex_sizing_map_usable(tm, np, r)) {
     r.timings.total = FQM::internal::ep_seconds(t0);
     return r;
   }
@@ -1973,12 +1980,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
                                                    FQM::Default_foliation_quad_mesh_visitor());
   auto& vis = FQM::internal::ep_visitor_ref(visitor);
 
-  // A vertex_sizing_map given with another size, or with a value that is not a length: refused
-  // before any work.
-  const FQM::internal::Step_outcome sizes_usable = FQM::internal::check_vertex_sizing_map(tm, np);
-  if(!sizes_usable.ok()) {
-    r.status = sizes_usable.status;
-    r.message = sizes_usable.message;
+  if(!FQM::internal::ep_vertex_sizing_map_usable(tm, np, r)) {
     r.timings.total = ep_seconds(t0);
     return r;
   }

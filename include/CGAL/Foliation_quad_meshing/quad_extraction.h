@@ -183,12 +183,12 @@ auto quad_vertex_kind_map_of(const NamedParameters& np)
 }
 
 // The sizing field `size(p)` at the centroid of each face of `mesh` (a Surface_mesh), converted
-// to double; `bad` says why if a value is not positive and finite (the vector is then empty).
+// to double, into `s`; INVALID_PARAMETER and why if a value is not positive and finite.
 template <typename Mesh, typename SizingField>
-std::vector<double> sizes_at_face_centroids(const Mesh& mesh, const SizingField& size, std::string& bad)
+Step_outcome sizes_at_face_centroids(const Mesh& mesh, const SizingField& size, std::vector<double>& s)
 {
   typedef typename Mesh::Point Point;
-  std::vector<double> s(mesh.number_of_faces(), 0.);
+  s.assign(mesh.number_of_faces(), 0.);
   for(auto f : faces(mesh)) {
     double c[3] = {0, 0, 0};
     int n = 0;
@@ -202,12 +202,12 @@ std::vector<double> sizes_at_face_centroids(const Mesh& mesh, const SizingField&
       std::ostringstream m;
       m << "sizing_field must be positive and finite; it is " << value << " at (" << c[0] / n << ", " << c[1] / n << ", "
         << c[2] / n << ")";
-      bad = m.str();
-      return std::vector<double>();
+      s.clear();
+      return step_failure(Status::INVALID_PARAMETER, m.str());
     }
     s[std::size_t(f)] = value;
   }
-  return s;
+  return Step_outcome();
 }
 
 // Runs the extractor and writes the quads with `keep_sheet` (or all if -1) into `out`.
@@ -246,9 +246,8 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
   if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value) {
     if(!CGAL::parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value)
       return finish(Status::INVALID_PARAMETER, "give sizing_field or target_edge_length, not both");
-    std::string bad;
-    opt.face_size = sizes_at_face_centroids(fs.refined_mesh, get_parameter(np, fqm_np::sizing_field), bad);
-    if(!bad.empty()) return finish(Status::INVALID_PARAMETER, bad);
+    const Step_outcome sized = sizes_at_face_centroids(fs.refined_mesh, get_parameter(np, fqm_np::sizing_field), opt.face_size);
+    if(!sized.ok()) return finish(sized.status, sized.message);
   }
 
   Quad_extraction_soup<Point_3> soup;

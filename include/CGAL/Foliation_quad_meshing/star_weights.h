@@ -254,14 +254,12 @@ constexpr std::size_t sw_max_models = 3;
 // The named parameter `sizing_field` (if given) on the faces of `G`, whose points are of type
 // `Point`: the objective then measures the quad size against it.
 template <typename Point, typename NamedParameters>
-bool sw_apply_sizing_field(Sw_geometry& G, const NamedParameters& np, std::string& error)
+Step_outcome sw_apply_sizing_field(Sw_geometry& G, const NamedParameters& np)
 {
   if constexpr(!parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value)
-    if(!sw_set_sizes<Point>(G, parameters::get_parameter(np, fqm_np::sizing_field))) {
-      error = "sizing_field must be positive and finite on the surface";
-      return false;
-    }
-  return true;
+    if(!sw_set_sizes<Point>(G, parameters::get_parameter(np, fqm_np::sizing_field)))
+      return step_failure(Status::INVALID_PARAMETER, "sizing_field must be positive and finite on the surface");
+  return Step_outcome();
 }
 
 template <typename NamedParameters>
@@ -653,11 +651,11 @@ Star_weight_choice choose_star_weights(const Partial_double_cover<TriangleMesh, 
   internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > R;
   internal::build_one_sheet_problem(cover, np, R);
   internal::Sw_geometry G = internal::sw_geometry(S, get(CGAL::vertex_point, S), [](Vertex v) { return std::size_t(v); });
-  std::string error;
-  if(!internal::sw_apply_sizing_field<typename std::decay_t<decltype(S)>::Point>(G, np, error)) {
+  const internal::Step_outcome sized = internal::sw_apply_sizing_field<typename std::decay_t<decltype(S)>::Point>(G, np);
+  if(!sized.ok()) {
     Star_weight_choice c;
-    c.status = Status::INVALID_PARAMETER;
-    c.message = error;
+    c.status = sized.status;
+    c.message = sized.message;
     return c;
   }
   internal::Sw_evaluator<internal::Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(
@@ -705,11 +703,12 @@ Star_weight_choice choose_plain_star_weights(const TriangleMesh& tm, const Feasi
   for(std::size_t i = 0; i < vd.size(); ++i) put(index, vd[i], i);
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
   internal::Sw_geometry G = internal::sw_geometry(tm, vpm, [&](vertex_descriptor v) { return get(index, v); });
-  std::string size_error;
-  if(!internal::sw_apply_sizing_field<typename boost::property_traits<decltype(vpm)>::value_type>(G, np, size_error)) {
+  const internal::Step_outcome sized =
+    internal::sw_apply_sizing_field<typename boost::property_traits<decltype(vpm)>::value_type>(G, np);
+  if(!sized.ok()) {
     Star_weight_choice c;
-    c.status = Status::INVALID_PARAMETER;
-    c.message = size_error;
+    c.status = sized.status;
+    c.message = sized.message;
     return c;
   }
   internal::Sw_evaluator<internal::Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(

@@ -413,9 +413,9 @@ Step_outcome reflex_corners_of_cover(const Feasibility_report<TriangleMesh>& rep
 // edge of the tree between them. A level crossing not connected to a boundary of that
 // height is a regular level and cuts nothing.
 template <typename Mesh>
-void leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const std::vector<double>& u,
-                     const std::vector<double>& boundary_height, Metric_tree& tree, std::vector<Tree_point>& map,
-                     Tree_harmonic_map_report& r, std::string& error)
+Step_outcome leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const std::vector<double>& u,
+                             const std::vector<double>& boundary_height, Metric_tree& tree, std::vector<Tree_point>& map,
+                             Tree_harmonic_map_report& r)
 {
   typedef typename Mesh::Vertex_index V;
   typedef typename Mesh::Face_index F;
@@ -520,8 +520,7 @@ void leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const std::ve
       msg << " (boundary heights";
       for(double h : boundary_height) msg << ' ' << h;
       msg << ")";
-      error = msg.str();
-      return;
+      return step_failure(Status::INVALID_FOLIATION, "the leaf space of the height could not be built: " + msg.str());
     }
     region_edge[k] = tree.add_edge(ends[0], ends[1]);
   }
@@ -563,6 +562,7 @@ void leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const std::ve
     map[i].edge = e;
     map[i].t = (std::max)(0., (std::min)(len, u[i] - h0));
   }
+  return Step_outcome();
 }
 
 // The sorted distinct heights of the boundaries.
@@ -628,12 +628,11 @@ Tree_harmonic_map_report one_sheet_tree_map(const Cover& cover, Sheet_height_pro
     r.message = "every boundary has the same height: the map is constant";
     return r;
   }
-  std::string error;
-  leaf_space_tree(cover.sheet(), H.fixed, u, heights, tree, map, r, error);
+  const Step_outcome leaves = leaf_space_tree(cover.sheet(), H.fixed, u, heights, tree, map, r);
   r.time_tree = seconds_from(t1);
-  if(!error.empty()) {
-    r.status = Status::INVALID_FOLIATION;
-    r.message = "the leaf space of the height could not be built: " + error;
+  if(!leaves.ok()) {
+    r.status = leaves.status;
+    r.message = leaves.message;
     return r;
   }
   r.energy = H.energy(u);
