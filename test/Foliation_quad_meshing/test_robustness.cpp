@@ -550,13 +550,32 @@ BOOST_AUTO_TEST_CASE(fuzz_corpus_replays)
 
 // Inputs found by the fuzzer (fuzz/regressions/, committed with the reproducer of each
 // finding): each must replay without an invariant violation, a crash or a sanitizer report.
+// The entry_point_* files ask the entry points (plain, then corner-preserving) for a size: above
+// the harness's bound of 300 quads (Pipeline_options::entry_point_max_quads) it is refused by
+// memory_limit, below it the run is made (a 1e6-quad request outlasted libFuzzer's timeout in CI).
 BOOST_AUTO_TEST_CASE(fuzz_regressions_replay)
 {
+  const std::map<std::string, std::vector<Status> > expected_entry = {
+    {"entry_point_1e6_quads_timed_out.off", {Status::MEMORY_LIMIT_EXCEEDED, Status::MEMORY_LIMIT_EXCEEDED}},
+    {"entry_point_edge_0.05_took_21_s.off", {Status::MEMORY_LIMIT_EXCEEDED, Status::MEMORY_LIMIT_EXCEEDED}},
+    {"entry_point_40_quads_within_bound.off", {Status::CORNERS_NOT_SUPPORTED, Status::OK}}};
+  std::size_t found = 0;
   for(const auto& p : files_in("fuzz/regressions")) {
     const auto out = replay(p);
-    BOOST_TEST_INFO(p.filename().string() << " (" << out.how << ")");
+    const std::string name = p.filename().string();
+    BOOST_TEST_INFO(name << " (" << out.how << ")");
     BOOST_TEST((!out.loaded || out.result.ok()), out.result.violation_text());
+    const auto it = expected_entry.find(name);
+    if(it == expected_entry.end()) continue;
+    ++found;
+    BOOST_TEST_REQUIRE(out.loaded);
+    BOOST_TEST_REQUIRE(out.result.entry_status.size() == 2u);
+    for(std::size_t k = 0; k < 2; ++k) {
+      BOOST_TEST_INFO(name << ", entry point " << k);
+      BOOST_TEST(FQM::status_name(out.result.entry_status[k]) == FQM::status_name(it->second[k]));
+    }
   }
+  BOOST_TEST(found == expected_entry.size());
 }
 
 

@@ -25,6 +25,7 @@
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
@@ -58,6 +59,12 @@ struct Pipeline_options
   /// this many faces, and check the output contract: OK only with a mesh the independent
   /// checker passes, finite numbers in every message
   std::size_t entry_point_max_faces = 400;
+  /// the most quads the entry points are let make: a larger size is refused through their
+  /// `memory_limit` (Status::MEMORY_LIMIT_EXCEEDED, a path worth fuzzing too). Instrumented, a
+  /// run costs about 10 ms per quad, so `number_of_quads(1e6)` or `target_edge_length(0.05)`
+  /// on a 2 x 2 plate would otherwise outlast libFuzzer's 10 s timeout (it did, once, in CI).
+  /// The default size (about one quad per triangle) is never refused by this bound.
+  double entry_point_max_quads = 300;
   /// the size asked of the entry points: 0 the default, 1 `number_of_quads(size)`,
   /// 2 `target_edge_length(size)` (absolute)
   int size_kind = 0;
@@ -71,6 +78,7 @@ struct Pipeline_result
   std::vector<Status> cover_status;     // per tagging run (0, 1)
   std::vector<Status> harmonic_status;  // cover maps per tagging, then the plain map
   std::vector<double> harmonic_energy;  // idem (NaN when not run or failed)
+  std::vector<Status> entry_status;     // the plain, then the corner-preserving entry point
   std::size_t stages_run = 0;           // number of stage calls made
   std::vector<std::string> violations;
   /// every output that must not depend on the run or on the input's data structure:
@@ -604,7 +612,10 @@ Pipeline_result run_pipeline(const Mesh& tm, const Pipeline_options& opt = Pipel
 
     // ---- the entry points and their output contract
     if(faces(tm).size() <= opt.entry_point_max_faces) {
-      const auto base = FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), false);
+      const double quads_bound = (std::max)(double(faces(tm).size()), opt.entry_point_max_quads);
+      const auto base = FQMP::memory_limit(
+        FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), false),
+        FQM::internal::ep_estimated_memory(faces(tm).size(), quads_bound));
       for(int corner = 0; corner < 2; ++corner) {
         c.context(std::string(corner ? "corner-preserving" : "plain") + " entry point, size " + std::to_string(opt.size_kind) +
                   " " + detail::hex(opt.size));
@@ -629,6 +640,7 @@ Pipeline_result run_pipeline(const Mesh& tm, const Pipeline_options& opt = Pipel
           c.check(!r.quality.satisfies_output_contract(), "QUAD_MESH_CHECK_FAILED with a mesh that passes");
           c.check(faces(quads).size() == r.number_of_quads, "the failed mesh is not returned for inspection");
         }
+        res.entry_status.push_back(r.status);
         canon << "entry " << corner << " " << FQM::status_name(r.status) << " " << faces(quads).size() << "\n";
       }
     }
