@@ -558,7 +558,7 @@ BOOST_AUTO_TEST_CASE(fuzz_regressions_replay)
   const std::map<std::string, std::vector<Status> > expected_entry = {
     {"entry_point_1e6_quads_timed_out.off", {Status::MEMORY_LIMIT_EXCEEDED, Status::MEMORY_LIMIT_EXCEEDED}},
     {"entry_point_edge_0.05_took_21_s.off", {Status::MEMORY_LIMIT_EXCEEDED, Status::MEMORY_LIMIT_EXCEEDED}},
-    {"entry_point_40_quads_within_bound.off", {Status::CORNERS_NOT_SUPPORTED, Status::OK}}};
+    {"entry_point_40_quads_within_bound.off", {Status::OK, Status::OK}}};
   std::size_t found = 0;
   for(const auto& p : files_in("fuzz/regressions")) {
     const auto out = replay(p);
