@@ -168,16 +168,15 @@ FQM::Foliation_quad_mesh_result<Mesh> with_tagging(const Run& run, const NP& np,
   return run(np);
 }
 
+// `run(np)` calls an entry point with the input's pack `np`; the output maps are its own business.
 template <typename Run>
 FQM::Foliation_quad_mesh_result<Mesh> dispatch(const Run& run, double h, double n, bool has_tagging, int tagging,
-                                                bool equal_weights, Cylinder_map& cyl, Kind_map& kind)
+                                                bool equal_weights)
 {
-  const auto maps = FQMP::combine(FQMP::automatic_star_weights(!equal_weights),
-                                  FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind)),
-                                                          boost::make_assoc_property_map(cyl)));
-  if(h > 0) return with_tagging(run, FQMP::target_edge_length(maps, h), has_tagging, tagging);
-  if(n > 0) return with_tagging(run, FQMP::number_of_quads(maps, n), has_tagging, tagging);
-  return with_tagging(run, maps, has_tagging, tagging);
+  const auto weights = FQMP::automatic_star_weights(!equal_weights);
+  if(h > 0) return with_tagging(run, FQMP::target_edge_length(weights, h), has_tagging, tagging);
+  if(n > 0) return with_tagging(run, FQMP::number_of_quads(weights, n), has_tagging, tagging);
+  return with_tagging(run, weights, has_tagging, tagging);
 }
 
 py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, const Options& o)
@@ -215,15 +214,17 @@ py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, 
   PMP::polygon_soup_to_polygon_mesh(s.points, s.faces, tm);
   Cylinder_map cyl;
   Kind_map kind;
+  const auto np_out = FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind)),
+                                              boost::make_assoc_property_map(cyl));
   FQM::Foliation_quad_mesh_result<Mesh> r;
   {
     py::gil_scoped_release release; // the pipeline touches no Python object
     if(corner)
-      r = dispatch([&](const auto& np) { return CGAL::corner_preserving_foliation_quad_mesh(tm, quads, np); }, h, n,
-                   has_tagging, tagging, o.equal_weights, cyl, kind);
+      r = dispatch([&](const auto& np) { return CGAL::corner_preserving_foliation_quad_mesh(tm, quads, np, np_out); }, h,
+                   n, has_tagging, tagging, o.equal_weights);
     else
-      r = dispatch([&](const auto& np) { return CGAL::foliation_quad_mesh(tm, quads, np); }, h, n, false, 0,
-                   o.equal_weights, cyl, kind);
+      r = dispatch([&](const auto& np) { return CGAL::foliation_quad_mesh(tm, quads, np, np_out); }, h, n, false, 0,
+                   o.equal_weights);
   }
 
   py::dict report;

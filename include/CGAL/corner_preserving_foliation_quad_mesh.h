@@ -1284,9 +1284,16 @@ void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<Triangl
 // Copies the kept run into the result and the output mesh, back in the user's coordinates
 // (the inverse of the normalising power of two: exact). A mesh that fails the output contract
 // is copied too, for inspection, but its status is QUAD_MESH_CHECK_FAILED.
-template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
+// Emptying the output before it is written. Surface_mesh::clear() would also remove the property
+// maps added to it, some of which may be the user's maps of np_out: those are kept.
+template <typename QuadMesh>
+void ep_clear_output(QuadMesh& m) { CGAL::clear(m); }
+template <typename P>
+void ep_clear_output(Surface_mesh<P>& m) { m.clear_without_removing_property_maps(); }
+
+template <typename TriangleMesh, typename QuadMesh, typename NamedParametersOut>
 void ep_finish(Ep_run<QuadMesh>& run, const Ep_input& input, Foliation_quad_mesh_result<TriangleMesh>& r,
-               QuadMesh& quad_mesh, const NamedParameters& np)
+               QuadMesh& quad_mesh, const NamedParametersOut& np_out)
 {
   typedef typename boost::graph_traits<QuadMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<QuadMesh>::face_descriptor face_descriptor;
@@ -1340,19 +1347,21 @@ void ep_finish(Ep_run<QuadMesh>& run, const Ep_input& input, Foliation_quad_mesh
                 " (it is returned for inspection; a concave corner, or a size too coarse or too fine for the"
                 " foliation to resolve, can cause this)";
   }
-  // the output is written only now, when a mesh was made
-  CGAL::clear(quad_mesh);
+  // the output is written only now, when a mesh was made, through the output's own pack
+  ep_clear_output(quad_mesh);
   std::vector<std::pair<vertex_descriptor, vertex_descriptor> > v2v;
   std::vector<std::pair<face_descriptor, face_descriptor> > f2f;
+  auto qpm = parameters::choose_parameter(parameters::get_parameter(np_out, internal_np::vertex_point),
+                                          get_property_map(CGAL::vertex_point, quad_mesh));
   CGAL::copy_face_graph(run.quads, quad_mesh,
                         parameters::vertex_to_vertex_output_iterator(std::back_inserter(v2v))
-                          .face_to_face_output_iterator(std::back_inserter(f2f)));
-  auto cylinder_map = quad_cylinder_map_of<QuadMesh>(np);
-  auto kind_map = quad_vertex_kind_map_of<QuadMesh>(np);
+                          .face_to_face_output_iterator(std::back_inserter(f2f)),
+                        parameters::vertex_point_map(qpm));
+  auto cylinder_map = quad_cylinder_map_of<QuadMesh>(np_out);
+  auto kind_map = quad_vertex_kind_map_of<QuadMesh>(np_out);
   for(const auto& vv : v2v) put(kind_map, vv.second, run.vertex_kind[vv.first]);
   for(const auto& ff : f2f) put(cylinder_map, ff.second, run.quad_cylinder[ff.first]);
   if(input.scale != 1) {
-    auto qpm = get(CGAL::vertex_point, quad_mesh);
     typedef typename boost::property_traits<decltype(qpm)>::value_type Quad_point;
     const double back = 1. / input.scale;
     for(auto v : vertices(quad_mesh)) {
@@ -1484,14 +1493,14 @@ void ep_run_candidates(std::size_t n, std::size_t workers, Task task)
 }
 
 // For each input corner, the quad mesh vertex at it and its number of quads.
-template <typename TriangleMesh, typename QuadMesh, typename NamedParameters>
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename NamedParametersOut>
 void ep_corner_outcomes(const TriangleMesh& tm, const QuadMesh& quads, const NamedParameters& np,
-                        Foliation_quad_mesh_result<TriangleMesh>& r)
+                        const NamedParametersOut& np_out, Foliation_quad_mesh_result<TriangleMesh>& r)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
-  const auto qpm = get_const_property_map(vertex_point, quads);
+  const auto qpm = choose_parameter(get_parameter(np_out, internal_np::vertex_point), get_const_property_map(vertex_point, quads));
   auto to3 = [](const auto& p) {
     return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
   };
@@ -1545,6 +1554,17 @@ void ep_corner_outcomes(const TriangleMesh& tm, const QuadMesh& quads, const Nam
 
 namespace Foliation_quad_meshing {
 namespace internal {
+// The output maps belong to the output's pack (`np_out`): in the input's pack they would be
+// ignored, so they are refused at compile time.
+template <typename NamedParameters>
+constexpr void ep_check_output_maps_not_in_input()
+{
+  static_assert(parameters::is_default_parameter<NamedParameters, fqm_np::quad_vertex_kind_map_t>::value &&
+                  parameters::is_default_parameter<NamedParameters, fqm_np::quad_cylinder_map_t>::value,
+                "quad_vertex_kind_map and quad_cylinder_map describe the output mesh: pass them in the "
+                "last argument (np_out), not with the input's named parameters");
+}
+
 // A vertex_sizing_map given with another size, or with a value that is not a length, is refused
 // before any work: `false`, with the result's status and message.
 template <typename TriangleMesh, typename NamedParameters>
@@ -1559,9 +1579,11 @@ bool ep_vertex_sizing_map_usable(const TriangleMesh& tm, const NamedParameters& 
 
 // The body of CGAL::foliation_quad_mesh(), with its visitor already taken from `np` (the corner
 // entry point, on an input without corners, calls it with its own visitor).
-template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Visitor>
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename NamedParametersOut,
+          typename Visitor>
 Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
-                                                                const NamedParameters& np, Visitor& vis)
+                                                                const NamedParameters& np,
+                                                                const NamedParametersOut& np_out, Visitor& vis)
 {
   namespace FQM = Foliation_quad_meshing;
   typedef FQM::Stage Stage;
@@ -1622,7 +1644,7 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
   }
   for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
   const std::size_t kept = FQM::internal::ep_pick(runs, FQM::internal::ep_ranking(np), r.tagging_reason);
-  FQM::internal::ep_finish(runs[kept], input, r, quad_mesh, np);
+  FQM::internal::ep_finish(runs[kept], input, r, quad_mesh, np_out);
   if(r.ok()) {
     std::ostringstream msg;
     msg << "plain foliation quad mesh: " << r.number_of_quads << " quads, " << r.number_of_singularities
@@ -1664,6 +1686,7 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
   \tparam QuadMesh a model of `MutableFaceGraph`, default constructible, whose points are
           constructible from three `double`s
   \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  \tparam NamedParametersOut a sequence of \ref bgl_namedparameters "Named Parameters"
   \param tm the input triangle mesh
   \param quad_mesh receives the quad mesh (its previous content is replaced) if the status is
      `Status::OK` or `Status::QUAD_MESH_CHECK_FAILED` (see `CGAL::corner_preserving_foliation_quad_mesh()`);
@@ -1672,18 +1695,22 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
      steps 1 and 3 are ignored, and `parallel_taggings`: the configurations run one after the
      other, on the calling thread); the `visitor` sees the feasibility analysis, the weight search and,
      for each configuration, steps 4 to 7, the smoothing and the evaluations, all with tagging `-1`
+  \param np_out the named parameters of `quad_mesh`, as for `CGAL::corner_preserving_foliation_quad_mesh()`
   \return the result; it never throws on bad input
 */
 template <typename TriangleMesh, typename QuadMesh,
-          typename NamedParameters = Foliation_quad_meshing::parameters::Default_named_parameters>
+          typename NamedParameters = Foliation_quad_meshing::parameters::Default_named_parameters,
+          typename NamedParametersOut = Foliation_quad_meshing::parameters::Default_named_parameters>
 Foliation_quad_meshing::Foliation_quad_mesh_result<TriangleMesh>
 foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
-                    const NamedParameters& np = Foliation_quad_meshing::parameters::default_values())
+                    const NamedParameters& np = Foliation_quad_meshing::parameters::default_values(),
+                    const NamedParametersOut& np_out = Foliation_quad_meshing::parameters::default_values())
 {
   namespace FQM = Foliation_quad_meshing;
+  FQM::internal::ep_check_output_maps_not_in_input<NamedParameters>();
   auto visitor = FQM::parameters::choose_parameter(FQM::parameters::get_parameter(np, FQM::fqm_np::visitor),
                                                    FQM::Default_foliation_quad_mesh_visitor());
-  return FQM::internal::ep_foliation_quad_mesh(tm, quad_mesh, np, FQM::internal::ep_visitor_ref(visitor));
+  return FQM::internal::ep_foliation_quad_mesh(tm, quad_mesh, np, np_out, FQM::internal::ep_visitor_ref(visitor));
 }
 
 /*!
@@ -1785,9 +1812,10 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
   \tparam QuadMesh a model of `MutableFaceGraph`, default constructible, whose points are
           constructible from three `double`s
   \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  \tparam NamedParametersOut a sequence of \ref bgl_namedparameters "Named Parameters"
   \param tm the input triangle mesh: connected, manifold, oriented, genus 0, with boundary
-  \param quad_mesh receives the quad mesh (its previous content is replaced, through its
-     internal vertex point map) if the status is `Status::OK`, and, for inspection, the mesh
+  \param quad_mesh receives the quad mesh (its previous content is replaced, through the
+     vertex point map of `np_out`) if the status is `Status::OK`, and, for inspection, the mesh
      that failed the output contract if it is `Status::QUAD_MESH_CHECK_FAILED`; it is left
      untouched otherwise
   \param np an optional sequence of \ref bgl_namedparameters "Named Parameters"; the main ones
@@ -1902,19 +1930,6 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
       \cgalParamType{`bool`}
       \cgalParamDefault{`true`}
     \cgalParamNEnd
-    \cgalParamNBegin{quad_cylinder_map}
-      \cgalParamDescription{receives, for each quad of `quad_mesh`, the index of its cylinder (in the order of
-        `Foliation_quad_mesh_result::cylinder_heights`)}
-      \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%face_descriptor`
-                     as key type and `std::size_t` as value type}
-      \cgalParamDefault{unused}
-    \cgalParamNEnd
-    \cgalParamNBegin{quad_vertex_kind_map}
-      \cgalParamDescription{receives, for each vertex of `quad_mesh`, its `Foliation_quad_meshing::Quad_vertex_kind`}
-      \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%vertex_descriptor`
-                     as key type and `Foliation_quad_meshing::Quad_vertex_kind` as value type}
-      \cgalParamDefault{unused}
-    \cgalParamNEnd
     \cgalParamNBegin{candidate_ranking}
       \cgalParamDescription{the order by which the configurations tried (taggings, weights, the holes' legs
         lengthened) are ranked: `f(a, b, reason)` returns `true` iff candidate `a` is better than `b` (see
@@ -1960,16 +1975,44 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
       \cgalParamDefault{`false`}
     \cgalParamNEnd
   \cgalNamedParamsEnd
+  \param np_out an optional sequence of \ref bgl_namedparameters "Named Parameters" of the output,
+     `quad_mesh` (as `CGAL::copy_face_graph()` takes one pack per mesh); `quad_cylinder_map` or
+     `quad_vertex_kind_map` in `np` is a compile-time error
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{a property map associating points to the vertices of `quad_mesh`, through which
+        the quad mesh is written}
+      \cgalParamType{a model of `ReadWritePropertyMap` with `boost::graph_traits<QuadMesh>::%vertex_descriptor`
+                     as key type, whose value type is constructible from three `double`s}
+      \cgalParamDefault{`boost::get(CGAL::vertex_point, quad_mesh)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{quad_cylinder_map}
+      \cgalParamDescription{receives, for each quad of `quad_mesh`, the index of its cylinder (in the order of
+        `Foliation_quad_mesh_result::cylinder_heights`)}
+      \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%face_descriptor`
+                     as key type and `std::size_t` as value type}
+      \cgalParamDefault{unused}
+    \cgalParamNEnd
+    \cgalParamNBegin{quad_vertex_kind_map}
+      \cgalParamDescription{receives, for each vertex of `quad_mesh`, its `Foliation_quad_meshing::Quad_vertex_kind`}
+      \cgalParamType{a class model of `WritablePropertyMap` with `boost::graph_traits<QuadMesh>::%vertex_descriptor`
+                     as key type and `Foliation_quad_meshing::Quad_vertex_kind` as value type}
+      \cgalParamDefault{unused}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
   \return the result; it never throws on bad input
   \sa `CGAL::foliation_quad_mesh()`
 */
 template <typename TriangleMesh, typename QuadMesh,
-          typename NamedParameters = Foliation_quad_meshing::parameters::Default_named_parameters>
+          typename NamedParameters = Foliation_quad_meshing::parameters::Default_named_parameters,
+          typename NamedParametersOut = Foliation_quad_meshing::parameters::Default_named_parameters>
 Foliation_quad_meshing::Foliation_quad_mesh_result<TriangleMesh>
 corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
-                                      const NamedParameters& np = Foliation_quad_meshing::parameters::default_values())
+                                      const NamedParameters& np = Foliation_quad_meshing::parameters::default_values(),
+                                      const NamedParametersOut& np_out = Foliation_quad_meshing::parameters::default_values())
 {
   namespace FQM = Foliation_quad_meshing;
+  FQM::internal::ep_check_output_maps_not_in_input<NamedParameters>();
   using FQM::internal::ep_seconds;
   typedef FQM::Stage Stage;
   const auto t0 = std::chrono::steady_clock::now();
@@ -2006,7 +2049,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
                             r.feasibility.failed(FQM::Status::POSITIVE_GENUS) ||
                             r.feasibility.failed(FQM::Status::INVALID_PARAMETER));
   if(structurally_sound && r.feasibility.number_of_convex_corners + r.feasibility.number_of_concave_corners == 0) {
-    FQM::Foliation_quad_mesh_result<TriangleMesh> p = FQM::internal::ep_foliation_quad_mesh(tm, quad_mesh, np, vis);
+    FQM::Foliation_quad_mesh_result<TriangleMesh> p = FQM::internal::ep_foliation_quad_mesh(tm, quad_mesh, np, np_out, vis);
     p.ran_plain_method_without_corners = true;
     p.message = "no corners: the plain method was run; " + p.message;
     p.timings.total = ep_seconds(t0);
@@ -2087,8 +2130,8 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   const std::size_t kept = FQM::internal::ep_pick(runs, FQM::internal::ep_ranking(np), r.tagging_reason);
   if(r.tagging_forced) r.tagging_reason = "tagging forced by the named parameter tagging; " + r.tagging_reason;
   r.tagging = runs[kept].candidate.tagging;
-  FQM::internal::ep_finish(runs[kept], input, r, quad_mesh, np);
-  if(r.ok() || r.status == FQM::Status::QUAD_MESH_CHECK_FAILED) FQM::internal::ep_corner_outcomes(tm, quad_mesh, np, r);
+  FQM::internal::ep_finish(runs[kept], input, r, quad_mesh, np_out);
+  if(r.ok() || r.status == FQM::Status::QUAD_MESH_CHECK_FAILED) FQM::internal::ep_corner_outcomes(tm, quad_mesh, np, np_out, r);
   if(r.ok()) {
     std::ostringstream msg;
     msg << "corner-preserving foliation quad mesh (tagging " << r.tagging << "): " << r.number_of_quads << " quads, "

@@ -362,12 +362,57 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(output_maps, Mesh, fqm_test::Mesh_types)
       Mesh quads;
       std::map<vertex_descriptor, FQM::Quad_vertex_kind> kind;
       std::map<face_descriptor, std::size_t> cylinder;
-      const auto np = FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind)),
-                                              boost::make_assoc_property_map(cylinder));
-      const auto r = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, quads, np) : CGAL::foliation_quad_mesh(m, quads, np);
+      const auto np_out = FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind)),
+                                                  boost::make_assoc_property_map(cylinder));
+      const auto r = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, quads, FQMP::default_values(), np_out)
+                            : CGAL::foliation_quad_mesh(m, quads, FQMP::default_values(), np_out);
       BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
       check_output_maps(corner ? "corner" : "plain", quads, r, kind, cylinder);
     }
+}
+
+// The output's own pack (np_out): a vertex_point_map other than the mesh's points receives the
+// quad mesh, and maps kept as Surface_mesh properties of the output survive the entry point's
+// clearing of it, call after call (Surface_mesh::clear() would remove them).
+BOOST_AUTO_TEST_CASE(output_pack_with_surface_mesh_properties)
+{
+  typedef Surface_mesh::Vertex_index V;
+  typedef Surface_mesh::Face_index F;
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(one_hole());
+  Surface_mesh reference;
+  std::map<V, FQM::Quad_vertex_kind> kind_ref;
+  std::map<F, std::size_t> cylinder_ref;
+  const auto r0 = CGAL::corner_preserving_foliation_quad_mesh(
+    m, reference, FQMP::default_values(),
+    FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind_ref)),
+                            boost::make_assoc_property_map(cylinder_ref)));
+  BOOST_REQUIRE_MESSAGE(r0.ok(), r0.message);
+
+  Surface_mesh quads;
+  auto points = quads.add_property_map<V, Surface_mesh::Point>("v:fqm_point", Surface_mesh::Point(0, 0, 0)).first;
+  auto kind = quads.add_property_map<V, FQM::Quad_vertex_kind>("v:fqm_kind", FQM::Quad_vertex_kind::BOUNDARY).first;
+  auto cylinder = quads.add_property_map<F, std::size_t>("f:fqm_cylinder", std::size_t(-1)).first;
+  for(int call = 0; call < 2; ++call) {
+    const auto r = CGAL::corner_preserving_foliation_quad_mesh(
+      m, quads, FQMP::default_values(),
+      FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(FQMP::vertex_point_map(points), kind), cylinder));
+    BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+    BOOST_TEST_REQUIRE(quads.property_map<V, Surface_mesh::Point>("v:fqm_point").second);
+    BOOST_TEST_REQUIRE(vertices(quads).size() == vertices(reference).size());
+    BOOST_TEST_REQUIRE(faces(quads).size() == faces(reference).size());
+    std::size_t wrong_point = 0, wrong_kind = 0, wrong_cylinder = 0;
+    for(V v : vertices(quads)) {
+      if(points[v] != reference.point(v)) ++wrong_point;
+      if(kind[v] != kind_ref.at(v)) ++wrong_kind;
+    }
+    for(F f : faces(quads))
+      if(cylinder[f] != cylinder_ref.at(f)) ++wrong_cylinder;
+    BOOST_TEST(wrong_point == 0u);
+    BOOST_TEST(wrong_kind == 0u);
+    BOOST_TEST(wrong_cylinder == 0u);
+    BOOST_TEST(r.corners.size() == r0.corners.size());
+    BOOST_TEST(r.all_corners_preserved == r0.all_corners_preserved); // found through the output's point map
+  }
 }
 
 // Refused or failed inputs: their status, and the output untouched. blade.off (two cornered loops,
@@ -410,8 +455,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(concave_corners_opt_in, Mesh, fqm_test::Mesh_types
   std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, FQM::Quad_vertex_kind> kind;
   std::map<typename boost::graph_traits<Mesh>::face_descriptor, std::size_t> cylinder;
   const auto r = CGAL::corner_preserving_foliation_quad_mesh(
-    m, out,
-    FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(FQMP::allow_concave_corners(true), boost::make_assoc_property_map(kind)),
+    m, out, FQMP::allow_concave_corners(true),
+    FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind)),
                             boost::make_assoc_property_map(cylinder)));
   BOOST_REQUIRE_MESSAGE(r.ok(), FQM::status_name(r.status) << ": " << r.message);
   BOOST_CHECK(r.reflex_corners);
@@ -673,9 +718,9 @@ BOOST_AUTO_TEST_CASE(smoothing_is_on_by_default)
       Surface_mesh q_on, q_off;
       std::map<vertex_descriptor, FQM::Quad_vertex_kind> kind;
       const auto grid = FQMP::automatic_star_weights(FQMP::local_grid_steps(FQMP::number_of_quads(300.), true), false);
-      const auto size = FQMP::quad_vertex_kind_map(grid, boost::make_assoc_property_map(kind));
-      const auto on = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, q_on, FQMP::tagging(size, 0))
-                             : CGAL::foliation_quad_mesh(m, q_on, size);
+      const auto kinds = FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind));
+      const auto on = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, q_on, FQMP::tagging(grid, 0), kinds)
+                             : CGAL::foliation_quad_mesh(m, q_on, grid, kinds);
       const auto off = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, q_off, FQMP::smooth_quad_mesh(FQMP::tagging(grid, 0), false))
                               : CGAL::foliation_quad_mesh(m, q_off, FQMP::smooth_quad_mesh(grid, false));
       BOOST_REQUIRE_MESSAGE(on.ok() && off.ok(), name << ": " << on.message << " / " << off.message);

@@ -229,7 +229,7 @@ fqm_test::Soup plate_soup() { return fqm_test::rectangle_with_holes(3, 2, {{1.5,
 struct Plate
 {
   Surface_mesh tm, quads;
-  // std::map-based output maps: the entry point clears `quads`, which drops Surface_mesh properties
+  // std::map-based output maps (Surface_mesh properties of `quads` would do as well)
   std::map<Surface_mesh::Face_index, std::size_t> cylinder_of;
   std::map<Surface_mesh::Vertex_index, FQM::Quad_vertex_kind> kind_of;
   boost::associative_property_map<std::map<Surface_mesh::Face_index, std::size_t> > cylinder{cylinder_of};
@@ -239,7 +239,7 @@ struct Plate
   {
     tm = fqm_test::to_mesh<Surface_mesh>(plate_soup());
     r = CGAL::corner_preserving_foliation_quad_mesh(
-      tm, quads, FQMP::combine(FQMP::quad_cylinder_map(cylinder), FQMP::quad_vertex_kind_map(kind)));
+      tm, quads, FQMP::default_values(), FQMP::combine(FQMP::quad_cylinder_map(cylinder), FQMP::quad_vertex_kind_map(kind)));
   }
 };
 

@@ -363,11 +363,12 @@ private:
 
 // Calls the entry point with the size parameter the user chose (each choice is a different
 // parameter pack type).
-template <typename NP>
-Result run_with_size(const Mesh& mesh, Mesh& quads, const Options& opt, const NP& np)
+template <typename NP, typename NPOut>
+Result run_with_size(const Mesh& mesh, Mesh& quads, const Options& opt, const NP& np, const NPOut& np_out)
 {
   auto call = [&](const auto& p) {
-    return opt.plain ? CGAL::foliation_quad_mesh(mesh, quads, p) : CGAL::corner_preserving_foliation_quad_mesh(mesh, quads, p);
+    return opt.plain ? CGAL::foliation_quad_mesh(mesh, quads, p, np_out)
+                     : CGAL::corner_preserving_foliation_quad_mesh(mesh, quads, p, np_out);
   };
   if(opt.edge_length > 0) return call(FQMP::target_edge_length(np, opt.edge_length));
   if(opt.quads > 0) return call(FQMP::number_of_quads(np, opt.quads));
@@ -565,8 +566,7 @@ int main(int argc, char** argv)
   if(read.number_of_reoriented_faces > 0) std::cout << "note:           " << read.message << "\n";
 
   Mesh quads;
-  // the output maps for .vtu (std::map based: the entry point clears `quads`, which would drop
-  // Surface_mesh properties)
+  // the output maps for .vtu, in the output's pack
   std::map<Mesh::Face_index, std::size_t> cylinder;
   std::map<Mesh::Vertex_index, FQM::Quad_vertex_kind> kind;
   const auto maps = FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind)),
@@ -575,15 +575,14 @@ int main(int argc, char** argv)
   Progress progress(!opt.quiet, FQM_ISATTY(2) != 0);
   const auto base = FQMP::parallel_taggings(
     FQMP::visitor(
-      FQMP::combine(
-        maps, FQMP::smooth_quad_mesh(
-                FQMP::memory_limit(FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights),
-                                   opt.memory_limit_mib * 1024. * 1024.),
-                !opt.no_smoothing)),
+      FQMP::smooth_quad_mesh(
+        FQMP::memory_limit(FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights),
+                           opt.memory_limit_mib * 1024. * 1024.),
+        !opt.no_smoothing),
       std::ref(progress)),
     !opt.sequential);
-  const Result r = opt.tagging >= 0 ? run_with_size(mesh, quads, opt, FQMP::tagging(base, opt.tagging))
-                                    : run_with_size(mesh, quads, opt, base);
+  const Result r = opt.tagging >= 0 ? run_with_size(mesh, quads, opt, FQMP::tagging(base, opt.tagging), maps)
+                                    : run_with_size(mesh, quads, opt, base, maps);
   progress.finish();
   print_summary(opt, r);
 
