@@ -55,7 +55,7 @@ struct Pipeline_options
   std::size_t max_sweeps = 4000;
   /// a cover status other than OK on a feasible input with corners is a violation
   bool strict_cover = true;
-  /// run the entry points (equal weights, to keep a fuzz run short) on inputs with at most
+  /// run the entry points (equal weights, to keep a fuzz run short; sequential, see below) on inputs with at most
   /// this many faces, and check the output contract: OK only with a mesh the independent
   /// checker passes, finite numbers in every message
   std::size_t entry_point_max_faces = 400;
@@ -612,10 +612,14 @@ Pipeline_result run_pipeline(const Mesh& tm, const Pipeline_options& opt = Pipel
 
     // ---- the entry points and their output contract
     if(faces(tm).size() <= opt.entry_point_max_faces) {
+      // sequential: libFuzzer's coverage counters are not atomic, so threads running the taggings
+      // at once would make the coverage, hence the inputs a fixed-seed pass tries, differ from run
+      // to run (CI's seed-1 pass once tried an input a local seed-1 pass never reached)
       const double quads_bound = (std::max)(double(faces(tm).size()), opt.entry_point_max_quads);
-      const auto base = FQMP::memory_limit(
-        FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), false),
-        FQM::internal::ep_estimated_memory(faces(tm).size(), quads_bound));
+      const auto base = FQMP::parallel_taggings(
+        FQMP::memory_limit(FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), false),
+                           FQM::internal::ep_estimated_memory(faces(tm).size(), quads_bound)),
+        false);
       for(int corner = 0; corner < 2; ++corner) {
         c.context(std::string(corner ? "corner-preserving" : "plain") + " entry point, size " + std::to_string(opt.size_kind) +
                   " " + detail::hex(opt.size));
