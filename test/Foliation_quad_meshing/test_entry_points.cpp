@@ -397,7 +397,8 @@ BOOST_AUTO_TEST_CASE(output_pack_with_surface_mesh_properties)
       m, quads, FQMP::default_values(),
       FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(FQMP::vertex_point_map(points), kind), cylinder));
     BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
-    BOOST_TEST_REQUIRE(quads.property_map<V, Surface_mesh::Point>("v:fqm_point").second);
+    const bool still_there = quads.property_map<V, Surface_mesh::Point>("v:fqm_point").second;
+    BOOST_TEST_REQUIRE(still_there);
     BOOST_TEST_REQUIRE(vertices(quads).size() == vertices(reference).size());
     BOOST_TEST_REQUIRE(faces(quads).size() == faces(reference).size());
     std::size_t wrong_point = 0, wrong_kind = 0, wrong_cylinder = 0;
