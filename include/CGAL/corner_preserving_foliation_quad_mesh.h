@@ -603,6 +603,40 @@ struct Ep_run
   Tree_harmonic_map_report tree_harmonic_map;
 };
 
+// `run` becomes the second attempt `aside` on the same cover, which keeps step 3's records and
+// adds the seconds of both. A Surface_mesh's descriptors are indices, which survive a move of the
+// run: it is moved. Other meshes' descriptors (Polyhedron_3's handles) may not survive it, so
+// `rerun()` repeats the attempt in `run` (deterministic: the same result, its work twice).
+inline void ep_add_step_seconds(Foliation_quad_mesh_timings& t, const Foliation_quad_mesh_timings& a)
+{
+  t.cover += a.cover;
+  t.star_weights += a.star_weights;
+  t.star_graph += a.star_graph;
+  t.harmonic_map += a.harmonic_map;
+  t.foliation += a.foliation;
+  t.quad_extraction += a.quad_extraction;
+  t.smoothing += a.smoothing;
+  t.quality += a.quality;
+}
+template <typename QuadMesh>
+struct Ep_descriptors_survive_a_move : std::false_type {};
+template <typename P>
+struct Ep_descriptors_survive_a_move<Surface_mesh<P> > : std::true_type {};
+
+template <typename QuadMesh, typename Rerun>
+void ep_take_run(Ep_run<QuadMesh>& run, Ep_run<QuadMesh>& aside, Rerun rerun)
+{
+  if constexpr(Ep_descriptors_survive_a_move<QuadMesh>::value) {
+    const Foliation_quad_mesh_timings first = run.candidate.timings;
+    const std::size_t boundaries = run.number_of_cover_boundaries;
+    run = std::move(aside);
+    run.number_of_cover_boundaries = boundaries;
+    ep_add_step_seconds(run.candidate.timings, first);
+  } else {
+    rerun();
+  }
+}
+
 // Forgets what steps 4 to 7 recorded in `run` (they append), before they run again on the same cover.
 template <typename QuadMesh>
 void ep_clear_steps(Ep_run<QuadMesh>& run)
@@ -1144,15 +1178,18 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   const double leg_factor = choose_parameter(get_parameter(np, fqm_np::hole_leg_length), 0.5);
   attempt(tolerance, leg_factor, run);
 
-  // A second attempt, tried aside first (the meshes' descriptors do not survive a copy of a run)
-  // and, if `adopt(aside)`, rebuilt in `run` (deterministic), its `note` added to the message.
+  // A second attempt, tried aside first and, if `adopt(aside)`, taken into `run` (ep_take_run()),
+  // its `note` added to the message.
   auto retry = [&](double level_tolerance, double legs, auto adopt, const std::string& note) {
     Ep_run<QuadMesh> aside;
     aside.candidate.tagging = tagging;
+    aside.candidate.metric_tree = true;
     attempt(level_tolerance, legs, aside);
     if(!adopt(aside)) return;
-    ep_clear_steps(run);
-    attempt(level_tolerance, legs, run);
+    ep_take_run(run, aside, [&] {
+      ep_clear_steps(run);
+      attempt(level_tolerance, legs, run);
+    });
     run.tree_harmonic_map.message += note;
   };
 

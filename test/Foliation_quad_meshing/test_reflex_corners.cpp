@@ -18,8 +18,10 @@
 #include "fqm_test_meshes.h"
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -952,4 +954,41 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_with_a_round_hole, Mesh, fqm_test::Mes
       for(const auto& kv : q.interior_valences) BOOST_CHECK_MESSAGE(kv.first == 4 || kv.first == 6, label << ": valence " << kv.first);
       BOOST_CHECK_GE(r.number_of_singularities, 2u);
     }
+}
+
+// A second attempt the entry point adopts (here the holes' legs lengthened to one row) is taken
+// by moving the run on a Surface_mesh and by running the attempt again on a Polyhedron_3, whose
+// handles would not survive a move (ep_take_run()): both give the same mesh and measures.
+BOOST_AUTO_TEST_CASE(adopted_second_attempt_alike_on_both_mesh_types)
+{
+  const std::string file = "../../examples/Foliation_quad_meshing/data/plate_with_two_holes.off";
+  fqm_test::Surface_mesh sm, sm_quads;
+  fqm_test::Polyhedron ph, ph_quads;
+  BOOST_REQUIRE(CGAL::IO::read_polygon_mesh(file, sm) && CGAL::IO::read_polygon_mesh(file, ph));
+  const auto a = CGAL::corner_preserving_foliation_quad_mesh(sm, sm_quads);
+  const auto b = CGAL::corner_preserving_foliation_quad_mesh(ph, ph_quads);
+  BOOST_REQUIRE_MESSAGE(a.ok() && b.ok(), a.message << " / " << b.message);
+  BOOST_TEST(a.reflex_corners);
+  const std::string note = "holes' legs lengthened to one row";
+  BOOST_TEST(a.tree_harmonic_map.message.find(note) != std::string::npos, a.tree_harmonic_map.message);
+  BOOST_TEST(b.tree_harmonic_map.message == a.tree_harmonic_map.message);
+  BOOST_TEST(b.number_of_quads == a.number_of_quads);
+  BOOST_TEST(b.tagging == a.tagging);
+  BOOST_TEST(b.min_scaled_jacobian == a.min_scaled_jacobian);
+  BOOST_TEST(b.max_aspect_ratio == a.max_aspect_ratio);
+  BOOST_TEST(b.edge_length_variation == a.edge_length_variation);
+  BOOST_TEST(b.tree_harmonic_map.hole_leg_lengths == a.tree_harmonic_map.hole_leg_lengths, boost::test_tools::per_element());
+  auto sorted_points = [](const auto& q) {
+    std::vector<std::array<double, 3> > p;
+    for(auto v : vertices(q)) {
+      const auto& x = get(CGAL::vertex_point, q, v);
+      p.push_back({{x.x(), x.y(), x.z()}});
+    }
+    std::sort(p.begin(), p.end());
+    return p;
+  };
+  BOOST_TEST((sorted_points(sm_quads) == sorted_points(ph_quads)));
+  // the seconds of both attempts are counted (step 3 once)
+  BOOST_TEST(a.timings.harmonic_map > 0);
+  BOOST_TEST(a.timings.cover > 0);
 }
