@@ -51,6 +51,7 @@ if [ "$stale" -eq 1 ]; then
 fi
 
 log="$build/fuzz.log"
+touch "$log.start"
 before=$(find "$build/artifacts" -type f | wc -l)
 echo "fuzz.sh: fuzzing for $seconds s ($jobs job(s)); log in $log"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:symbolize=1}"
@@ -81,6 +82,12 @@ if [ "$rc" -ne 0 ] || [ "$after" -gt "$before" ]; then
     tail -40 "$log"
   echo "fuzz.sh: findings in $build/artifacts/:"
   ls -1t "$build/artifacts" | head
+  # The inputs themselves (at most -max_len = 4096 bytes each), so that a finding on a machine
+  # that is gone (CI) can be replayed: the pass is not reproducible run to run (below).
+  find "$build/artifacts" -type f -newer "$log.start" | head -3 | while IFS= read -r f; do
+    echo "fuzz.sh: $(basename "$f") as base64 (replay: base64 -d > FILE; $bin FILE):"
+    base64 -w0 "$f"; echo
+  done
   exit 1
 fi
 exit 0

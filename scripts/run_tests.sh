@@ -26,8 +26,9 @@ cmake --build "$sanitize" -j "$jobs"
 (cd "$sanitize" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
    ctest -L fast --output-on-failure -j "$jobs")
 
-# A short fuzz pass (clang-14 and libclang-rt-14-dev come from install_dependencies.sh), made
-# deterministic for CI by a fixed seed and run count; exploratory passes: bash scripts/fuzz.sh SECONDS.
+# A short fuzz pass (clang-14 and libclang-rt-14-dev come from install_dependencies.sh), bounded by
+# a run count. The fixed seed does not make it reproducible: two seed-1 passes on one machine added
+# 671 and 616 corpus units, so fuzz.sh prints a finding's bytes. Exploratory: bash scripts/fuzz.sh SECONDS.
 if command -v clang++-14 > /dev/null &&
    dpkg-query -W -f='${Status}' libclang-rt-14-dev 2>/dev/null | grep -q "install ok installed"; then
   FQM_FUZZ_BUILD_DIR="${FQM_FUZZ_BUILD_DIR:-$root/build-fuzz}" bash "$root/scripts/fuzz.sh" "${FQM_FUZZ_SECONDS:-300}" \

@@ -612,9 +612,9 @@ Pipeline_result run_pipeline(const Mesh& tm, const Pipeline_options& opt = Pipel
 
     // ---- the entry points and their output contract
     if(faces(tm).size() <= opt.entry_point_max_faces) {
-      // sequential: libFuzzer's coverage counters are not atomic, so threads running the taggings
-      // at once would make the coverage, hence the inputs a fixed-seed pass tries, differ from run
-      // to run (CI's seed-1 pass once tried an input a local seed-1 pass never reached)
+      // sequential: libFuzzer's coverage counters are not atomic, and threads running the taggings
+      // at once add their races to the coverage (a fixed-seed pass still differs from run to run,
+      // measured: scripts/run_tests.sh); one core also gives 526 instead of 408 runs per second
       const double quads_bound = (std::max)(double(faces(tm).size()), opt.entry_point_max_quads);
       const auto base = FQMP::parallel_taggings(
         FQMP::memory_limit(FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), false),
