@@ -42,7 +42,7 @@ if(FQM_BUILD_TESTS)
     set_tests_properties(example_${program} PROPERTIES LABELS fast TIMEOUT 60)
   endfunction()
   fqm_example_test(corner_preserving_quad_mesh corner_preserving_quads.off
-                   "status: +OK.*corners preserved: all 4.*output contract: +holds")
+                   "status: +OK.*singularities: +[0-9]+ \\([0-9]+ at zeros\\).*corners preserved: all 4.*output contract: +holds")
   fqm_example_test(plain_foliation_quad_mesh plain_quads.off
                    "status: +OK.*boundary loops: +7.*singularities: +[0-9]+ .*output contract: +holds")
   fqm_example_test(foliation_steps foliation_cylinders.off

@@ -9,6 +9,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/corner_preserving_foliation_quad_mesh.h>
 
+#include <cstddef>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -29,13 +30,20 @@ int main(int argc, char** argv)
 
   // The quad mesh can be any MutableFaceGraph; here the input's type. Asking for a number of
   // quads fixes the size; all else (the tagging, the star weights, smoothing) is automatic.
+  // A second, optional pack describes the output: here each quad vertex's kind (regular, zero,
+  // corner, boundary) goes into a property of `quads`, which the entry point keeps.
   Mesh quads;
-  const auto result = CGAL::corner_preserving_foliation_quad_mesh(tm, quads, FQM::parameters::number_of_quads(500));
+  auto kind = quads.add_property_map<Mesh::Vertex_index, FQM::Quad_vertex_kind>("v:kind").first;
+  const auto result = CGAL::corner_preserving_foliation_quad_mesh(tm, quads, FQM::parameters::number_of_quads(500),
+                                                                  FQM::parameters::quad_vertex_kind_map(kind));
+  std::size_t zeros = 0;
+  for(Mesh::Vertex_index v : vertices(quads))
+    if(kind[v] == FQM::Quad_vertex_kind::ZERO) ++zeros;
 
   // The entry point never throws on bad input: the status and the message say what happened.
   std::cout << "status:            " << FQM::status_name(result.status) << ": " << result.message << "\n"
             << "quads:             " << result.number_of_quads << "\n"
-            << "singularities:     " << result.number_of_singularities << "\n"
+            << "singularities:     " << result.number_of_singularities << " (" << zeros << " at zeros)\n"
             << "corners preserved: " << (result.all_corners_preserved ? "all " : "not all ")
             << result.corners.size() << "\n"
             << "min scaled Jacobian: " << result.min_scaled_jacobian << "\n"
