@@ -1318,9 +1318,6 @@ void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<Triangl
                           run, vis);
 }
 
-// Copies the kept run into the result and the output mesh, back in the user's coordinates
-// (the inverse of the normalising power of two: exact). A mesh that fails the output contract
-// is copied too, for inspection, but its status is QUAD_MESH_CHECK_FAILED.
 // Emptying the output before it is written. Surface_mesh::clear() would also remove the property
 // maps added to it, some of which may be the user's maps of np_out: those are kept.
 template <typename QuadMesh>
@@ -1328,6 +1325,9 @@ void ep_clear_output(QuadMesh& m) { CGAL::clear(m); }
 template <typename P>
 void ep_clear_output(Surface_mesh<P>& m) { m.clear_without_removing_property_maps(); }
 
+// Copies the kept run into the result and the output mesh (through np_out), back in the user's
+// coordinates (the inverse of the normalising power of two: exact). A mesh that fails the output
+// contract is copied too, for inspection, but its status is QUAD_MESH_CHECK_FAILED.
 template <typename TriangleMesh, typename QuadMesh, typename NamedParametersOut>
 void ep_finish(Ep_run<QuadMesh>& run, const Ep_input& input, Foliation_quad_mesh_result<TriangleMesh>& r,
                QuadMesh& quad_mesh, const NamedParametersOut& np_out)
