@@ -880,7 +880,7 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
     return a.min_scaled_jacobian > b.min_scaled_jacobian + 0.02;
   };
   // A mesh to come back to after a try that loses: its smoothed points and its candidate. A run's
-  // meshes cannot be copied (see ep_run_reflex_steps()), but the extraction is deterministic: the
+  // meshes cannot be copied in general (see ep_take_run()), but the extraction is deterministic: the
   // same size gives the same mesh again, which then takes back its points and measures instead of
   // being smoothed and measured a second time.
   typedef typename boost::property_traits<typename boost::property_map<QuadMesh, CGAL::vertex_point_t>::type>::value_type
