@@ -7,9 +7,9 @@
 // each case (its own child process), and the ratio of the whole call to one factorisation +
 // solve of the input's own Laplacian measured in the same process. The weight searches are
 // then run once more on their own to count their maps, factorisations, back substitutions and
-// sweeps (the entry point's report counts the evaluations only), on linear models of superposed
-// basis solutions (the default) and with a map per evaluation (weight_search_superposition(false)),
-// and the chosen weights and objectives compared (up to 100k triangles). The corner method runs
+// sweeps (the entry point's report counts the evaluations only), at the defaults (above 20,000
+// faces on a simplified copy) and on the surface itself (weight_search_face_limit(0)), and the
+// chosen weights compared by their objective on the surface (up to 100k triangles). The corner method runs
 // both ways, its taggings at once (parallel_taggings, the default) and one after the other, in
 // the same process: wall and CPU seconds, the peak resident memory of each call, and whether the
 // outputs are identical.
@@ -42,20 +42,20 @@ namespace {
 
 void print_search(const char* what, const FQM::Star_weight_choice& w)
 {
-  std::printf("  search %s: %.3f s, %zu evaluations (%zu maps, %zu superpositions of %zu models), %zu factorisations, "
+  std::printf("  search %s: %.3f s on %zu faces, %zu evaluations (%zu maps, %zu superpositions of %zu models), %zu factorisations, "
               "%zu solves, %zu sweeps, objective %.9f, weights",
-              what, w.time, w.number_of_evaluations, w.number_of_maps, w.number_of_superpositions, w.number_of_models,
-              w.number_of_factorizations, w.number_of_solves, w.number_of_sweeps, w.objective);
+              what, w.time, w.number_of_search_faces, w.number_of_evaluations, w.number_of_maps, w.number_of_superpositions,
+              w.number_of_models, w.number_of_factorizations, w.number_of_solves, w.number_of_sweeps, w.objective);
   for(double x : w.weights) std::printf(" %.6f", x);
   std::printf("\n");
 }
 
-// Both searches: the default (linear models) and a map per evaluation; the largest relative
-// difference of the chosen weights, and the objectives' (positive: the models' choice is worse).
+// Both searches: the default and the search on the surface itself; the largest relative
+// difference of the chosen weights, and of the objectives each search reports (its own mesh's).
 void compare_searches(const char* what, const FQM::Star_weight_choice& a, const FQM::Star_weight_choice& b)
 {
   print_search(what, a);
-  print_search("  (a map per evaluation)", b);
+  print_search("  (on the surface itself)", b);
   double d = a.weights.size() == b.weights.size() ? 0 : 1;
   for(std::size_t i = 0; i < a.weights.size() && i < b.weights.size(); ++i)
     d = (std::max)(d, std::abs(a.weights[i] - b.weights[i]) / b.weights[i]);
@@ -145,18 +145,39 @@ void run_case(const std::string& method, double triangles, double quads)
     std::printf("  speed-up %.2f; outputs (mesh, kept tagging, candidates) %s\n", s.timings.total / t.total,
                 same ? "identical" : "DIFFERENT");
   }
-  // (the map-per-evaluation search takes about 30 maps per tagging: compared up to 100k triangles only)
+  // The default search (on a simplified copy above weight_search_face_limit faces) against the
+  // search on the surface itself, each judged by the objective of its weights' map on the surface.
+  // (The search on the surface at 1M triangles takes minutes: compared up to 100k triangles only.)
   if(mesh.number_of_faces() > 200000) return;
+  const auto on_surface = FQM::parameters::weight_search_face_limit(std::size_t(0));
   if(method == "corner") {
     for(int tagging : {0, 1}) {
       FQM::Partial_double_cover<Mesh> cover;
       if(FQM::make_partial_double_cover(mesh, r.feasibility, cover, FQM::parameters::tagging(tagging)) != FQM::Status::OK) continue;
-      compare_searches(tagging == 0 ? "tagging 0" : "tagging 1", FQM::choose_star_weights(cover),
-                       FQM::choose_star_weights(cover, FQM::parameters::weight_search_superposition(false)));
+      const auto a = FQM::choose_star_weights(cover), b = FQM::choose_star_weights(cover, on_surface);
+      compare_searches(tagging == 0 ? "tagging 0" : "tagging 1", a, b);
+      const auto objective = [&](const std::vector<double>& w) {
+        const auto star = FQM::make_metric_star_graph(cover, FQM::parameters::boundary_weights(w));
+        std::vector<FQM::Star_point> phi(cover.mesh().number_of_vertices());
+        FQM::compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi));
+        return FQM::evaluate_star_weight_objective(cover.mesh(), CGAL::make_property_map(phi));
+      };
+      std::printf("  objective on the surface: default search %.6f, search on the surface %.6f\n", objective(a.weights),
+                  objective(b.weights));
     }
-  } else
-    compare_searches("plain", FQM::choose_plain_star_weights(mesh, r.feasibility),
-                     FQM::choose_plain_star_weights(mesh, r.feasibility, FQM::parameters::weight_search_superposition(false)));
+  } else {
+    const auto a = FQM::choose_plain_star_weights(mesh, r.feasibility);
+    const auto b = FQM::choose_plain_star_weights(mesh, r.feasibility, on_surface);
+    compare_searches("plain", a, b);
+    const auto objective = [&](const std::vector<double>& w) {
+      const auto star = FQM::make_plain_metric_star_graph(r.feasibility, FQM::parameters::boundary_weights(w));
+      auto phi = get(CGAL::dynamic_vertex_property_t<FQM::Star_point>(), mesh);
+      FQM::compute_plain_harmonic_map(mesh, r.feasibility, star, phi);
+      return FQM::evaluate_star_weight_objective(mesh, phi);
+    };
+    std::printf("  objective on the surface: default search %.6f, search on the surface %.6f\n", objective(a.weights),
+                objective(b.weights));
+  }
 }
 
 } // namespace

@@ -1050,6 +1050,7 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   // equal weights, or the user's.
   std::vector<double> weights(cover.number_of_boundaries(), 1.);
   std::vector<Star_point> searched; // the search's map at the chosen weights, on the sheet
+  bool searched_on_copy = false;     // the search ran on a simplified copy of the sheet
   if(mode == Ep_weights::AUTOMATIC) {
     vis.stage_started(Stage::STAR_WEIGHTS, tagging);
     t = std::chrono::steady_clock::now();
@@ -1059,6 +1060,7 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
     if(!ep_record_weight_choice(w, seconds, run)) return;
     weights = w.weights;
     searched.swap(w.harmonic_map);
+    searched_on_copy = w.number_of_search_faces != std::size_t(faces(cover.sheet()).size());
   }
 
   // Step 4: the metric star graph, one edge per boundary of the cover.
@@ -1085,7 +1087,8 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   run.candidate.timings.harmonic_map = ep_seconds(t);
   vis.stage_finished(Stage::HARMONIC_MAP, tagging, run.candidate.timings.harmonic_map);
   if(!run.harmonic_map.ok()) return ep_fail(run, run.harmonic_map.status, "harmonic map", run.harmonic_map.message);
-  if(mode != Ep_weights::AUTOMATIC)
+  // (a search on a simplified copy gives the copy's objective: the ranking compares the surface's)
+  if(mode != Ep_weights::AUTOMATIC || searched_on_copy)
     run.candidate.objective = evaluate_star_weight_objective(cover.mesh(), CGAL::make_property_map(phi));
 
   // Step 6: the holomorphic quadratic differential: zeros, critical graph, cylinders.
@@ -1296,7 +1299,8 @@ void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<Triangl
   run.candidate.timings.harmonic_map = ep_seconds(t);
   vis.stage_finished(Stage::HARMONIC_MAP, -1, run.candidate.timings.harmonic_map);
   if(!run.harmonic_map.ok()) return ep_fail(run, run.harmonic_map.status, "harmonic map", run.harmonic_map.message);
-  if(mode != Ep_weights::AUTOMATIC) run.candidate.objective = evaluate_star_weight_objective(tm, phi, np);
+  if(mode != Ep_weights::AUTOMATIC || automatic->number_of_search_faces != std::size_t(faces(tm).size()))
+    run.candidate.objective = evaluate_star_weight_objective(tm, phi, np);
 
   // Step 6: the holomorphic quadratic differential.
   vis.stage_started(Stage::FOLIATION, -1);

@@ -16,6 +16,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -591,4 +592,112 @@ BOOST_AUTO_TEST_CASE(vertex_sizing_map_through_the_entry_points)
 {
   check_vertex_sizing_map_entry_point<Surface_mesh>("Surface_mesh");
   check_vertex_sizing_map_entry_point<fqm_test::Polyhedron>("Polyhedron_3");
+}
+
+// Large surfaces: the search on a simplified copy (`weight_search_face_limit`), forced here on
+// a plate of about 5,000 faces with a limit of 1500. The copy is a triangle mesh of the surface's
+// topology (Euler characteristic 2 - number of boundaries) with about the limit's faces, and
+// keeps the surface's border exactly: the same border vertices at the same places with the
+// same Dirichlet legs, each its own representative; no interior vertex of the copy is fixed.
+// The weights it chooses give, on the surface itself, an objective within 2% of that of the
+// search on the surface; its map carried to the surface starts the final map, which converges
+// to the map of a cold start (the minimiser is unique) with fewer factorisations. On a
+// Surface_mesh and a Polyhedron_3 of the same soup the copies, hence the weights, are the same.
+BOOST_AUTO_TEST_CASE(search_on_a_simplified_copy)
+{
+  typedef fqm_test::Polyhedron Polyhedron;
+  typedef FQM::internal::Sw_proxy::Mesh Copy;
+  const std::size_t limit = 1500;
+  const Surface_mesh p = fqm_test::to_mesh<Surface_mesh>(two_holes());
+  const auto prep = FQM::analyze_plain_foliation_feasibility(p);
+  BOOST_REQUIRE(prep.ok());
+  BOOST_REQUIRE_EQUAL(prep.boundary_loops.size(), 3u);
+  BOOST_REQUIRE_GT(p.number_of_faces(), 3 * limit);
+
+  // the copy itself
+  const auto fixed = FQM::internal::plain_fixed_map(p, prep);
+  FQM::internal::Sw_proxy X;
+  BOOST_REQUIRE(FQM::internal::sw_make_proxy(p, get(CGAL::vertex_point, p),
+                                             [&](Surface_mesh::Vertex_index v) { return get(fixed, v); },
+                                             [](Surface_mesh::Vertex_index) { return false; }, limit, X));
+  const Copy& c = X.mesh;
+  BOOST_TEST_MESSAGE("copy: " << c.number_of_faces() << " faces of " << p.number_of_faces());
+  BOOST_CHECK_LE(c.number_of_faces(), limit + limit / 5);
+  BOOST_CHECK_GE(c.number_of_faces(), limit / 2);
+  BOOST_CHECK_EQUAL(long(c.number_of_vertices()) - long(c.number_of_edges()) + long(c.number_of_faces()), 2 - 3);
+  BOOST_CHECK(CGAL::is_triangle_mesh(c));
+  std::map<std::array<double, 3>, int> border_of_surface, border_of_copy;
+  std::vector<Copy::Vertex_index> copy_vertex(X.fixed.size());
+  for(Copy::Vertex_index v : c.vertices()) {
+    copy_vertex[X.index[v]] = v;
+    const auto& q = c.point(v);
+    if(c.is_border(v)) border_of_copy[{{q.x(), q.y(), q.z()}}] = X.fixed[X.index[v]];
+    else BOOST_CHECK_EQUAL(X.fixed[X.index[v]], -1);
+  }
+  std::size_t i = 0;
+  for(Surface_mesh::Vertex_index v : p.vertices()) {
+    const auto& q = p.point(v);
+    if(p.is_border(v)) {
+      border_of_surface[{{q.x(), q.y(), q.z()}}] = get(fixed, v);
+      BOOST_CHECK(c.point(copy_vertex[X.representative[i]]) == q);
+    }
+    ++i;
+  }
+  BOOST_CHECK(border_of_surface == border_of_copy);
+
+  // the search on it, against the search on the surface
+  const auto full = FQM::choose_plain_star_weights(p, prep, FQMP::weight_search_face_limit(std::size_t(0)));
+  const auto on_copy = FQM::choose_plain_star_weights(p, prep, FQMP::weight_search_face_limit(limit));
+  BOOST_REQUIRE_MESSAGE(full.ok() && on_copy.ok(), full.message << " / " << on_copy.message);
+  BOOST_CHECK_EQUAL(full.number_of_search_faces, p.number_of_faces());
+  BOOST_CHECK_EQUAL(on_copy.number_of_search_faces, c.number_of_faces());
+  const double f_full = plain_objective(p, prep, full.weights), f_copy = plain_objective(p, prep, on_copy.weights);
+  BOOST_TEST_MESSAGE("objective on the surface: weights of the surface's search " << f_full << ", of the copy's "
+                     << f_copy << " (" << on_copy.number_of_maps << " maps on " << on_copy.number_of_search_faces
+                     << " faces, " << on_copy.time << " s; surface " << full.time << " s)");
+  BOOST_CHECK_LE(f_copy, 1.02 * f_full);
+
+  // the carried map as the final map's start
+  BOOST_REQUIRE_EQUAL(on_copy.harmonic_map.size(), p.number_of_vertices());
+  const auto star = FQM::make_plain_metric_star_graph(prep, FQMP::boundary_weights(on_copy.weights));
+  auto start = get(CGAL::dynamic_vertex_property_t<Star_point>(), p);
+  i = 0;
+  for(auto v : vertices(p)) put(start, v, on_copy.harmonic_map[i++]);
+  auto cold = get(CGAL::dynamic_vertex_property_t<Star_point>(), p);
+  auto warm = get(CGAL::dynamic_vertex_property_t<Star_point>(), p);
+  const auto rc = FQM::compute_plain_harmonic_map(p, prep, star, cold);
+  const auto rw = FQM::compute_plain_harmonic_map(p, prep, star, warm, FQMP::initial_harmonic_map(start));
+  BOOST_REQUIRE(rc.ok() && rw.ok());
+  BOOST_TEST_MESSAGE("final map: " << rc.factorizations << " factorisations cold, " << rw.factorizations << " warm");
+  BOOST_CHECK_LT(rw.factorizations, rc.factorizations);
+  double largest = 0;
+  for(auto v : vertices(p)) {
+    const Star_point a = get(cold, v), b = get(warm, v);
+    const double ta = a.is_center() ? 0 : a.t, tb = b.is_center() ? 0 : b.t;
+    if(ta > 1e-6 || tb > 1e-6) BOOST_CHECK_EQUAL(a.edge, b.edge);
+    largest = (std::max)(largest, std::abs(ta - tb));
+  }
+  BOOST_CHECK_SMALL(largest, 1e-8);
+
+  // the corner-preserving search, on both mesh types
+  const Polyhedron ph = fqm_test::to_mesh<Polyhedron>(two_holes());
+  const auto screp = FQM::analyze_corner_preserving_feasibility(p);
+  const auto pcrep = FQM::analyze_corner_preserving_feasibility(ph);
+  BOOST_REQUIRE(screp.ok() && pcrep.ok());
+  FQM::Partial_double_cover<Surface_mesh> scover;
+  FQM::Partial_double_cover<Polyhedron> pcover;
+  BOOST_REQUIRE(FQM::make_partial_double_cover(p, screp, scover) == FQM::Status::OK);
+  BOOST_REQUIRE(FQM::make_partial_double_cover(ph, pcrep, pcover) == FQM::Status::OK);
+  const auto sw = FQM::choose_star_weights(scover, FQMP::weight_search_face_limit(limit));
+  const auto pw = FQM::choose_star_weights(pcover, FQMP::weight_search_face_limit(limit));
+  BOOST_REQUIRE_MESSAGE(sw.ok() && pw.ok(), sw.message << " / " << pw.message);
+  BOOST_CHECK_LT(sw.number_of_search_faces, scover.sheet().number_of_faces());
+  BOOST_CHECK_EQUAL(sw.number_of_search_faces, pw.number_of_search_faces);
+  BOOST_REQUIRE_EQUAL(sw.weights.size(), pw.weights.size());
+  for(std::size_t k = 0; k < sw.weights.size(); ++k) BOOST_CHECK_CLOSE(sw.weights[k], pw.weights[k], 1e-9);
+  const auto sfull = FQM::choose_star_weights(scover, FQMP::weight_search_face_limit(std::size_t(0)));
+  BOOST_REQUIRE(sfull.ok());
+  const double g_full = cover_objective(scover, sfull.weights), g_copy = cover_objective(scover, sw.weights);
+  BOOST_TEST_MESSAGE("corner, tagging 0, objective on the cover: surface's search " << g_full << ", copy's " << g_copy);
+  BOOST_CHECK_LE(g_copy, 1.02 * g_full);
 }

@@ -10,6 +10,7 @@
 #include <CGAL/Foliation_quad_meshing/feasibility.h>
 #include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
 #include <CGAL/Foliation_quad_meshing/internal/star_weights_objective.h>
+#include <CGAL/Foliation_quad_meshing/internal/star_weights_proxy.h>
 #include <CGAL/Foliation_quad_meshing/metric_star_graph.h>
 #include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
@@ -40,6 +41,7 @@ enum weight_search_tolerance_t { weight_search_tolerance };
 enum weight_scan_points_t { weight_scan_points };
 enum automatic_star_weights_t { automatic_star_weights };
 enum weight_search_superposition_t { weight_search_superposition };
+enum weight_search_face_limit_t { weight_search_face_limit };
 } // namespace fqm_np
 
 namespace parameters {
@@ -50,6 +52,7 @@ CGAL_FQM_ADD_NAMED_PARAMETER(weight_search_tolerance, weight_search_tolerance)
 CGAL_FQM_ADD_NAMED_PARAMETER(weight_scan_points, weight_scan_points)
 CGAL_FQM_ADD_NAMED_PARAMETER(automatic_star_weights, automatic_star_weights)
 CGAL_FQM_ADD_NAMED_PARAMETER(weight_search_superposition, weight_search_superposition)
+CGAL_FQM_ADD_NAMED_PARAMETER(weight_search_face_limit, weight_search_face_limit)
 #endif
 } // namespace parameters
 
@@ -113,6 +116,25 @@ CGAL_FQM_ADD_NAMED_PARAMETER(weight_search_superposition, weight_search_superpos
   with at most 12 factorisations (a map still unconverged then is ranked as it is); no quad
   extraction. A star with two legs costs one evaluation: the weights only scale the map, so the
   objective does not depend on them.
+
+  <b>Large surfaces: the search on a simplified copy.</b> The weights depend on the shape of the
+  domain and of its boundaries, not on how finely it is triangulated, while a map's cost grows
+  faster than the number of faces. So when the surface being foliated has more than
+  `weight_search_face_limit` faces (default `20000`; `0`: never) and at least three boundaries,
+  the search runs on a copy of it in double precision whose interior edges are collapsed
+  (`CGAL::Surface_mesh_simplification::edge_collapse()`, shortest edges first, midpoint placement,
+  no collapse that turns a face's normal by more than 90 degrees) down to about that many faces.
+  Every border edge is constrained, so the copy has the surface's own border: the same vertices
+  at the same places, the same Dirichlet legs, glued segments and corners; only the interior is
+  coarser. The copy's vertices are spatially sorted first (the collapses then touch nearby
+  memory). The chosen weights are then used on the surface itself: `objective` and
+  `equal_weights_objective` are the copy's (the entry points rank their candidates by the
+  objective of the final map on the surface), `number_of_search_faces` gives the copy's size,
+  and `harmonic_map` is the copy's map carried to the surface, each vertex taking the value of
+  the copy's vertex it was collapsed into: a start from which the final map needs about half the
+  factorisations of a start from the harmonic measure. The map on the surface is unique, so
+  the start changes its cost only. If no copy can be made with the border intact the search runs
+  on the surface. Measured: see the benchmark notes (issue 13).
 */
 struct Star_weight_choice
 {
@@ -151,12 +173,16 @@ struct Star_weight_choice
   /// the exact one-vertex (Gauss-Seidel) sweeps over all evaluations
   std::size_t number_of_sweeps = 0;
   /// the harmonic map at the chosen weights, the one the search solved there (to its tolerance
-  /// `1e-7`), at the vertices of the surface foliated in the order of `vertices()`: the cover's
-  /// sheet (`cover.sheet()`) or the input mesh; empty if the search failed. The entry points pass
+  /// `1e-7`; on a simplified copy, that copy's map carried to the surface), at the vertices of
+  /// the surface foliated in the order of `vertices()`: the cover's sheet (`cover.sheet()`) or
+  /// the input mesh; empty if the search failed. The entry points pass
   /// it as `initial_harmonic_map` to the final map at these weights, which then starts converged
-  /// to the search's tolerance.
+  /// to the search's tolerance (from the copy's map: close to it).
   std::vector<Star_point> harmonic_map;
-  /// seconds spent
+  /// the number of faces of the mesh the search ran on: the surface's, or that of its simplified
+  /// copy (see "Large surfaces" above)
+  std::size_t number_of_search_faces = 0;
+  /// seconds spent (with the simplified copy's construction)
   double time = 0;
   /// `true` iff `status == Status::OK`
   bool ok() const { return status == Status::OK; }
@@ -586,6 +612,55 @@ private:
   std::vector<std::pair<std::size_t, Eigen::VectorXd> > basis_; // (orbit root, x_o) for label_
 };
 
+// The search on the simplified copy of a surface `S` with more than `weight_search_face_limit`
+// faces and at least three boundaries (see Star_weight_choice, "Large surfaces"): `fixed_of(v)`
+// and `restricted_of(v)` give the problem's data at vertex `v` of `S`, `SurfacePoint` is the
+// point type of the sizing field. False if the search is to run on `S` itself (small, or no copy
+// with the border intact); true with `c` its result otherwise.
+template <typename SurfacePoint, typename SurfaceMesh, typename PointMap, typename FixedOf, typename RestrictedOf,
+          typename NamedParameters>
+bool sw_search_on_proxy(const SurfaceMesh& S, PointMap vpm, FixedOf fixed_of, RestrictedOf restricted_of,
+                        const std::vector<std::size_t>& partner, const std::vector<bool>& hole,
+                        const NamedParameters& np, Star_weight_choice& c)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const std::size_t limit =
+    std::size_t(choose_parameter(get_parameter(np, fqm_np::weight_search_face_limit), std::size_t(20000)));
+  if(limit == 0 || partner.size() <= 2 || std::size_t(faces(S).size()) <= limit) return false;
+  const auto t0 = std::chrono::steady_clock::now();
+  Sw_proxy X;
+  if(!sw_make_proxy(S, vpm, fixed_of, restricted_of, limit, X)) return false;
+  Reusable_star_map_problem<Harmonic_map_solver_traits<NamedParameters> > R;
+  R.P.fixed = X.fixed;
+  R.P.restricted = X.restricted;
+  std::vector<Weighted_edge> edges = intrinsic_delaunay_weights(X.mesh, CGAL::parameters::vertex_index_map(X.index), R.flips);
+  R.set_graph(X.fixed.size(), edges, np, t0);
+  Sw_geometry G = sw_geometry(X.mesh, X.mesh.points(), [&](Sw_proxy::Mesh::Vertex_index v) { return X.index[v]; });
+  const Step_outcome sized = sw_apply_sizing_field<SurfacePoint>(G, np);
+  if(!sized.ok()) {
+    c.status = sized.status;
+    c.message = sized.message;
+    return true;
+  }
+  Sw_evaluator<Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(R, G, partner, sw_map_tolerance, np);
+  c = evaluate.record(sw_search(partner, hole, sw_options(np), std::ref(evaluate), evaluate.model(),
+                                [&] { evaluate.model_best_map(); }));
+  // the copy's map at the chosen weights carried to the surface (each vertex takes the value of the
+  // copy's vertex it was collapsed into): a start for the final map on the surface
+  if(c.harmonic_map.size() == X.fixed.size()) {
+    std::vector<Star_point> on_copy;
+    on_copy.swap(c.harmonic_map);
+    c.harmonic_map.reserve(X.representative.size());
+    for(std::size_t r : X.representative) c.harmonic_map.push_back(on_copy[r]);
+  } else
+    c.harmonic_map.clear();
+  c.number_of_search_faces = X.mesh.number_of_faces();
+  c.message += ", on a simplified copy of " + std::to_string(c.number_of_search_faces) + " faces";
+  c.time = seconds_since(t0);
+  return true;
+}
+
 } // namespace internal
 
 /*!
@@ -632,6 +707,13 @@ private:
       \cgalParamType{`double`}
       \cgalParamDefault{`0.35`}
     \cgalParamNEnd
+    \cgalParamNBegin{weight_search_face_limit}
+      \cgalParamDescription{above this many faces of the surface being foliated, the search runs on a simplified copy of
+        about this many faces with the surface's own border (see `Star_weight_choice`, "Large surfaces"); `0`: always on
+        the surface itself}
+      \cgalParamType{`std::size_t`}
+      \cgalParamDefault{`20000`}
+    \cgalParamNEnd
   \cgalNamedParamsEnd
   \return the choice; its objective is never larger than the equal-weight objective
 */
@@ -648,10 +730,20 @@ Star_weight_choice choose_star_weights(const Partial_double_cover<TriangleMesh, 
     c.message = "the partial double cover is not usable: " + cover.message();
     return c;
   }
+  std::vector<bool> hole(partner.size(), false);
+  for(std::size_t i = 0; i < partner.size(); ++i)
+    hole[i] = cover.boundaries()[i].kind == Partial_double_cover<TriangleMesh, GeomTraits>::Boundary_kind::CORNER_FREE_LOOP;
+  typedef typename std::decay_t<decltype(S)>::Point Sheet_point;
+  Star_weight_choice on_copy;
+  if(internal::sw_search_on_proxy<Sheet_point>(
+       S, get(CGAL::vertex_point, S), [&](Vertex v) { return cover.sheet_boundary_of(v); },
+       [&](Vertex v) { return cover.sheet_boundary_of(v) < 0 && cover.is_glued_sheet_vertex(v); }, partner, hole, np,
+       on_copy))
+    return on_copy;
   internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > R;
   internal::build_one_sheet_problem(cover, np, R);
   internal::Sw_geometry G = internal::sw_geometry(S, get(CGAL::vertex_point, S), [](Vertex v) { return std::size_t(v); });
-  const internal::Step_outcome sized = internal::sw_apply_sizing_field<typename std::decay_t<decltype(S)>::Point>(G, np);
+  const internal::Step_outcome sized = internal::sw_apply_sizing_field<Sheet_point>(G, np);
   if(!sized.ok()) {
     Star_weight_choice c;
     c.status = sized.status;
@@ -660,11 +752,10 @@ Star_weight_choice choose_star_weights(const Partial_double_cover<TriangleMesh, 
   }
   internal::Sw_evaluator<internal::Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(
     R, G, partner, internal::sw_map_tolerance, np);
-  std::vector<bool> hole(partner.size(), false);
-  for(std::size_t i = 0; i < partner.size(); ++i)
-    hole[i] = cover.boundaries()[i].kind == Partial_double_cover<TriangleMesh, GeomTraits>::Boundary_kind::CORNER_FREE_LOOP;
-  return evaluate.record(internal::sw_search(partner, hole, internal::sw_options(np), std::ref(evaluate), evaluate.model(),
+  Star_weight_choice c = evaluate.record(internal::sw_search(partner, hole, internal::sw_options(np), std::ref(evaluate), evaluate.model(),
                                              [&] { evaluate.model_best_map(); }));
+  c.number_of_search_faces = std::size_t(faces(S).size());
+  return c;
 }
 
 /*!
@@ -689,10 +780,20 @@ Star_weight_choice choose_plain_star_weights(const TriangleMesh& tm, const Feasi
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   std::vector<std::size_t> partner(report.boundary_loops.size());
   for(std::size_t i = 0; i < partner.size(); ++i) partner[i] = i;
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
+  typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
+  const auto fixed = internal::plain_fixed_map(tm, report);
+  const auto restricted = choose_parameter(get_parameter(np, fqm_np::invariant_legs_only_map),
+                                           CGAL::Constant_property_map<vertex_descriptor, bool>(false));
+  const std::vector<bool> hole(partner.size(), true);
+  Star_weight_choice on_copy;
+  if(internal::sw_search_on_proxy<Point>(
+       tm, vpm, [&](vertex_descriptor v) { return get(fixed, v); }, [&](vertex_descriptor v) { return get(restricted, v); },
+       partner, hole, np, on_copy))
+    return on_copy;
   internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > R;
   std::vector<vertex_descriptor> vd;
-  const internal::Step_outcome built =
-    internal::build_graph_valued_problem(tm, partner.size(), internal::plain_fixed_map(tm, report), np, vd, R);
+  const internal::Step_outcome built = internal::build_graph_valued_problem(tm, partner.size(), fixed, np, vd, R);
   if(!built.ok()) {
     Star_weight_choice c;
     c.status = built.status;
@@ -701,10 +802,8 @@ Star_weight_choice choose_plain_star_weights(const TriangleMesh& tm, const Feasi
   }
   auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
   for(std::size_t i = 0; i < vd.size(); ++i) put(index, vd[i], i);
-  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
   internal::Sw_geometry G = internal::sw_geometry(tm, vpm, [&](vertex_descriptor v) { return get(index, v); });
-  const internal::Step_outcome sized =
-    internal::sw_apply_sizing_field<typename boost::property_traits<decltype(vpm)>::value_type>(G, np);
+  const internal::Step_outcome sized = internal::sw_apply_sizing_field<Point>(G, np);
   if(!sized.ok()) {
     Star_weight_choice c;
     c.status = sized.status;
@@ -713,9 +812,10 @@ Star_weight_choice choose_plain_star_weights(const TriangleMesh& tm, const Feasi
   }
   internal::Sw_evaluator<internal::Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(
     R, G, partner, internal::sw_map_tolerance, np);
-  return evaluate.record(
-    internal::sw_search(partner, std::vector<bool>(partner.size(), true), internal::sw_options(np), std::ref(evaluate),
-                        evaluate.model(), [&] { evaluate.model_best_map(); }));
+  Star_weight_choice c = evaluate.record(internal::sw_search(partner, hole, internal::sw_options(np), std::ref(evaluate),
+                                                             evaluate.model(), [&] { evaluate.model_best_map(); }));
+  c.number_of_search_faces = std::size_t(faces(tm).size());
+  return c;
 }
 
 } // namespace Foliation_quad_meshing

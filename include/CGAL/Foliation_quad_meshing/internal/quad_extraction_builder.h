@@ -116,7 +116,8 @@ public:
     if(!e.ok()) return e;
     t0 = std::chrono::steady_clock::now();
     e = build();
-    if(e.message == layers_not_mergeable) {
+    if(layers_not_merged) {
+      layers_not_merged = false;
       // identifying the two sides of the thin layers does not give a manifold: one row each
       for(std::size_t& r : rows) r = (std::max)(r, std::size_t(1));
       num.rows = rows;
@@ -168,7 +169,7 @@ private:
   std::vector<double> cylinder_step;       // local steps: the flat step of each cylinder
   std::vector<double> column_density;      // local steps: the columns per flat length of each critical edge
   Indexed_union_find zuf;                  // clusters of zeros, each represented by its smallest zero
-  static constexpr const char* layers_not_mergeable = "merged layers make a non-manifold mesh";
+  bool layers_not_merged = false;          // build() failed at merging the thin layers (run() retries)
 
   // every step of the extraction fails with the status quad_extraction() reports for it
   static Step_outcome failure(std::string message)
@@ -1271,7 +1272,10 @@ private:
         }
       nums->time_placement += qx_seconds(tp);
     }
-    if(!layer_merges.empty() && !merge_layers()) return failure(layers_not_mergeable);
+    if(!layer_merges.empty() && !merge_layers()) {
+      layers_not_merged = true;
+      return failure("merged layers make a non-manifold mesh");
+    }
     out->points.reserve(nodes.size());
     for(const Node& v : nodes) {
       out->points.push_back(v.p);

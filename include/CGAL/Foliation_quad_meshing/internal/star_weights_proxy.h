@@ -1,0 +1,198 @@
+// Copyright (c) 2026 The Foliation_quad_meshing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The simplified copy of the surface being foliated on which the star-weight search runs when the
+// surface is large (user manual, section "Automatic star weights"; benchmark notes, "Weight
+// search on a simplified copy").
+
+#ifndef CGAL_FOLIATION_QUAD_MESHING_INTERNAL_STAR_WEIGHTS_PROXY_H
+#define CGAL_FOLIATION_QUAD_MESHING_INTERNAL_STAR_WEIGHTS_PROXY_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Constrained_placement.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Edge_length_cost.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Midpoint_placement.h>
+#include <CGAL/Surface_mesh_simplification/Edge_collapse_visitor_base.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <CGAL/Foliation_quad_meshing/internal/indexed_union_find.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/property_map.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/spatial_sort.h>
+
+#include <algorithm>
+#include <array>
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Foliation_quad_meshing {
+namespace internal {
+
+// The copy, in double precision whatever the surface's kernel (the search only needs the
+// objective's double geometry and a Laplacian). Its live vertices are numbered 0..n-1 by
+// `index` (the removed ones stay in the mesh as garbage: `representative` refers to them while
+// it is built); per vertex the Dirichlet leg (-1: free) and the swap-invariance restriction.
+struct Sw_proxy
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+  typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
+  Mesh mesh;
+  Mesh::Property_map<Mesh::Vertex_index, std::size_t> index;
+  std::vector<int> fixed;
+  std::vector<char> restricted;
+  // per vertex of the surface (in the order of its vertices()), the index of the copy's vertex it
+  // was collapsed into (or that is itself)
+  std::vector<std::size_t> representative;
+};
+
+// An edge collapse keeps the target of the halfedge collapsed and moves it to the placement, so
+// when the source is the border vertex (the constrained placement puts the result there) the
+// kept vertex takes over the source's data. Each removed vertex records the vertex it went into.
+template <typename FixedMap, typename RestrictedMap, typename OriginMap>
+struct Sw_proxy_collapse_visitor : CGAL::Surface_mesh_simplification::Edge_collapse_visitor_base<Sw_proxy::Mesh>
+{
+  typedef Sw_proxy::Mesh Mesh;
+  FixedMap fixed;
+  RestrictedMap restricted;
+  OriginMap origin;
+  Indexed_union_find* merged; // each set: the vertices collapsed into its representative
+  Mesh::Vertex_index v0, v1;
+
+  Sw_proxy_collapse_visitor(FixedMap f, RestrictedMap r, OriginMap o, Indexed_union_find& u)
+    : fixed(f), restricted(r), origin(o), merged(&u)
+  {}
+
+  template <typename Profile, typename Point>
+  void OnCollapsing(const Profile& profile, const Point&)
+  {
+    v0 = profile.v0();
+    v1 = profile.v1();
+  }
+
+  template <typename Profile>
+  void OnCollapsed(const Profile& profile, const Mesh::Vertex_index& kept)
+  {
+    const Mesh::Vertex_index removed = kept == v0 ? v1 : v0;
+    merged->join(std::size_t(removed), std::size_t(kept));
+    const Mesh::Point& p = profile.surface_mesh().point(kept);
+    if(p == origin[removed] && p != origin[kept]) { // the kept vertex went to the removed border vertex
+      fixed[kept] = fixed[removed];
+      restricted[kept] = restricted[removed];
+      origin[kept] = origin[removed];
+    }
+  }
+};
+
+// Copies `S` (points `vpm`) and collapses its interior edges, shortest first, until about
+// `target_faces` faces are left. Every border edge is constrained, so the border (its vertices,
+// their positions and their boundary data) is the surface's own: the Dirichlet data, the glued
+// segments and the corners of the problem are unchanged, only the interior is coarser.
+// `fixed_of(v)` and `restricted_of(v)` are the data of vertex `v` of `S`. False, and no proxy,
+// if a vertex off the border carries data, or if the border did not survive as it was (the
+// search then runs on `S`).
+template <typename SurfaceMesh, typename PointMap, typename FixedOf, typename RestrictedOf>
+bool sw_make_proxy(const SurfaceMesh& S, PointMap vpm, FixedOf fixed_of, RestrictedOf restricted_of,
+                   std::size_t target_faces, Sw_proxy& out)
+{
+  namespace SMS = CGAL::Surface_mesh_simplification;
+  typedef Sw_proxy::Mesh Mesh;
+  typedef typename boost::graph_traits<SurfaceMesh>::vertex_descriptor vertex_descriptor;
+  Mesh& m = out.mesh;
+  m.clear();
+  auto fixed = m.add_property_map<Mesh::Vertex_index, int>("v:fqm_fixed", -1).first;
+  auto restricted = m.add_property_map<Mesh::Vertex_index, bool>("v:fqm_restricted", false).first;
+  auto origin = m.add_property_map<Mesh::Vertex_index, Mesh::Point>("v:fqm_origin").first;
+  // The copy's vertices in Hilbert order and its faces by their first vertex: the collapses touch
+  // neighbourhoods, and at 1M faces in the input's order the simplification took twice as long.
+  std::vector<vertex_descriptor> source;
+  std::vector<Mesh::Point> points;
+  for(vertex_descriptor v : vertices(S)) {
+    const auto& p = get(vpm, v);
+    source.push_back(v);
+    points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  std::vector<std::size_t> order(source.size());
+  for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  CGAL::spatial_sort(order.begin(), order.end(),
+                     CGAL::Spatial_sort_traits_adapter_3<Sw_proxy::Kernel, decltype(CGAL::make_property_map(points))>(
+                       CGAL::make_property_map(points)));
+  auto proxy_of = get(CGAL::dynamic_vertex_property_t<std::size_t>(), S);
+  std::vector<std::size_t> proxy_of_source(source.size());
+  std::size_t border_vertices = 0;
+  for(std::size_t i : order) {
+    const vertex_descriptor v = source[i];
+    const Mesh::Vertex_index w = m.add_vertex(points[i]);
+    put(proxy_of, v, std::size_t(w));
+    proxy_of_source[i] = std::size_t(w);
+    put(origin, w, points[i]);
+    put(fixed, w, int(fixed_of(v)));
+    put(restricted, w, bool(restricted_of(v)));
+    const bool border = CGAL::is_border(v, S) != boost::none;
+    if(!border && (fixed[w] >= 0 || restricted[w])) return false;
+    if(border) ++border_vertices;
+  }
+  std::vector<std::array<std::size_t, 3> > triangles;
+  for(auto f : faces(S)) {
+    std::array<std::size_t, 3> t;
+    std::size_t k = 0;
+    for(vertex_descriptor v : vertices_around_face(halfedge(f, S), S)) {
+      if(k == 3) return false;
+      t[k++] = get(proxy_of, v);
+    }
+    if(k != 3) return false;
+    triangles.push_back(t);
+  }
+  std::sort(triangles.begin(), triangles.end(), [](const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b) {
+    return (std::min)({a[0], a[1], a[2]}) < (std::min)({b[0], b[1], b[2]});
+  });
+  for(const auto& t : triangles)
+    if(m.add_face(Mesh::Vertex_index(Mesh::size_type(t[0])), Mesh::Vertex_index(Mesh::size_type(t[1])),
+                  Mesh::Vertex_index(Mesh::size_type(t[2]))) == Mesh::null_face())
+      return false;
+  auto constrained = m.add_property_map<Mesh::Edge_index, bool>("e:fqm_border", false).first;
+  for(Mesh::Edge_index e : m.edges()) constrained[e] = m.is_border(e);
+  // (the collapses that would fold a face over its neighbours are refused by edge_collapse() itself)
+  typedef SMS::Constrained_placement<SMS::Midpoint_placement<Mesh>, decltype(constrained)> Placement;
+  const std::size_t copied = m.number_of_vertices();
+  Indexed_union_find merged(copied);
+  // (a triangle mesh has about 3/2 edges per face)
+  SMS::Count_stop_predicate<Mesh> stop(target_faces + target_faces / 2);
+  SMS::edge_collapse(m, stop,
+                     CGAL::parameters::edge_is_constrained_map(constrained)
+                       .get_cost(SMS::Edge_length_cost<Mesh>())
+                       .get_placement(Placement(constrained))
+                       .visitor(Sw_proxy_collapse_visitor<decltype(fixed), decltype(restricted), decltype(origin)>(
+                         fixed, restricted, origin, merged)));
+  // check that every border vertex survived with its own data, at its own place
+  out.index = m.add_property_map<Mesh::Vertex_index, std::size_t>("v:fqm_index", 0).first;
+  std::size_t n = 0, kept_border = 0;
+  for(Mesh::Vertex_index v : m.vertices()) {
+    out.index[v] = n++;
+    if(m.is_border(v)) {
+      if(m.point(v) != origin[v]) return false;
+      ++kept_border;
+    } else if(fixed[v] >= 0 || restricted[v])
+      return false;
+  }
+  if(kept_border != border_vertices) return false;
+  out.fixed.assign(n, -1);
+  out.restricted.assign(n, 0);
+  for(Mesh::Vertex_index v : m.vertices()) {
+    out.fixed[out.index[v]] = fixed[v];
+    out.restricted[out.index[v]] = restricted[v] ? 1 : 0;
+  }
+  out.representative.resize(copied);
+  for(std::size_t i = 0; i < out.representative.size(); ++i)
+    out.representative[i] = out.index[Mesh::Vertex_index(Mesh::size_type(merged.find(proxy_of_source[i])))];
+  return true;
+}
+
+} // namespace internal
+} // namespace Foliation_quad_meshing
+} // namespace CGAL
+
+#endif // CGAL_FOLIATION_QUAD_MESHING_INTERNAL_STAR_WEIGHTS_PROXY_H
