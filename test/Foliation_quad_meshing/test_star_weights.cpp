@@ -61,6 +61,50 @@ double cover_objective(const FQM::Partial_double_cover<Surface_mesh>& cover, con
     cover.mesh(), FQM::internal::Vector_vertex_map<Vertex, Star_point>{&phi});
 }
 
+// The plain problem's simplified copy of `m` at `limit` faces, checked: a triangle mesh of the
+// surface's topology (Euler characteristic 2 - number of loops) with about `limit` faces, with
+// the surface's border exactly (the same border vertices at the same places with the same
+// Dirichlet legs, each its own representative) and no fixed interior vertex.
+template <typename Mesh>
+void check_plain_copy(const std::string& what, const Mesh& m, const FQM::Feasibility_report<Mesh>& rep, std::size_t limit)
+{
+  typedef FQM::internal::Sw_proxy::Mesh Copy;
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  BOOST_TEST_INFO(what);
+  const auto fixed = FQM::internal::plain_fixed_map(m, rep);
+  const auto vpm = get(CGAL::vertex_point, m);
+  std::vector<int> fixed_data;
+  for(vertex_descriptor v : vertices(m)) fixed_data.push_back(get(fixed, v));
+  FQM::internal::Sw_proxy X;
+  BOOST_REQUIRE(FQM::internal::sw_make_proxy(m, vpm, fixed_data, std::vector<char>(fixed_data.size(), 0), limit, X));
+  const Copy& c = X.mesh;
+  BOOST_TEST_MESSAGE(what << ": copy of " << c.number_of_faces() << " faces of " << num_faces(m));
+  BOOST_CHECK_LE(c.number_of_faces(), limit + limit / 5);
+  BOOST_CHECK_GE(c.number_of_faces(), limit / 2);
+  BOOST_CHECK_EQUAL(long(c.number_of_vertices()) - long(c.number_of_edges()) + long(c.number_of_faces()),
+                    2 - long(rep.boundary_loops.size()));
+  BOOST_CHECK(CGAL::is_triangle_mesh(c));
+  std::map<std::array<double, 3>, int> border_of_surface, border_of_copy;
+  std::vector<Copy::Vertex_index> copy_vertex(X.fixed.size());
+  for(Copy::Vertex_index v : c.vertices()) {
+    copy_vertex[X.index[v]] = v;
+    const auto& q = c.point(v);
+    if(c.is_border(v)) border_of_copy[{{q.x(), q.y(), q.z()}}] = X.fixed[X.index[v]];
+    else BOOST_CHECK_EQUAL(X.fixed[X.index[v]], -1);
+  }
+  std::size_t i = 0;
+  for(vertex_descriptor v : vertices(m)) {
+    const auto& q = get(vpm, v);
+    if(CGAL::is_border(v, m) != boost::none) {
+      border_of_surface[{{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}}] = get(fixed, v);
+      const auto& r = c.point(copy_vertex[X.representative[i]]);
+      BOOST_CHECK(r.x() == CGAL::to_double(q.x()) && r.y() == CGAL::to_double(q.y()) && r.z() == CGAL::to_double(q.z()));
+    }
+    ++i;
+  }
+  BOOST_CHECK(border_of_surface == border_of_copy);
+}
+
 } // namespace
 
 // Annulus r1 < r < r2, plain method: f = (w1 + w2) log(r2/r)/log(r2/r1) - w2, so
@@ -614,36 +658,14 @@ BOOST_AUTO_TEST_CASE(search_on_a_simplified_copy)
   BOOST_REQUIRE_EQUAL(prep.boundary_loops.size(), 3u);
   BOOST_REQUIRE_GT(p.number_of_faces(), 3 * limit);
 
-  // the copy itself
+  check_plain_copy("plate with two holes", p, prep, limit);
+  FQM::internal::Sw_proxy X; // (for its size)
   const auto fixed = FQM::internal::plain_fixed_map(p, prep);
-  FQM::internal::Sw_proxy X;
-  BOOST_REQUIRE(FQM::internal::sw_make_proxy(p, get(CGAL::vertex_point, p),
-                                             [&](Surface_mesh::Vertex_index v) { return get(fixed, v); },
-                                             [](Surface_mesh::Vertex_index) { return false; }, limit, X));
+  std::vector<int> fixed_data;
+  for(auto v : vertices(p)) fixed_data.push_back(get(fixed, v));
+  BOOST_REQUIRE(FQM::internal::sw_make_proxy(p, get(CGAL::vertex_point, p), fixed_data,
+                                             std::vector<char>(fixed_data.size(), 0), limit, X));
   const Copy& c = X.mesh;
-  BOOST_TEST_MESSAGE("copy: " << c.number_of_faces() << " faces of " << p.number_of_faces());
-  BOOST_CHECK_LE(c.number_of_faces(), limit + limit / 5);
-  BOOST_CHECK_GE(c.number_of_faces(), limit / 2);
-  BOOST_CHECK_EQUAL(long(c.number_of_vertices()) - long(c.number_of_edges()) + long(c.number_of_faces()), 2 - 3);
-  BOOST_CHECK(CGAL::is_triangle_mesh(c));
-  std::map<std::array<double, 3>, int> border_of_surface, border_of_copy;
-  std::vector<Copy::Vertex_index> copy_vertex(X.fixed.size());
-  for(Copy::Vertex_index v : c.vertices()) {
-    copy_vertex[X.index[v]] = v;
-    const auto& q = c.point(v);
-    if(c.is_border(v)) border_of_copy[{{q.x(), q.y(), q.z()}}] = X.fixed[X.index[v]];
-    else BOOST_CHECK_EQUAL(X.fixed[X.index[v]], -1);
-  }
-  std::size_t i = 0;
-  for(Surface_mesh::Vertex_index v : p.vertices()) {
-    const auto& q = p.point(v);
-    if(p.is_border(v)) {
-      border_of_surface[{{q.x(), q.y(), q.z()}}] = get(fixed, v);
-      BOOST_CHECK(c.point(copy_vertex[X.representative[i]]) == q);
-    }
-    ++i;
-  }
-  BOOST_CHECK(border_of_surface == border_of_copy);
 
   // the search on it, against the search on the surface
   const auto full = FQM::choose_plain_star_weights(p, prep, FQMP::weight_search_face_limit(std::size_t(0)));
@@ -661,7 +683,7 @@ BOOST_AUTO_TEST_CASE(search_on_a_simplified_copy)
   BOOST_REQUIRE_EQUAL(on_copy.harmonic_map.size(), p.number_of_vertices());
   const auto star = FQM::make_plain_metric_star_graph(prep, FQMP::boundary_weights(on_copy.weights));
   auto start = get(CGAL::dynamic_vertex_property_t<Star_point>(), p);
-  i = 0;
+  std::size_t i = 0;
   for(auto v : vertices(p)) put(start, v, on_copy.harmonic_map[i++]);
   auto cold = get(CGAL::dynamic_vertex_property_t<Star_point>(), p);
   auto warm = get(CGAL::dynamic_vertex_property_t<Star_point>(), p);
@@ -700,4 +722,58 @@ BOOST_AUTO_TEST_CASE(search_on_a_simplified_copy)
   const double g_full = cover_objective(scover, sfull.weights), g_copy = cover_objective(scover, sw.weights);
   BOOST_TEST_MESSAGE("corner, tagging 0, objective on the cover: surface's search " << g_full << ", copy's " << g_copy);
   BOOST_CHECK_LE(g_copy, 1.02 * g_full);
+}
+
+// The same on a curved surface (the plate with two holes on a saddle) and on a real mesh
+// (holes.off, 8,288 faces, seven loops, plain method) on both mesh types: the copy keeps the
+// border; the weights chosen on it give, on the surface, an objective within 2% of the weights
+// of the search on the surface; a Polyhedron_3 and a Surface_mesh of the same file choose the same.
+BOOST_AUTO_TEST_CASE(search_on_a_simplified_copy_curved_and_real)
+{
+  typedef fqm_test::Polyhedron Polyhedron;
+  const auto saddle = [](const fqm_test::Point_3& q) { return fqm_test::on_saddle(q, 0.15, 2.0, 1.0); };
+  const Surface_mesh curved = fqm_test::to_mesh<Surface_mesh>(fqm_test::mapped(two_holes(), saddle));
+  const auto crep = FQM::analyze_plain_foliation_feasibility(curved);
+  BOOST_REQUIRE(crep.ok());
+  check_plain_copy("saddle", curved, crep, 1500);
+  const auto compare = [](const std::string& what, double full, double copy) {
+    BOOST_TEST_MESSAGE(what << ": objective on the surface, surface's search " << full << ", copy's " << copy);
+    BOOST_TEST_INFO(what);
+    BOOST_CHECK_LE(copy, 1.02 * full);
+  };
+  const auto lim = FQMP::weight_search_face_limit(std::size_t(1500));
+  const auto off = FQMP::weight_search_face_limit(std::size_t(0));
+  {
+    const auto a = FQM::choose_plain_star_weights(curved, crep, lim), b = FQM::choose_plain_star_weights(curved, crep, off);
+    BOOST_REQUIRE(a.ok() && b.ok());
+    BOOST_CHECK_LT(a.number_of_search_faces, curved.number_of_faces());
+    compare("saddle, plain", plain_objective(curved, crep, b.weights), plain_objective(curved, crep, a.weights));
+    const auto rep = FQM::analyze_corner_preserving_feasibility(curved);
+    BOOST_REQUIRE(rep.ok());
+    FQM::Partial_double_cover<Surface_mesh> cover;
+    BOOST_REQUIRE(FQM::make_partial_double_cover(curved, rep, cover, FQMP::tagging(1)) == FQM::Status::OK);
+    const auto ca = FQM::choose_star_weights(cover, lim), cb = FQM::choose_star_weights(cover, off);
+    BOOST_REQUIRE(ca.ok() && cb.ok());
+    BOOST_CHECK_LT(ca.number_of_search_faces, cover.sheet().number_of_faces());
+    compare("saddle, corner, tagging 1", cover_objective(cover, cb.weights), cover_objective(cover, ca.weights));
+  }
+  Surface_mesh sm;
+  Polyhedron ph;
+  BOOST_REQUIRE(CGAL::IO::read_polygon_mesh("data/holes.off", sm));
+  BOOST_REQUIRE(CGAL::IO::read_polygon_mesh("data/holes.off", ph));
+  const auto srep = FQM::analyze_plain_foliation_feasibility(sm);
+  const auto prep = FQM::analyze_plain_foliation_feasibility(ph);
+  BOOST_REQUIRE(srep.ok() && prep.ok());
+  check_plain_copy("holes.off, Surface_mesh", sm, srep, 3000);
+  check_plain_copy("holes.off, Polyhedron_3", ph, prep, 3000);
+  const auto lim3 = FQMP::weight_search_face_limit(std::size_t(3000));
+  const auto a = FQM::choose_plain_star_weights(sm, srep, lim3), b = FQM::choose_plain_star_weights(sm, srep, off);
+  const auto pa = FQM::choose_plain_star_weights(ph, prep, lim3);
+  BOOST_REQUIRE_MESSAGE(a.ok() && b.ok() && pa.ok(), a.message << " / " << b.message << " / " << pa.message);
+  BOOST_CHECK_LT(a.number_of_search_faces, sm.number_of_faces());
+  BOOST_CHECK_EQUAL(a.number_of_search_faces, pa.number_of_search_faces);
+  BOOST_REQUIRE_EQUAL(a.weights.size(), pa.weights.size());
+  for(std::size_t k = 0; k < a.weights.size(); ++k) BOOST_CHECK_CLOSE(a.weights[k], pa.weights[k], 1e-9);
+  BOOST_REQUIRE_EQUAL(pa.harmonic_map.size(), ph.size_of_vertices());
+  compare("holes.off, plain", plain_objective(sm, srep, b.weights), plain_objective(sm, srep, a.weights));
 }

@@ -629,8 +629,14 @@ bool sw_search_on_proxy(const SurfaceMesh& S, PointMap vpm, FixedOf fixed_of, Re
     std::size_t(choose_parameter(get_parameter(np, fqm_np::weight_search_face_limit), std::size_t(20000)));
   if(limit == 0 || partner.size() <= 2 || std::size_t(faces(S).size()) <= limit) return false;
   const auto t0 = std::chrono::steady_clock::now();
+  std::vector<int> fixed;
+  std::vector<char> restricted;
+  for(auto v : vertices(S)) {
+    fixed.push_back(int(fixed_of(v)));
+    restricted.push_back(restricted_of(v) ? 1 : 0);
+  }
   Sw_proxy X;
-  if(!sw_make_proxy(S, vpm, fixed_of, restricted_of, limit, X)) return false;
+  if(!sw_make_proxy(S, vpm, fixed, restricted, limit, X)) return false;
   Reusable_star_map_problem<Harmonic_map_solver_traits<NamedParameters> > R;
   R.P.fixed = X.fixed;
   R.P.restricted = X.restricted;

@@ -24,7 +24,6 @@
 
 #include <algorithm>
 #include <array>
-
 #include <cstddef>
 #include <vector>
 
@@ -52,19 +51,14 @@ struct Sw_proxy
 // An edge collapse keeps the target of the halfedge collapsed and moves it to the placement, so
 // when the source is the border vertex (the constrained placement puts the result there) the
 // kept vertex takes over the source's data. Each removed vertex records the vertex it went into.
-template <typename FixedMap, typename RestrictedMap, typename OriginMap>
 struct Sw_proxy_collapse_visitor : CGAL::Surface_mesh_simplification::Edge_collapse_visitor_base<Sw_proxy::Mesh>
 {
   typedef Sw_proxy::Mesh Mesh;
-  FixedMap fixed;
-  RestrictedMap restricted;
-  OriginMap origin;
+  Mesh::Property_map<Mesh::Vertex_index, int> fixed;
+  Mesh::Property_map<Mesh::Vertex_index, bool> restricted;
+  Mesh::Property_map<Mesh::Vertex_index, Mesh::Point> origin;
   Indexed_union_find* merged; // each set: the vertices collapsed into its representative
   Mesh::Vertex_index v0, v1;
-
-  Sw_proxy_collapse_visitor(FixedMap f, RestrictedMap r, OriginMap o, Indexed_union_find& u)
-    : fixed(f), restricted(r), origin(o), merged(&u)
-  {}
 
   template <typename Profile, typename Point>
   void OnCollapsing(const Profile& profile, const Point&)
@@ -87,69 +81,51 @@ struct Sw_proxy_collapse_visitor : CGAL::Surface_mesh_simplification::Edge_colla
   }
 };
 
-// Copies `S` (points `vpm`) and collapses its interior edges, shortest first, until about
-// `target_faces` faces are left. Every border edge is constrained, so the border (its vertices,
-// their positions and their boundary data) is the surface's own: the Dirichlet data, the glued
-// segments and the corners of the problem are unchanged, only the interior is coarser.
-// `fixed_of(v)` and `restricted_of(v)` are the data of vertex `v` of `S`. False, and no proxy,
-// if a vertex off the border carries data, or if the border did not survive as it was (the
-// search then runs on `S`).
-template <typename SurfaceMesh, typename PointMap, typename FixedOf, typename RestrictedOf>
-bool sw_make_proxy(const SurfaceMesh& S, PointMap vpm, FixedOf fixed_of, RestrictedOf restricted_of,
-                   std::size_t target_faces, Sw_proxy& out)
+// The copy of a triangle soup: `points`, `triangles` (indices into `points`), and per point its
+// data and whether it is on the surface's border; collapsed to about `target_faces` faces with
+// every border edge constrained (see sw_make_proxy()). Not a template: edge_collapse() is
+// compiled once, whatever the surface, its kernel and the named parameters.
+inline bool sw_simplify_soup(const std::vector<Sw_proxy::Mesh::Point>& points,
+                             const std::vector<std::array<std::size_t, 3> >& triangles, const std::vector<int>& fixed_in,
+                             const std::vector<char>& restricted_in, const std::vector<char>& on_border,
+                             std::size_t target_faces, Sw_proxy& out)
 {
   namespace SMS = CGAL::Surface_mesh_simplification;
   typedef Sw_proxy::Mesh Mesh;
-  typedef typename boost::graph_traits<SurfaceMesh>::vertex_descriptor vertex_descriptor;
   Mesh& m = out.mesh;
   m.clear();
-  auto fixed = m.add_property_map<Mesh::Vertex_index, int>("v:fqm_fixed", -1).first;
-  auto restricted = m.add_property_map<Mesh::Vertex_index, bool>("v:fqm_restricted", false).first;
-  auto origin = m.add_property_map<Mesh::Vertex_index, Mesh::Point>("v:fqm_origin").first;
+  Sw_proxy_collapse_visitor visitor;
+  visitor.fixed = m.add_property_map<Mesh::Vertex_index, int>("v:fqm_fixed", -1).first;
+  visitor.restricted = m.add_property_map<Mesh::Vertex_index, bool>("v:fqm_restricted", false).first;
+  visitor.origin = m.add_property_map<Mesh::Vertex_index, Mesh::Point>("v:fqm_origin").first;
+  auto& fixed = visitor.fixed;
+  auto& restricted = visitor.restricted;
+  auto& origin = visitor.origin;
   // The copy's vertices in Hilbert order and its faces by their first vertex: the collapses touch
-  // neighbourhoods, and at 1M faces in the input's order the simplification took twice as long.
-  std::vector<vertex_descriptor> source;
-  std::vector<Mesh::Point> points;
-  for(vertex_descriptor v : vertices(S)) {
-    const auto& p = get(vpm, v);
-    source.push_back(v);
-    points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
-  std::vector<std::size_t> order(source.size());
+  // neighbourhoods, and at 1M faces in the input's order the simplification took 20% longer.
+  std::vector<std::size_t> order(points.size());
   for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   CGAL::spatial_sort(order.begin(), order.end(),
                      CGAL::Spatial_sort_traits_adapter_3<Sw_proxy::Kernel, decltype(CGAL::make_property_map(points))>(
                        CGAL::make_property_map(points)));
-  auto proxy_of = get(CGAL::dynamic_vertex_property_t<std::size_t>(), S);
-  std::vector<std::size_t> proxy_of_source(source.size());
+  std::vector<std::size_t> copy_of(points.size());
   std::size_t border_vertices = 0;
   for(std::size_t i : order) {
-    const vertex_descriptor v = source[i];
     const Mesh::Vertex_index w = m.add_vertex(points[i]);
-    put(proxy_of, v, std::size_t(w));
-    proxy_of_source[i] = std::size_t(w);
-    put(origin, w, points[i]);
-    put(fixed, w, int(fixed_of(v)));
-    put(restricted, w, bool(restricted_of(v)));
-    const bool border = CGAL::is_border(v, S) != boost::none;
-    if(!border && (fixed[w] >= 0 || restricted[w])) return false;
-    if(border) ++border_vertices;
+    copy_of[i] = std::size_t(w);
+    origin[w] = points[i];
+    fixed[w] = fixed_in[i];
+    restricted[w] = restricted_in[i] != 0;
+    if(!on_border[i] && (fixed[w] >= 0 || restricted[w])) return false;
+    if(on_border[i]) ++border_vertices;
   }
-  std::vector<std::array<std::size_t, 3> > triangles;
-  for(auto f : faces(S)) {
-    std::array<std::size_t, 3> t;
-    std::size_t k = 0;
-    for(vertex_descriptor v : vertices_around_face(halfedge(f, S), S)) {
-      if(k == 3) return false;
-      t[k++] = get(proxy_of, v);
-    }
-    if(k != 3) return false;
-    triangles.push_back(t);
-  }
-  std::sort(triangles.begin(), triangles.end(), [](const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b) {
+  std::vector<std::array<std::size_t, 3> > sorted(triangles);
+  for(auto& t : sorted)
+    for(std::size_t& v : t) v = copy_of[v];
+  std::sort(sorted.begin(), sorted.end(), [](const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b) {
     return (std::min)({a[0], a[1], a[2]}) < (std::min)({b[0], b[1], b[2]});
   });
-  for(const auto& t : triangles)
+  for(const auto& t : sorted)
     if(m.add_face(Mesh::Vertex_index(Mesh::size_type(t[0])), Mesh::Vertex_index(Mesh::size_type(t[1])),
                   Mesh::Vertex_index(Mesh::size_type(t[2]))) == Mesh::null_face())
       return false;
@@ -159,14 +135,14 @@ bool sw_make_proxy(const SurfaceMesh& S, PointMap vpm, FixedOf fixed_of, Restric
   typedef SMS::Constrained_placement<SMS::Midpoint_placement<Mesh>, decltype(constrained)> Placement;
   const std::size_t copied = m.number_of_vertices();
   Indexed_union_find merged(copied);
+  visitor.merged = &merged;
   // (a triangle mesh has about 3/2 edges per face)
   SMS::Count_stop_predicate<Mesh> stop(target_faces + target_faces / 2);
   SMS::edge_collapse(m, stop,
                      CGAL::parameters::edge_is_constrained_map(constrained)
                        .get_cost(SMS::Edge_length_cost<Mesh>())
                        .get_placement(Placement(constrained))
-                       .visitor(Sw_proxy_collapse_visitor<decltype(fixed), decltype(restricted), decltype(origin)>(
-                         fixed, restricted, origin, merged)));
+                       .visitor(visitor));
   // check that every border vertex survived with its own data, at its own place
   out.index = m.add_property_map<Mesh::Vertex_index, std::size_t>("v:fqm_index", 0).first;
   std::size_t n = 0, kept_border = 0;
@@ -185,10 +161,47 @@ bool sw_make_proxy(const SurfaceMesh& S, PointMap vpm, FixedOf fixed_of, Restric
     out.fixed[out.index[v]] = fixed[v];
     out.restricted[out.index[v]] = restricted[v] ? 1 : 0;
   }
-  out.representative.resize(copied);
-  for(std::size_t i = 0; i < out.representative.size(); ++i)
-    out.representative[i] = out.index[Mesh::Vertex_index(Mesh::size_type(merged.find(proxy_of_source[i])))];
+  out.representative.resize(points.size());
+  for(std::size_t i = 0; i < points.size(); ++i)
+    out.representative[i] = out.index[Mesh::Vertex_index(Mesh::size_type(merged.find(copy_of[i])))];
   return true;
+}
+
+// Copies `S` (points `vpm`) and collapses its interior edges, shortest first, until about
+// `target_faces` faces are left. Every border edge is constrained, so the border (its vertices,
+// their positions and their boundary data) is the surface's own: the Dirichlet data, the glued
+// segments and the corners of the problem are unchanged, only the interior is coarser.
+// `fixed[i]` and `restricted[i]` are the data of the i-th vertex of `vertices(S)`. False, and no
+// proxy, if a vertex off the border carries data, or if the border did not survive as it was
+// (the search then runs on `S`).
+template <typename SurfaceMesh, typename PointMap>
+bool sw_make_proxy(const SurfaceMesh& S, PointMap vpm, const std::vector<int>& fixed, const std::vector<char>& restricted,
+                   std::size_t target_faces, Sw_proxy& out)
+{
+  typedef typename boost::graph_traits<SurfaceMesh>::vertex_descriptor vertex_descriptor;
+  std::vector<Sw_proxy::Mesh::Point> points;
+  std::vector<char> on_border;
+  auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), S);
+  for(vertex_descriptor v : vertices(S)) {
+    const auto& p = get(vpm, v);
+    put(index, v, points.size());
+    points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    on_border.push_back(CGAL::is_border(v, S) != boost::none ? 1 : 0);
+  }
+  if(fixed.size() != points.size() || restricted.size() != points.size()) return false;
+  std::vector<std::array<std::size_t, 3> > triangles;
+  triangles.reserve(std::size_t(num_faces(S)));
+  for(auto f : faces(S)) {
+    std::array<std::size_t, 3> t;
+    std::size_t k = 0;
+    for(vertex_descriptor v : vertices_around_face(halfedge(f, S), S)) {
+      if(k == 3) return false;
+      t[k++] = get(index, v);
+    }
+    if(k != 3) return false;
+    triangles.push_back(t);
+  }
+  return sw_simplify_soup(points, triangles, fixed, restricted, on_border, target_faces, out);
 }
 
 } // namespace internal
