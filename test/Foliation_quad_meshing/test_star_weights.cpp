@@ -64,9 +64,10 @@ double cover_objective(const FQM::Partial_double_cover<Surface_mesh>& cover, con
 // The plain problem's simplified copy of `m` at `limit` faces, checked: a triangle mesh of the
 // surface's topology (Euler characteristic 2 - number of loops) with about `limit` faces, with
 // the surface's border exactly (the same border vertices at the same places with the same
-// Dirichlet legs, each its own representative) and no fixed interior vertex.
+// Dirichlet legs, each its own representative) and no fixed interior vertex. Returns the copy's
+// number of faces.
 template <typename Mesh>
-void check_plain_copy(const std::string& what, const Mesh& m, const FQM::Feasibility_report<Mesh>& rep, std::size_t limit)
+std::size_t check_plain_copy(const std::string& what, const Mesh& m, const FQM::Feasibility_report<Mesh>& rep, std::size_t limit)
 {
   typedef FQM::internal::Sw_proxy::Mesh Copy;
   typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
@@ -103,6 +104,7 @@ void check_plain_copy(const std::string& what, const Mesh& m, const FQM::Feasibi
     ++i;
   }
   BOOST_CHECK(border_of_surface == border_of_copy);
+  return c.number_of_faces();
 }
 
 } // namespace
@@ -650,7 +652,6 @@ BOOST_AUTO_TEST_CASE(vertex_sizing_map_through_the_entry_points)
 BOOST_AUTO_TEST_CASE(search_on_a_simplified_copy)
 {
   typedef fqm_test::Polyhedron Polyhedron;
-  typedef FQM::internal::Sw_proxy::Mesh Copy;
   const std::size_t limit = 1500;
   const Surface_mesh p = fqm_test::to_mesh<Surface_mesh>(two_holes());
   const auto prep = FQM::analyze_plain_foliation_feasibility(p);
@@ -658,21 +659,14 @@ BOOST_AUTO_TEST_CASE(search_on_a_simplified_copy)
   BOOST_REQUIRE_EQUAL(prep.boundary_loops.size(), 3u);
   BOOST_REQUIRE_GT(p.number_of_faces(), 3 * limit);
 
-  check_plain_copy("plate with two holes", p, prep, limit);
-  FQM::internal::Sw_proxy X; // (for its size)
-  const auto fixed = FQM::internal::plain_fixed_map(p, prep);
-  std::vector<int> fixed_data;
-  for(auto v : vertices(p)) fixed_data.push_back(get(fixed, v));
-  BOOST_REQUIRE(FQM::internal::sw_make_proxy(p, get(CGAL::vertex_point, p), fixed_data,
-                                             std::vector<char>(fixed_data.size(), 0), limit, X));
-  const Copy& c = X.mesh;
+  const std::size_t copy_faces = check_plain_copy("plate with two holes", p, prep, limit);
 
   // the search on it, against the search on the surface
   const auto full = FQM::choose_plain_star_weights(p, prep, FQMP::weight_search_face_limit(std::size_t(0)));
   const auto on_copy = FQM::choose_plain_star_weights(p, prep, FQMP::weight_search_face_limit(limit));
   BOOST_REQUIRE_MESSAGE(full.ok() && on_copy.ok(), full.message << " / " << on_copy.message);
   BOOST_CHECK_EQUAL(full.number_of_search_faces, p.number_of_faces());
-  BOOST_CHECK_EQUAL(on_copy.number_of_search_faces, c.number_of_faces());
+  BOOST_CHECK_EQUAL(on_copy.number_of_search_faces, copy_faces);
   const double f_full = plain_objective(p, prep, full.weights), f_copy = plain_objective(p, prep, on_copy.weights);
   BOOST_TEST_MESSAGE("objective on the surface: weights of the surface's search " << f_full << ", of the copy's "
                      << f_copy << " (" << on_copy.number_of_maps << " maps on " << on_copy.number_of_search_faces

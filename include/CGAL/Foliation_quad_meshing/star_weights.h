@@ -612,6 +612,29 @@ private:
   std::vector<std::pair<std::size_t, Eigen::VectorXd> > basis_; // (orbit root, x_o) for label_
 };
 
+// The search on a built problem `R` over a mesh of `faces` faces, with the objective's geometry
+// `G` (its sizing field applied here, for points of type `SurfacePoint`), into `c`: what the three
+// searches (cover sheet, plain input, simplified copy) share. False (`c` the failure) if the
+// sizing field is unusable, so that no search ran.
+template <typename SurfacePoint, typename NamedParameters>
+bool sw_search_problem(Reusable_star_map_problem<Harmonic_map_solver_traits<NamedParameters> >& R, Sw_geometry& G,
+                       std::size_t faces, const std::vector<std::size_t>& partner, const std::vector<bool>& hole,
+                       const NamedParameters& np, Star_weight_choice& c)
+{
+  const Step_outcome sized = sw_apply_sizing_field<SurfacePoint>(G, np);
+  if(!sized.ok()) {
+    c = Star_weight_choice();
+    c.status = sized.status;
+    c.message = sized.message;
+    return false;
+  }
+  Sw_evaluator<Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(R, G, partner, sw_map_tolerance, np);
+  c = evaluate.record(
+    sw_search(partner, hole, sw_options(np), std::ref(evaluate), evaluate.model(), [&] { evaluate.model_best_map(); }));
+  c.number_of_search_faces = faces;
+  return true;
+}
+
 // The search on the simplified copy of a surface `S` with more than `weight_search_face_limit`
 // faces and at least three boundaries (see Star_weight_choice, "Large surfaces"): `fixed_of(v)`
 // and `restricted_of(v)` give the problem's data at vertex `v` of `S`, `SurfacePoint` is the
@@ -643,15 +666,7 @@ bool sw_search_on_proxy(const SurfaceMesh& S, PointMap vpm, FixedOf fixed_of, Re
   std::vector<Weighted_edge> edges = intrinsic_delaunay_weights(X.mesh, CGAL::parameters::vertex_index_map(X.index), R.flips);
   R.set_graph(X.fixed.size(), edges, np, t0);
   Sw_geometry G = sw_geometry(X.mesh, X.mesh.points(), [&](Sw_proxy::Mesh::Vertex_index v) { return X.index[v]; });
-  const Step_outcome sized = sw_apply_sizing_field<SurfacePoint>(G, np);
-  if(!sized.ok()) {
-    c.status = sized.status;
-    c.message = sized.message;
-    return true;
-  }
-  Sw_evaluator<Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(R, G, partner, sw_map_tolerance, np);
-  c = evaluate.record(sw_search(partner, hole, sw_options(np), std::ref(evaluate), evaluate.model(),
-                                [&] { evaluate.model_best_map(); }));
+  if(!sw_search_problem<SurfacePoint>(R, G, X.mesh.number_of_faces(), partner, hole, np, c)) return true;
   // the copy's map at the chosen weights carried to the surface (each vertex takes the value of the
   // copy's vertex it was collapsed into): a start for the final map on the surface
   if(c.harmonic_map.size() == X.fixed.size()) {
@@ -661,7 +676,6 @@ bool sw_search_on_proxy(const SurfaceMesh& S, PointMap vpm, FixedOf fixed_of, Re
     for(std::size_t r : X.representative) c.harmonic_map.push_back(on_copy[r]);
   } else
     c.harmonic_map.clear();
-  c.number_of_search_faces = X.mesh.number_of_faces();
   c.message += ", on a simplified copy of " + std::to_string(c.number_of_search_faces) + " faces";
   c.time = seconds_since(t0);
   return true;
@@ -749,18 +763,8 @@ Star_weight_choice choose_star_weights(const Partial_double_cover<TriangleMesh, 
   internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > R;
   internal::build_one_sheet_problem(cover, np, R);
   internal::Sw_geometry G = internal::sw_geometry(S, get(CGAL::vertex_point, S), [](Vertex v) { return std::size_t(v); });
-  const internal::Step_outcome sized = internal::sw_apply_sizing_field<Sheet_point>(G, np);
-  if(!sized.ok()) {
-    Star_weight_choice c;
-    c.status = sized.status;
-    c.message = sized.message;
-    return c;
-  }
-  internal::Sw_evaluator<internal::Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(
-    R, G, partner, internal::sw_map_tolerance, np);
-  Star_weight_choice c = evaluate.record(internal::sw_search(partner, hole, internal::sw_options(np), std::ref(evaluate), evaluate.model(),
-                                             [&] { evaluate.model_best_map(); }));
-  c.number_of_search_faces = std::size_t(faces(S).size());
+  Star_weight_choice c;
+  internal::sw_search_problem<Sheet_point>(R, G, std::size_t(faces(S).size()), partner, hole, np, c);
   return c;
 }
 
@@ -809,18 +813,8 @@ Star_weight_choice choose_plain_star_weights(const TriangleMesh& tm, const Feasi
   auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
   for(std::size_t i = 0; i < vd.size(); ++i) put(index, vd[i], i);
   internal::Sw_geometry G = internal::sw_geometry(tm, vpm, [&](vertex_descriptor v) { return get(index, v); });
-  const internal::Step_outcome sized = internal::sw_apply_sizing_field<Point>(G, np);
-  if(!sized.ok()) {
-    Star_weight_choice c;
-    c.status = sized.status;
-    c.message = sized.message;
-    return c;
-  }
-  internal::Sw_evaluator<internal::Harmonic_map_solver_traits<NamedParameters>, NamedParameters> evaluate(
-    R, G, partner, internal::sw_map_tolerance, np);
-  Star_weight_choice c = evaluate.record(internal::sw_search(partner, hole, internal::sw_options(np), std::ref(evaluate),
-                                                             evaluate.model(), [&] { evaluate.model_best_map(); }));
-  c.number_of_search_faces = std::size_t(faces(tm).size());
+  Star_weight_choice c;
+  internal::sw_search_problem<Point>(R, G, std::size_t(faces(tm).size()), partner, hole, np, c);
   return c;
 }
 

@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -86,7 +87,7 @@ struct Sw_proxy_collapse_visitor : CGAL::Surface_mesh_simplification::Edge_colla
 // every border edge constrained (see sw_make_proxy()). Not a template: edge_collapse() is
 // compiled once, whatever the surface, its kernel and the named parameters.
 inline bool sw_simplify_soup(const std::vector<Sw_proxy::Mesh::Point>& points,
-                             const std::vector<std::array<std::size_t, 3> >& triangles, const std::vector<int>& fixed_in,
+                             std::vector<std::array<std::size_t, 3> > triangles, const std::vector<int>& fixed_in,
                              const std::vector<char>& restricted_in, const std::vector<char>& on_border,
                              std::size_t target_faces, Sw_proxy& out)
 {
@@ -119,13 +120,12 @@ inline bool sw_simplify_soup(const std::vector<Sw_proxy::Mesh::Point>& points,
     if(!on_border[i] && (fixed[w] >= 0 || restricted[w])) return false;
     if(on_border[i]) ++border_vertices;
   }
-  std::vector<std::array<std::size_t, 3> > sorted(triangles);
-  for(auto& t : sorted)
+  for(auto& t : triangles)
     for(std::size_t& v : t) v = copy_of[v];
-  std::sort(sorted.begin(), sorted.end(), [](const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b) {
+  std::sort(triangles.begin(), triangles.end(), [](const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b) {
     return (std::min)({a[0], a[1], a[2]}) < (std::min)({b[0], b[1], b[2]});
   });
-  for(const auto& t : sorted)
+  for(const auto& t : triangles)
     if(m.add_face(Mesh::Vertex_index(Mesh::size_type(t[0])), Mesh::Vertex_index(Mesh::size_type(t[1])),
                   Mesh::Vertex_index(Mesh::size_type(t[2]))) == Mesh::null_face())
       return false;
@@ -201,7 +201,7 @@ bool sw_make_proxy(const SurfaceMesh& S, PointMap vpm, const std::vector<int>& f
     if(k != 3) return false;
     triangles.push_back(t);
   }
-  return sw_simplify_soup(points, triangles, fixed, restricted, on_border, target_faces, out);
+  return sw_simplify_soup(points, std::move(triangles), fixed, restricted, on_border, target_faces, out);
 }
 
 } // namespace internal
