@@ -140,9 +140,14 @@ private:
       // (scale-free: height / longest edge = twice_area / longest^2; squares that under- or
       // overflow make the test fail, a status rather than a garbage Laplacian)
       if(!(flatness.first > 1e-10 * flatness.second) || !(std::isfinite)(flatness.second)) {
-        fail_check(Status::DEGENERATE_FACES) << "a triangle is numerically flat (" << face_vertices(h) << "; height / longest edge "
-                                       << flatness.first / flatness.second
-                                       << " < 1e-10): its cotangent weights would swamp the Laplacian";
+        const double ratio = flatness.first / flatness.second;
+        std::ostream& out = fail_check(Status::DEGENERATE_FACES);
+        if((std::isfinite)(ratio))
+          out << "a triangle is numerically flat (" << face_vertices(h) << "; height / longest edge " << ratio
+              << " < 1e-10): its cotangent weights would swamp the Laplacian";
+        else  // 0/0 or inf/inf: the triangle is too small or too large against the mesh's extent
+          out << "a triangle's squared edge lengths under- or overflow double precision (" << face_vertices(h)
+              << "): the triangle is too small or too large against the mesh's extent for cotangent weights";
         return false;
       }
     }
