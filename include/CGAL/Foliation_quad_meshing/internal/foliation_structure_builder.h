@@ -30,7 +30,6 @@
 #include <cstddef>
 #include <iostream>
 #include <limits>
-#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -233,24 +232,29 @@ private:
   void collect_cylinders()
   {
     Indexed_union_find fuf(m_nf);
-    m_corner.reset(R.number_of_halfedges());
+    Indexed_union_find corner(R.number_of_halfedges()); // classes of the corners of one cylinder vertex
     for(Edge e : edges(R)) {
       if(is_border(e, R) || m_critical[std::size_t(e)]) continue;
       const Halfedge h = halfedge(e, R), o = opposite(h, R);
       fuf.unite(std::size_t(face(h, R)), std::size_t(face(o, R)));
-      m_corner.unite(std::size_t(h), std::size_t(prev(o, R)));
-      m_corner.unite(std::size_t(prev(h, R)), std::size_t(o));
+      corner.unite(std::size_t(h), std::size_t(prev(o, R)));
+      corner.unite(std::size_t(prev(h, R)), std::size_t(o));
     }
-    std::map<std::size_t, std::size_t> cyl_of_root;
+    // (vectors indexed by representative, not maps: this runs on every face and corner)
+    const std::size_t none = (std::numeric_limits<std::size_t>::max)();
+    std::vector<std::size_t> cyl_of_root(m_nf, none);
+    std::size_t number_of_cylinders = 0;
     m_out.face_cylinder.assign(m_nf, 0);
     for(Face f : faces(R)) {
-      const std::size_t r = fuf.find(std::size_t(f));
-      auto it = cyl_of_root.find(r);
-      if(it == cyl_of_root.end()) it = cyl_of_root.emplace(r, cyl_of_root.size()).first;
-      m_out.face_cylinder[std::size_t(f)] = it->second;
+      std::size_t& c = cyl_of_root[fuf.find(std::size_t(f))];
+      if(c == none) c = number_of_cylinders++;
+      m_out.face_cylinder[std::size_t(f)] = c;
     }
-    m_out.cylinders.assign(cyl_of_root.size(), Cylinder());
+    m_out.cylinders.assign(number_of_cylinders, Cylinder());
     for(Face f : faces(R)) m_out.cylinders[m_out.face_cylinder[std::size_t(f)]].faces.push_back(f);
+    m_corner_class.resize(R.number_of_halfedges());
+    for(std::size_t h = 0; h < m_corner_class.size(); ++h) m_corner_class[h] = corner.find(h);
+    m_local_vertex.assign(m_corner_class.size(), Vertex());
     m_face_g.assign(m_nf, std::array<double, 3>{{0., 0., 0.}});
   }
 
@@ -268,13 +272,15 @@ private:
     return true;
   }
 
-  // the cylinder as a mesh of its own: one local vertex per corner class
+  // the cylinder as a mesh of its own: one local vertex per corner class (m_local_vertex)
   struct Local_cylinder
   {
     Mesh L;
-    std::map<std::size_t, Vertex> local; // corner class -> local vertex
-    std::vector<double> f;               // the height at each local vertex
+    std::vector<double> f; // the height at each local vertex
   };
+
+  // the local vertex of the corner (halfedge) h of a face of the current cylinder
+  Vertex local_vertex(Halfedge h) const { return m_local_vertex[m_corner_class[std::size_t(h)]]; }
 
   // fails with INVALID_FOLIATION
   Step_outcome conjugate_on_cylinder(std::size_t c)
@@ -300,8 +306,7 @@ private:
     for(typename Mesh::Halfedge_index hl : cc.seam) {
       const Face fr = C.faces[std::size_t(face(hl, lc.L))];
       for(Halfedge h : halfedges_around_face(halfedge(fr, R), R))
-        if(lc.local[m_corner.find(std::size_t(h))] == target(hl, lc.L) &&
-           lc.local[m_corner.find(std::size_t(prev(h, R)))] == source(hl, lc.L))
+        if(local_vertex(h) == target(hl, lc.L) && local_vertex(prev(h, R)) == source(hl, lc.L))
           C.seam.push_back(h);
     }
     return Step_outcome();
@@ -319,17 +324,16 @@ private:
       std::array<Vertex, 3> lv;
       int k = 0;
       for(Halfedge h : halfedges_around_face(halfedge(fr, R), R)) {
-        const std::size_t cls = m_corner.find(std::size_t(h));
-        auto it = lc.local.find(cls);
-        if(it == lc.local.end()) {
+        Vertex& local = m_local_vertex[m_corner_class[std::size_t(h)]];
+        if(local == Vertex()) {  // (classes are disjoint between cylinders: no reset needed)
           const Vertex v = target(h, R);
-          it = lc.local.emplace(cls, lc.L.add_vertex(R.point(v))).first;
+          local = lc.L.add_vertex(R.point(v));
           C.vertices.push_back(v);
           lc.f.push_back(W.height(std::size_t(v)));
           C.t_min = (std::min)(C.t_min, lc.f.back());
           C.t_max = (std::max)(C.t_max, lc.f.back());
         }
-        lv[std::size_t(k++)] = it->second;
+        lv[std::size_t(k++)] = local;
         if(is_border(opposite(h, R), R) && W.leg[std::size_t(target(h, R))] >= 0) C.boundary = W.leg[std::size_t(target(h, R))];
       }
       if(lc.L.add_face(lv[0], lv[1], lv[2]) == Mesh::null_face()) return false;
@@ -349,7 +353,7 @@ private:
       for(Halfedge h : halfedges_around_face(halfedge(fl, lc.L), lc.L)) lverts[std::size_t(k++)] = target(h, lc.L);
       k = 0;
       for(Halfedge h : halfedges_around_face(halfedge(fr, R), R)) {
-        const Vertex lvx = lc.local[m_corner.find(std::size_t(h))];
+        const Vertex lvx = local_vertex(h);
         int j = 0;
         while(lverts[std::size_t(j)] != lvx) ++j;
         const double g = cc.corner_g[lf][std::size_t(j)];
@@ -536,7 +540,8 @@ private:
   std::size_t m_nv = 0, m_nf = 0, m_ne = 0;
   std::vector<char> m_critical; // per edge
   std::vector<int> m_degree;    // per vertex, in the critical graph
-  Indexed_union_find m_corner;  // classes of halfedges (face corners) of one cylinder vertex
+  std::vector<std::size_t> m_corner_class; // per halfedge (face corner), its class: one class per cylinder vertex
+  std::vector<Vertex> m_local_vertex;      // per class representative, its vertex in its cylinder's local mesh
   std::vector<std::array<double, 3> > m_face_g; // g at each face's corners
   double m_time_conjugate = 0;
   std::vector<char> m_visited; // per edge, by trace_critical_edges()
