@@ -722,6 +722,54 @@ BOOST_AUTO_TEST_CASE(search_on_a_simplified_copy)
 // (holes.off, 8,288 faces, seven loops, plain method) on both mesh types: the copy keeps the
 // border; the weights chosen on it give, on the surface, an objective within 2% of the weights
 // of the search on the surface; a Polyhedron_3 and a Surface_mesh of the same file choose the same.
+// The copy's map carried to the surface (the final map's start) interpolates linearly inside
+// the copy's faces: on the plane, a map linear in the plane's coordinates comes back exactly at
+// every surface point located inside a face around its representative, on one leg (t = 2 + x +
+// 2y) and across two legs (signed coordinate x - 2: leg 0 right of x = 2, leg 1 left of it).
+BOOST_AUTO_TEST_CASE(carried_map_interpolates_linear_maps)
+{
+  typedef FQM::internal::Sw_proxy::Mesh Copy;
+  const Surface_mesh m = fqm_test::to_mesh<Surface_mesh>(two_holes());
+  const auto rep = FQM::analyze_plain_foliation_feasibility(m);
+  BOOST_REQUIRE(rep.ok());
+  const auto fixed = FQM::internal::plain_fixed_map(m, rep);
+  std::vector<int> fixed_data;
+  for(auto v : vertices(m)) fixed_data.push_back(get(fixed, v));
+  FQM::internal::Sw_proxy X;
+  BOOST_REQUIRE(FQM::internal::sw_make_proxy(m, get(CGAL::vertex_point, m), fixed_data,
+                                             std::vector<char>(fixed_data.size(), 0), 1500, X));
+  BOOST_REQUIRE_EQUAL(X.surface_points.size(), std::size_t(m.number_of_vertices()));
+  const auto one_leg = [](double x, double y) { return 2 + x + 2 * y; };
+  const auto signed_x = [](double x, double) { return x - 2; };
+  for(int two_legs = 0; two_legs < 2; ++two_legs) {
+    const auto f = [&](const Copy::Point& q) { return two_legs ? signed_x(q.x(), q.y()) : one_leg(q.x(), q.y()); };
+    std::vector<Star_point> on_copy(X.vertex.size());
+    for(std::size_t i = 0; i < on_copy.size(); ++i) {
+      const double s = f(X.mesh.point(X.vertex[i]));
+      on_copy[i] = s > 0 ? Star_point{0, s} : s < 0 ? Star_point{1, -s} : Star_point();
+    }
+    const std::vector<Star_point> carried = FQM::internal::sw_carry_map(X, on_copy);
+    BOOST_REQUIRE_EQUAL(carried.size(), X.surface_points.size());
+    std::size_t exact = 0, wrong_leg = 0;
+    double worst = 0;
+    for(std::size_t i = 0; i < carried.size(); ++i) {
+      const double s = f(X.surface_points[i]);
+      const double got = carried[i].is_center() ? 0. : carried[i].edge == 0 ? carried[i].t : -carried[i].t;
+      if(std::abs(s) > 1e-9 && (s > 0) != (got > 0)) ++wrong_leg;
+      worst = (std::max)(worst, std::abs(got - s));
+      if(std::abs(got - s) <= 1e-12 * (1 + std::abs(s))) ++exact;
+    }
+    BOOST_TEST_MESSAGE((two_legs ? "two legs" : "one leg") << ": " << exact << " of " << carried.size()
+                       << " surface vertices exact, " << wrong_leg << " on the wrong leg, largest error " << worst);
+    // a point outside every face around its representative is clamped to the nearest one: off by
+    // at most |grad f| (<= sqrt(5)) times its distance to that face, below a copy edge (about 0.15)
+    BOOST_CHECK_GE(double(exact), 0.98 * double(carried.size()));
+    BOOST_CHECK_LE(worst, 0.35);
+    if(two_legs) BOOST_CHECK_LE(double(wrong_leg), 0.01 * double(carried.size()));
+    else BOOST_CHECK_EQUAL(wrong_leg, 0u);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(search_on_a_simplified_copy_curved_and_real)
 {
   typedef fqm_test::Polyhedron Polyhedron;

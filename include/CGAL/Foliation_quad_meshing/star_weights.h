@@ -130,9 +130,10 @@ CGAL_FQM_ADD_NAMED_PARAMETER(weight_search_face_limit, weight_search_face_limit)
   memory). The chosen weights are then used on the surface itself: `objective` and
   `equal_weights_objective` are the copy's (the entry points rank their candidates by the
   objective of the final map on the surface), `number_of_search_faces` gives the copy's size,
-  and `harmonic_map` is the copy's map carried to the surface, each vertex taking the value of
-  the copy's vertex it was collapsed into: a start from which the final map needs about half the
-  factorisations of a start from the harmonic measure. The map on the surface is unique, so
+  and `harmonic_map` is the copy's map carried to the surface, interpolated in the copy's faces
+  around the vertex each surface vertex was collapsed into (user manual, "Large surfaces"): a
+  start from which the final map needs about half the factorisations of a start from the
+  harmonic measure. The map on the surface is unique, so
   the start changes its cost only. If no copy can be made with the border intact the search runs
   on the surface. Measured: see the benchmark notes (issue 13).
 */
@@ -667,15 +668,9 @@ bool sw_search_on_proxy(const SurfaceMesh& S, PointMap vpm, FixedOf fixed_of, Re
   R.set_graph(X.fixed.size(), edges, np, t0);
   Sw_geometry G = sw_geometry(X.mesh, X.mesh.points(), [&](Sw_proxy::Mesh::Vertex_index v) { return X.index[v]; });
   if(!sw_search_problem<SurfacePoint>(R, G, X.mesh.number_of_faces(), partner, hole, np, c)) return true;
-  // the copy's map at the chosen weights carried to the surface (each vertex takes the value of the
-  // copy's vertex it was collapsed into): a start for the final map on the surface
-  if(c.harmonic_map.size() == X.fixed.size()) {
-    std::vector<Star_point> on_copy;
-    on_copy.swap(c.harmonic_map);
-    c.harmonic_map.reserve(X.representative.size());
-    for(std::size_t r : X.representative) c.harmonic_map.push_back(on_copy[r]);
-  } else
-    c.harmonic_map.clear();
+  // the copy's map at the chosen weights carried to the surface: a start for the final map there
+  if(c.harmonic_map.size() == X.fixed.size()) c.harmonic_map = sw_carry_map(X, c.harmonic_map);
+  else c.harmonic_map.clear();
   c.message += ", on a simplified copy of " + std::to_string(c.number_of_search_faces) + " faces";
   c.time = seconds_since(t0);
   return true;

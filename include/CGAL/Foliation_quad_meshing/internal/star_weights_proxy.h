@@ -16,6 +16,7 @@
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Midpoint_placement.h>
 #include <CGAL/Surface_mesh_simplification/Edge_collapse_visitor_base.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
 #include <CGAL/Foliation_quad_meshing/internal/indexed_union_find.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/property_map.h>
@@ -25,6 +26,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -45,8 +47,10 @@ struct Sw_proxy
   std::vector<int> fixed;
   std::vector<char> restricted;
   // per vertex of the surface (in the order of its vertices()), the index of the copy's vertex it
-  // was collapsed into (or that is itself)
+  // was collapsed into (or that is itself), and its point
   std::vector<std::size_t> representative;
+  std::vector<Mesh::Point> surface_points;
+  std::vector<Mesh::Vertex_index> vertex; // per index, the copy's vertex
 };
 
 // An edge collapse keeps the target of the halfedge collapsed and moves it to the placement, so
@@ -157,7 +161,9 @@ inline bool sw_simplify_soup(const std::vector<Sw_proxy::Mesh::Point>& points,
   if(kept_border != border_vertices) return false;
   out.fixed.assign(n, -1);
   out.restricted.assign(n, 0);
+  out.vertex.resize(n);
   for(Mesh::Vertex_index v : m.vertices()) {
+    out.vertex[out.index[v]] = v;
     out.fixed[out.index[v]] = fixed[v];
     out.restricted[out.index[v]] = restricted[v] ? 1 : 0;
   }
@@ -201,7 +207,72 @@ bool sw_make_proxy(const SurfaceMesh& S, PointMap vpm, const std::vector<int>& f
     if(k != 3) return false;
     triangles.push_back(t);
   }
-  return sw_simplify_soup(points, std::move(triangles), fixed, restricted, on_border, target_faces, out);
+  if(!sw_simplify_soup(points, std::move(triangles), fixed, restricted, on_border, target_faces, out)) return false;
+  out.surface_points = std::move(points);
+  return true;
+}
+
+// The copy's map `on_copy` (per copy index) carried to the surface, as the final map's start
+// (per surface vertex, in the order of `representative`). Each surface point is projected onto the
+// faces around the copy vertex it was collapsed into and interpolated in the one whose barycentric
+// coordinates have the largest minimum (clamped to the face): on one leg linearly in t, across two
+// legs linearly in the signed coordinate (+t on one, -t on the other), where three legs meet the
+// value of the nearest corner. A value per representative instead (constant over each collapsed
+// patch) mislabels a band one copy edge wide around the centre, and the final map pays for it in
+// factorisations (benchmark notes, "Weight search on a simplified copy").
+inline std::vector<Star_point> sw_carry_map(const Sw_proxy& X, const std::vector<Star_point>& on_copy)
+{
+  typedef Sw_proxy::Mesh Mesh;
+  typedef Sw_proxy::Kernel::Vector_3 Vector;
+  const Mesh& m = X.mesh;
+  std::vector<Star_point> out;
+  out.reserve(X.representative.size());
+  for(std::size_t i = 0; i < X.representative.size(); ++i) {
+    const std::size_t r = X.representative[i];
+    const Mesh::Point& p = X.surface_points[i];
+    double best = -std::numeric_limits<double>::infinity();
+    std::array<double, 3> lambda = {{1., 0., 0.}};
+    std::array<std::size_t, 3> corner = {{r, r, r}};
+    for(Mesh::Halfedge_index h : CGAL::halfedges_around_target(m.halfedge(X.vertex[r]), m)) {
+      if(m.is_border(h)) continue;
+      const std::array<Mesh::Vertex_index, 3> v = {{m.target(h), m.target(m.next(h)), m.source(h)}};
+      const Vector e1 = m.point(v[1]) - m.point(v[0]), e2 = m.point(v[2]) - m.point(v[0]), d = p - m.point(v[0]);
+      const double a = e1 * e1, b = e1 * e2, c = e2 * e2, d1 = d * e1, d2 = d * e2, det = a * c - b * b;
+      if(!(det > 0)) continue;
+      const double l1 = (c * d1 - b * d2) / det, l2 = (a * d2 - b * d1) / det, l0 = 1 - l1 - l2;
+      const double score = (std::min)({l0, l1, l2});
+      if(!(score > best)) continue;
+      best = score;
+      lambda = {{(std::max)(l0, 0.), (std::max)(l1, 0.), (std::max)(l2, 0.)}};
+      const double sum = lambda[0] + lambda[1] + lambda[2];
+      for(double& l : lambda) l /= sum;
+      for(int k = 0; k < 3; ++k) corner[std::size_t(k)] = X.index[v[std::size_t(k)]];
+    }
+    std::size_t legs[2] = {Star_point::center_edge, Star_point::center_edge};
+    bool three_legs = false;
+    for(std::size_t c : corner) {
+      const std::size_t e = on_copy[c].edge;
+      if(e == Star_point::center_edge || e == legs[0] || e == legs[1]) continue;
+      if(legs[0] == Star_point::center_edge) legs[0] = e;
+      else if(legs[1] == Star_point::center_edge) legs[1] = e;
+      else three_legs = true;
+    }
+    Star_point q;
+    if(three_legs) {
+      const std::size_t k = std::size_t(std::max_element(lambda.begin(), lambda.end()) - lambda.begin());
+      q = on_copy[corner[k]];
+    } else if(legs[0] != Star_point::center_edge) {
+      double s = 0;
+      for(int k = 0; k < 3; ++k) {
+        const Star_point& c = on_copy[corner[std::size_t(k)]];
+        s += lambda[std::size_t(k)] * (c.edge == legs[0] ? c.t : c.edge == legs[1] ? -c.t : 0.);
+      }
+      if(s > 0) q = Star_point{legs[0], s};
+      else if(s < 0 && legs[1] != Star_point::center_edge) q = Star_point{legs[1], -s};
+    }
+    out.push_back(q);
+  }
+  return out;
 }
 
 } // namespace internal
