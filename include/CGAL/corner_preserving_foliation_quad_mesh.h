@@ -26,7 +26,12 @@
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/Polyhedron_3_fwd.h>
 #include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/bounding_box.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -1260,7 +1265,7 @@ bool ep_reflex_corners_supported(const Feasibility_report<TriangleMesh>& f, std:
 }
 
 // Steps 4 to 7 of the plain method (there is no step 3), with the weights of `mode`
-// (`automatic`, for Ep_weights::AUTOMATIC, is the choice already made).
+// (`automatic`, for Ep_weights::AUTOMATIC, is the choice already made; read in that mode only).
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Visitor>
 void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, Ep_weights mode,
                         const Star_weight_choice* automatic, const Ep_input& input, const NamedParameters& np,
@@ -1459,6 +1464,37 @@ private:
   std::mutex m_;
 };
 
+// A visitor that keeps its calls, to be replayed to the real visitor later (or dropped): the
+// plain method's equal-weight candidate, run alongside the search and the automatic candidate,
+// reports through it, so the visitor sees the calls of the sequential order.
+class Ep_recorded_visitor
+{
+public:
+  void stage_started(Stage s, int tagging) { calls_.push_back(Call{0, s, tagging, 0, {}}); }
+  void stage_finished(Stage s, int tagging, double seconds) { calls_.push_back(Call{1, s, tagging, seconds, {}}); }
+  void candidate_finished(const Tagging_candidate& c) { calls_.push_back(Call{2, Stage::FEASIBILITY, 0, 0, c}); }
+  template <typename Visitor>
+  void replay(Visitor& v) const
+  {
+    for(const Call& c : calls_) {
+      if(c.kind == 0) v.stage_started(c.stage, c.tagging);
+      else if(c.kind == 1) v.stage_finished(c.stage, c.tagging, c.seconds);
+      else v.candidate_finished(c.candidate);
+    }
+  }
+
+private:
+  struct Call
+  {
+    int kind; // 0 stage_started, 1 stage_finished, 2 candidate_finished
+    Stage stage;
+    int tagging;
+    double seconds;
+    Tagging_candidate candidate;
+  };
+  std::vector<Call> calls_;
+};
+
 // Whether the worker threads of parallel_taggings(true) may share the input. They only read it,
 // some through dynamic property maps (the cover's input_to_sheet, the smoothing's positions,
 // CGAL::copy_face_graph()'s halfedge map from the input) and index maps: on a const
@@ -1533,27 +1569,37 @@ void ep_run_candidates(std::size_t n, std::size_t workers, Task task)
     if(e) std::rethrow_exception(e);
 }
 
-// For each input corner, the quad mesh vertex at it and its number of quads.
+// For each input corner, the quad mesh vertex at it (the nearest, found in a kd-tree of the quad
+// mesh's vertices, within 1e-6 of the input's bounding-box diagonal) and its number of quads.
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename NamedParametersOut>
 void ep_corner_outcomes(const TriangleMesh& tm, const QuadMesh& quads, const NamedParameters& np,
                         const NamedParametersOut& np_out, Foliation_quad_mesh_result<TriangleMesh>& r)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
+  typedef CGAL::Simple_cartesian<double> K;
+  typedef typename boost::graph_traits<QuadMesh>::vertex_descriptor Quad_vertex;
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
   const auto qpm = choose_parameter(get_parameter(np_out, internal_np::vertex_point), get_const_property_map(vertex_point, quads));
   auto to3 = [](const auto& p) {
     return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
   };
-  double lo[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-  double hi[3] = {-lo[0], -lo[1], -lo[2]};
-  for(auto v : vertices(tm)) {
-    const auto p = to3(get(vpm, v));
-    for(int c = 0; c < 3; ++c) { lo[c] = (std::min)(lo[c], p[c]); hi[c] = (std::max)(hi[c], p[c]); }
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(tm, CGAL::parameters::vertex_point_map(vpm));
+  const double tol = 1e-6 * std::sqrt(CGAL::square(box.x_span()) + CGAL::square(box.y_span()) + CGAL::square(box.z_span()));
+  std::vector<K::Point_3> points;
+  std::vector<Quad_vertex> quad_vertex;
+  for(Quad_vertex w : vertices(quads)) {
+    const auto q = to3(get(qpm, w));
+    points.emplace_back(q[0], q[1], q[2]);
+    quad_vertex.push_back(w);
   }
-  const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  const double tol = 1e-6 * diag;
+  typedef decltype(CGAL::make_property_map(points)) Point_of_index;
+  typedef CGAL::Search_traits_adapter<std::size_t, Point_of_index, CGAL::Search_traits_3<K> > Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+  const Point_of_index point_of(CGAL::make_property_map(points));
+  std::vector<std::size_t> indices(points.size());
+  for(std::size_t i = 0; i < indices.size(); ++i) indices[i] = i;
+  typename Search::Tree tree(indices.begin(), indices.end(), typename Search::Tree::Splitter(), Traits(point_of));
   // positions in vertices(tm)
   auto vindex = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
   std::size_t k = 0;
@@ -1570,12 +1616,14 @@ void ep_corner_outcomes(const TriangleMesh& tm, const QuadMesh& quads, const Nam
       c.target = loop.targets[i];
       c.expected_quads = 2 - c.target;
       double best = std::numeric_limits<double>::max();
-      typename boost::graph_traits<QuadMesh>::vertex_descriptor bv = boost::graph_traits<QuadMesh>::null_vertex();
-      for(auto w : vertices(quads)) {
-        const auto q = to3(get(qpm, w));
-        const double d = std::sqrt((q[0] - c.point[0]) * (q[0] - c.point[0]) + (q[1] - c.point[1]) * (q[1] - c.point[1]) +
-                                   (q[2] - c.point[2]) * (q[2] - c.point[2]));
-        if(d < best) { best = d; bv = w; }
+      Quad_vertex bv = boost::graph_traits<QuadMesh>::null_vertex();
+      if(!points.empty()) {
+        const Search nearest(tree, K::Point_3(c.point[0], c.point[1], c.point[2]), 1, 0, true,
+                             typename Search::Distance(point_of));
+        if(nearest.begin() != nearest.end()) {
+          bv = quad_vertex[nearest.begin()->first];
+          best = std::sqrt(nearest.begin()->second); // (the search's distance is squared)
+        }
       }
       if(bv != boost::graph_traits<QuadMesh>::null_vertex() && best <= tol) {
         int n = 0;
@@ -1655,7 +1703,8 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
   // the vertex_sizing_map, if any, as the sizing field from here on (its tree built once)
   const auto snp = FQM::internal::with_vertex_sizing_field(tm, pnp, scale);
   const FQM::internal::Ep_input input = FQM::internal::ep_input(tm, scale, snp);
-  if(!FQM::internal::ep_check_size(tm, input, snp, r)) {
+  double estimate = 0; // the memory of one run
+  if(!FQM::internal::ep_check_size(tm, input, snp, r, &estimate)) {
     r.timings.total = FQM::internal::ep_seconds(t0);
     return r;
   }
@@ -1666,22 +1715,50 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
 
   // Steps 4 to 7 (no step 3: the input itself is foliated), with the automatic weights by
   // default; if they are not all equal, with equal weights as well, the better mesh kept.
+  // The equal-weight candidate does not depend on the search: with parallel_taggings(true) and
+  // three or more boundary loops it runs on a second thread while the first searches and runs
+  // the automatic candidate, and is dropped afterwards if the search chose equal weights (so the
+  // candidates, the mesh kept and the visitor's calls are those of the sequential order). With
+  // two loops the search keeps equal weights (the objective does not depend on them): one
+  // candidate.
   const FQM::internal::Ep_weights mode = FQM::internal::ep_weight_mode(np);
   FQM::Star_weight_choice w;
-  if(mode == FQM::internal::Ep_weights::AUTOMATIC) {
-    // the search times itself: its `time` is what the timings record
-    vis.stage_started(Stage::STAR_WEIGHTS, -1);
-    w = FQM::choose_plain_star_weights(tm, r.feasibility, snp);
-    vis.stage_finished(Stage::STAR_WEIGHTS, -1, w.time);
-  }
-  std::deque<FQM::internal::Ep_run<QuadMesh> > runs(1);
-  FQM::internal::ep_run_plain_steps(tm, r.feasibility, mode, &w, input, qnp, runs[0], vis);
-  vis.candidate_finished(runs[0].candidate);
-  if(mode == FQM::internal::Ep_weights::AUTOMATIC &&
-     (!w.ok() || !FQM::internal::ep_all_weights_one(w.weights))) {
-    runs.emplace_back();
-    FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, &w, input, qnp, runs.back(), vis);
-    vis.candidate_finished(runs.back().candidate);
+  std::deque<FQM::internal::Ep_run<QuadMesh> > runs(mode == FQM::internal::Ep_weights::AUTOMATIC ? 2 : 1);
+  const bool speculative = runs.size() == 2 && r.feasibility.boundary_loops.size() >= 3 &&
+                           FQM::internal::ep_workers<TriangleMesh>(np, 2, estimate) >= 2;
+  // (the automatic candidate's thread is the only one that calls `vis` while both run)
+  auto automatic_run = [&] {
+    if(mode == FQM::internal::Ep_weights::AUTOMATIC) {
+      // the search times itself: its `time` is what the timings record
+      vis.stage_started(Stage::STAR_WEIGHTS, -1);
+      w = FQM::choose_plain_star_weights(tm, r.feasibility, snp);
+      vis.stage_finished(Stage::STAR_WEIGHTS, -1, w.time);
+    }
+    FQM::internal::ep_run_plain_steps(tm, r.feasibility, mode, &w, input, qnp, runs[0], vis);
+    vis.candidate_finished(runs[0].candidate);
+  };
+  // (the equal-weight run reads no search, which may still be running: nullptr)
+  if(speculative) {
+    // its calls kept, and replayed after the automatic candidate's: the sequential order
+    FQM::internal::Ep_recorded_visitor recorded;
+    FQM::internal::ep_run_candidates(2, 2, [&](std::size_t i) {
+      if(i == 0) automatic_run();
+      else {
+        FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, nullptr, input, qnp,
+                                          runs[1], recorded);
+        recorded.candidate_finished(runs[1].candidate);
+      }
+    });
+    if(w.ok() && FQM::internal::ep_all_weights_one(w.weights)) runs.pop_back();
+    else recorded.replay(vis);
+  } else {
+    automatic_run();
+    if(runs.size() == 2 && w.ok() && FQM::internal::ep_all_weights_one(w.weights)) runs.pop_back();
+    else if(runs.size() == 2) {
+      FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, nullptr, input, qnp, runs[1],
+                                        vis);
+      vis.candidate_finished(runs[1].candidate);
+    }
   }
   for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
   const std::size_t kept = FQM::internal::ep_pick(runs, FQM::internal::ep_ranking(np), r.tagging_reason);
@@ -1733,9 +1810,13 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
      `Status::OK` or `Status::QUAD_MESH_CHECK_FAILED` (see `CGAL::corner_preserving_foliation_quad_mesh()`);
      it is left untouched otherwise
   \param np the named parameters of `CGAL::corner_preserving_foliation_quad_mesh()` (those of
-     steps 1 and 3 are ignored, and `parallel_taggings`: the configurations run one after the
-     other, on the calling thread); the `visitor` sees the feasibility analysis, the weight search and,
-     for each configuration, steps 4 to 7, the smoothing and the evaluations, all with tagging `-1`
+     steps 1 and 3 are ignored); with `parallel_taggings(true)`, the default, and three or more
+     boundary loops, the equal-weight configuration runs on a second thread while the first
+     searches the weights and runs the automatic configuration, and is dropped if the search chose
+     equal weights: the output, and the visitor's calls, are those of `parallel_taggings(false)`,
+     except for the timings (see the user manual, \ref sec_FQM_parallel);
+     the `visitor` sees the feasibility analysis, the weight search and, for each configuration,
+     steps 4 to 7, the smoothing and the evaluations, all with tagging `-1`
   \param np_out the named parameters of `quad_mesh`, as for `CGAL::corner_preserving_foliation_quad_mesh()`
   \return the result; it never throws on bad input
 */

@@ -1174,13 +1174,24 @@ BOOST_AUTO_TEST_CASE(visitor_sees_every_stage)
       const auto r = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, with, np) : CGAL::foliation_quad_mesh(m, with, np);
       const auto r0 = corner ? CGAL::corner_preserving_foliation_quad_mesh(m, without) : CGAL::foliation_quad_mesh(m, without);
       BOOST_REQUIRE_MESSAGE(r.ok() && r0.ok(), name << ": " << r.message << " / " << r0.message);
-      check_visits(name, v, r, corner == 1, !parallel || corner == 0); // the plain method is always sequential
+      check_visits(name, v, r, corner == 1, !parallel || corner == 0); // one plain candidate with two loops
       BOOST_CHECK_EQUAL(r.tagging, r0.tagging);
       BOOST_CHECK_EQUAL(r.tagging_candidates.size(), r0.tagging_candidates.size());
       BOOST_CHECK_MESSAGE(same_mesh(with, without), name << ": the visitor changed the output");
       BOOST_TEST_MESSAGE(name << ": " << v.events.size() / 2 << " stages, " << v.candidates.size() << " candidates");
     }
-  // reflex corners: the metric tree, no star graph, every tagging
+  // the plain method with three loops: its two candidates at once, but the calls in the
+  // sequential order (the equal-weight candidate's are replayed after the automatic one's)
+  for(bool parallel : {true, false}) {
+    const Surface_mesh m3 = fqm_test::to_mesh<Surface_mesh>(two_holes());
+    Recording_visitor v;
+    Surface_mesh out;
+    const auto r = CGAL::foliation_quad_mesh(m3, out, FQMP::parallel_taggings(FQMP::visitor(std::ref(v)), parallel));
+    BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+    BOOST_REQUIRE_EQUAL(r.tagging_candidates.size(), 2u);
+    check_visits(parallel ? "plain, three loops" : "plain, three loops, sequential", v, r, false, true);
+  }
+    // reflex corners: the metric tree, no star graph, every tagging
   for(bool parallel : {true, false}) {
     const Surface_mesh l = fqm_test::to_mesh<Surface_mesh>(fqm_test::l_shape(0.08));
     Recording_visitor v;
@@ -1284,6 +1295,34 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(parallel_taggings_give_the_sequential_output, Mesh
     BOOST_CHECK_MESSAGE(mesh_arrays(a) == mesh_arrays(b), input.first << ": the meshes differ");
     BOOST_TEST_MESSAGE(input.first << ": " << rp.tagging_candidates.size() << " candidates, " << rp.timings.total
                                    << " s at once, " << rs.timings.total << " s one after the other");
+  }
+  // the plain method with three boundary loops: the equal-weight candidate alongside the search
+  // and the automatic candidate, against the two one after the other
+  for(const auto& input : {std::make_pair(std::string("two holes"), two_holes()),
+                           std::make_pair(std::string("two holes, saddle"),
+                                          fqm_test::mapped(two_holes(), [](const fqm_test::Point_3& q) {
+                                            return fqm_test::on_saddle(q, 0.15, 2.0, 1.0);
+                                          }))}) {
+    const Mesh m = fqm_test::to_mesh<Mesh>(input.second);
+    Mesh a, b;
+    const auto rp = CGAL::foliation_quad_mesh(m, a);
+    const auto rs = CGAL::foliation_quad_mesh(m, b, FQMP::parallel_taggings(false));
+    BOOST_REQUIRE_MESSAGE(rp.ok() && rs.ok(), input.first << ": " << rp.message << " / " << rs.message);
+    BOOST_CHECK_EQUAL(rp.tagging_candidates.size(), 2u);
+    BOOST_CHECK_EQUAL(rp.message, rs.message);
+    BOOST_CHECK_EQUAL(rp.tagging_reason, rs.tagging_reason);
+    BOOST_CHECK(rp.star_weights == rs.star_weights);
+    BOOST_REQUIRE_EQUAL(rp.tagging_candidates.size(), rs.tagging_candidates.size());
+    for(std::size_t i = 0; i < rp.tagging_candidates.size(); ++i) {
+      const FQM::Tagging_candidate &p = rp.tagging_candidates[i], &s = rs.tagging_candidates[i];
+      BOOST_CHECK(p.status == s.status);
+      BOOST_CHECK(p.star_weights == s.star_weights);
+      BOOST_CHECK(same_number(p.objective, s.objective));
+      BOOST_CHECK(same_number(p.quality.min_scaled_jacobian, s.quality.min_scaled_jacobian));
+    }
+    BOOST_CHECK_MESSAGE(mesh_arrays(a) == mesh_arrays(b), input.first << ", plain: the meshes differ");
+    BOOST_TEST_MESSAGE(input.first << ", plain: " << rp.timings.total << " s at once, " << rs.timings.total
+                                   << " s one after the other");
   }
 }
 

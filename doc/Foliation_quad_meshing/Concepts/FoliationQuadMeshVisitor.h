@@ -52,9 +52,13 @@ in the order above, its `candidate_finished()` after its last stage; the configu
 interleave, and `candidate_finished()` comes in the order they end, not in the order of
 `Foliation_quad_mesh_result::tagging_candidates` (the tagging, and the round, tell them apart:
 a round tries each tagging once, and a round starts when the previous one has ended). With
-`parallel_taggings(false)`, for mesh types other than `CGAL::Surface_mesh` and
-`CGAL::Polyhedron_3`, and for `CGAL::foliation_quad_mesh()`, every call comes from the calling
-thread, one configuration after the other.
+`CGAL::foliation_quad_mesh()`, on an input with three or more boundary loops, runs its
+equal-weight configuration on a second thread alongside the weight search and the automatic
+configuration, but keeps that configuration's calls and makes them after the automatic one's
+has ended (one call at a time, not necessarily from the calling thread): its visitor sees the
+calls of the sequential run, in that order. With `parallel_taggings(false)`, and for mesh types other than `CGAL::Surface_mesh` and
+`CGAL::Polyhedron_3`, every call comes from the calling thread, one configuration after the
+other.
 
 The entry point takes the visitor out of the named parameters once, by copy, and calls the copy;
 a `std::reference_wrapper` (`std::ref(v)`) makes the calls reach `v` itself.
