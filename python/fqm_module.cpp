@@ -153,6 +153,7 @@ struct Options
 {
   py::object quads, edge_length, tagging;
   bool equal_weights = false;
+  py::object weight_search_faces;
 };
 
 typedef std::map<Mesh::Face_index, std::size_t> Cylinder_map;
@@ -171,9 +172,10 @@ FQM::Foliation_quad_mesh_result<Mesh> with_tagging(const Run& run, const NP& np,
 // `run(np)` calls an entry point with the input's pack `np`; the output maps are its own business.
 template <typename Run>
 FQM::Foliation_quad_mesh_result<Mesh> dispatch(const Run& run, double h, double n, bool has_tagging, int tagging,
-                                                bool equal_weights)
+                                                bool equal_weights, std::size_t weight_search_faces)
 {
-  const auto weights = FQMP::automatic_star_weights(!equal_weights);
+  const auto weights =
+    FQMP::weight_search_face_limit(FQMP::automatic_star_weights(!equal_weights), weight_search_faces);
   if(h > 0) return with_tagging(run, FQMP::target_edge_length(weights, h), has_tagging, tagging);
   if(n > 0) return with_tagging(run, FQMP::number_of_quads(weights, n), has_tagging, tagging);
   return with_tagging(run, weights, has_tagging, tagging);
@@ -198,6 +200,17 @@ py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, 
     n = number(o.quads, "quads");
     if(!(n >= 1) || !std::isfinite(n)) throw py::value_error("quads must be a finite number >= 1");
   }
+  std::size_t weight_search_faces = 20000;
+  {
+    long long k = -1;
+    try {
+      k = o.weight_search_faces.cast<long long>();
+    } catch(const py::cast_error&) {
+      throw py::type_error("weight_search_faces must be an int");
+    }
+    if(k < 0) throw py::value_error("weight_search_faces must be >= 0 (0: the weight search on the surface itself)");
+    weight_search_faces = std::size_t(k);
+  }
   const bool has_tagging = !o.tagging.is_none();
   int tagging = 0;
   if(has_tagging) {
@@ -221,10 +234,10 @@ py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, 
     py::gil_scoped_release release; // the pipeline touches no Python object
     if(corner)
       r = dispatch([&](const auto& np) { return CGAL::corner_preserving_foliation_quad_mesh(tm, quads, np, np_out); }, h,
-                   n, has_tagging, tagging, o.equal_weights);
+                   n, has_tagging, tagging, o.equal_weights, weight_search_faces);
     else
       r = dispatch([&](const auto& np) { return CGAL::foliation_quad_mesh(tm, quads, np, np_out); }, h, n, false, 0,
-                   o.equal_weights);
+                   o.equal_weights, weight_search_faces);
   }
 
   py::dict report;
@@ -301,7 +314,7 @@ py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, 
   return py::make_tuple(QV, QF, report);
 }
 
-const char* doc_corner = R"doc(corner_preserving_quad_mesh(V, F=None, quads=None, edge_length=None, tagging=None, equal_weights=False)
+const char* doc_corner = R"doc(corner_preserving_quad_mesh(V, F=None, quads=None, edge_length=None, tagging=None, equal_weights=False, weight_search_faces=20000)
 
 Quad-meshes a triangulated genus-0 surface with boundary by the corner-preserving foliation
 method (CGAL::corner_preserving_foliation_quad_mesh). Without corners the plain method runs.
@@ -310,14 +323,16 @@ V: (n, 3) array of any real dtype, or a meshio Mesh (then F is None and its "tri
 are used); F: (m, 3) array of any integer dtype. Non-contiguous arrays are copied.
 quads: target number of quads; edge_length: target edge length (wins over quads); default:
 chosen from the input. tagging: force tagging 0 or 1 (default: both tried). equal_weights:
-all star weights 1 instead of the automatic choice.
+all star weights 1 instead of the automatic choice. weight_search_faces: with three or more
+boundary loops, the automatic weights are searched on a simplified copy of about this many
+faces when the surface has more (0: on the surface itself; the C++ weight_search_face_limit).
 
 Returns (QV, QF, report): float64 (k, 3) and int64 (q, 4) arrays and a dict (status, message,
 Q, tagging, tagging_reason, quality, corners, number_of_quads, cylinders, vertex_kinds, ...).
 Raises TypeError / ValueError for malformed input and fqm.FoliationError (attributes status,
 message, report) when the method refuses the input.)doc";
 
-const char* doc_plain = R"doc(quad_mesh(V, F=None, quads=None, edge_length=None, equal_weights=False)
+const char* doc_plain = R"doc(quad_mesh(V, F=None, quads=None, edge_length=None, equal_weights=False, weight_search_faces=20000)
 
 The plain foliation method (CGAL::foliation_quad_mesh): every boundary loop a leaf, no corners;
 needs at least two boundary loops. Arguments, result and exceptions as for
@@ -337,16 +352,17 @@ PYBIND11_MODULE(fqm, m)
   m.def(
     "corner_preserving_quad_mesh",
     [](const py::object& V, const py::object& F, const py::object& quads, const py::object& edge_length,
-       const py::object& tagging, bool equal_weights) {
-      return quad_mesh_impl(true, V, F, Options{quads, edge_length, tagging, equal_weights});
+       const py::object& tagging, bool equal_weights, const py::object& weight_search_faces) {
+      return quad_mesh_impl(true, V, F, Options{quads, edge_length, tagging, equal_weights, weight_search_faces});
     },
     py::arg("V"), py::arg("F") = py::none(), py::arg("quads") = py::none(), py::arg("edge_length") = py::none(),
-    py::arg("tagging") = py::none(), py::arg("equal_weights") = false, doc_corner);
+    py::arg("tagging") = py::none(), py::arg("equal_weights") = false, py::arg("weight_search_faces") = 20000, doc_corner);
   m.def(
     "quad_mesh",
-    [](const py::object& V, const py::object& F, const py::object& quads, const py::object& edge_length, bool equal_weights) {
-      return quad_mesh_impl(false, V, F, Options{quads, edge_length, py::none(), equal_weights});
+    [](const py::object& V, const py::object& F, const py::object& quads, const py::object& edge_length, bool equal_weights,
+       const py::object& weight_search_faces) {
+      return quad_mesh_impl(false, V, F, Options{quads, edge_length, py::none(), equal_weights, weight_search_faces});
     },
     py::arg("V"), py::arg("F") = py::none(), py::arg("quads") = py::none(), py::arg("edge_length") = py::none(),
-    py::arg("equal_weights") = false, doc_plain);
+    py::arg("equal_weights") = false, py::arg("weight_search_faces") = 20000, doc_plain);
 }

@@ -92,6 +92,21 @@ def test_parameters(plate):
     assert rp["method"] == "plain" and rp["corners"] == []
 
 
+def test_weight_search_faces():
+    # three boundary loops and 1678 faces: a copy of about 500 faces is searched; 0 searches the
+    # surface itself. Both give a mesh that passes the output contract, with automatic weights.
+    V, F = read_off(os.path.join(SOURCE, "examples", "Foliation_quad_meshing", "data", "plate_with_two_holes.off"))
+    for k in (0, 500):
+        _, QF, r = fqm.corner_preserving_quad_mesh(V, F, weight_search_faces=k)
+        assert r["status"] == "OK" and len(QF) > 0 and len(r["star_weights"]) > 0
+        _, QF, r = fqm.quad_mesh(V, F, weight_search_faces=k)
+        assert r["status"] == "OK" and len(QF) > 0
+    with pytest.raises(ValueError, match="weight_search_faces must be >= 0"):
+        fqm.quad_mesh(V, F, weight_search_faces=-1)
+    with pytest.raises(TypeError, match="weight_search_faces must be an int"):
+        fqm.quad_mesh(V, F, weight_search_faces="all")
+
+
 def test_dtypes_and_layouts(plate):
     V, F = plate
     QV, QF, _ = fqm.corner_preserving_quad_mesh(V, F)

@@ -67,6 +67,11 @@ if(FQM_BUILD_TESTS)
                "singularities: +2.*corners: +8 of 8 with their 2 - n quads|corners: +8 of 8 with their 2 - n quads.*singularities: +2")
   fqm_cli_case(plate_with_rectangular_hole "${FQM_DATA}/plate_with_rectangular_hole.off|out.off" 0
                "corners: +8 of 8 with their 2 - n quads.*target graph: +metric graph")
+  # the weight search on a simplified copy of about 500 faces of the cover's sheet (1678 faces)
+  fqm_cli_case(weight_search_faces_500 "${FQM_DATA}/plate_with_two_holes.off|cli_wsf.off|--weight-search-faces|500" 0
+               "corners: +8 of 8 with their 2 - n quads.*output contract: passed")
+  fqm_cli_case(weight_search_faces_bad "${FQM_PLATE}|out.off|--weight-search-faces|-1" 1
+               "--weight-search-faces takes a number of faces from 0 to 999999999, not '-1'")
   fqm_cli_case(edge_length_zero "${FQM_PLATE}|out.off|--edge-length|0" 1 "--edge-length takes a positive finite number, not '0'")
   fqm_cli_case(tagging_x "${FQM_PLATE}|out.off|--tagging|x" 1 "--tagging takes 0 or 1 \\(0 to 2\\^k - 1 with k cornered loops\\), not 'x'")
   fqm_cli_case(tagging_2 "${FQM_PLATE}|out.off|--tagging|2" 2 "tagging must be in \\[0, 2\\) for 1 cornered loop\\(s\\), not 2")

@@ -63,6 +63,7 @@ struct Options
   double edge_length = 0;
   double quads = 0;
   double memory_limit_mib = 8192;
+  std::size_t weight_search_faces = 20000;
   bool plain = false, allow_concave = false, equal_weights = false, msh22 = false, no_smoothing = false, quiet = false,
        sequential = false;
   int tagging = -1;
@@ -70,7 +71,7 @@ struct Options
 
 const char* synopsis =
   " [INPUT] [OUTPUT] [--edge-length H | --quads N] [--plain] [--tagging T] [--equal-weights]"
-  " [--no-smoothing] [--sequential]"
+  " [--no-smoothing] [--sequential] [--weight-search-faces N]"
   " [--allow-concave] [--memory-limit MIB] [--msh22] [--report FILE.json] [--svg FILE.svg] [--quiet] [--help]";
 
 void help(const char* program)
@@ -90,6 +91,8 @@ void help(const char* program)
             << "  --no-smoothing    keep the extracted vertex positions (no smoothing post-pass)\n"
             << "  --sequential      try the taggings one after the other instead of at once on several threads\n"
             << "                    (same output; less memory, more time)\n"
+            << "  --weight-search-faces N  with 3 or more boundary loops, search the star weights on a simplified\n"
+            << "                    copy of about N faces when the surface has more (default 20000; 0: on the surface)\n"
             << "  --allow-concave   mesh an input with concave corners anyway, for inspection (exit 2)\n"
             << "  --memory-limit M  refuse a run whose memory estimate exceeds M MiB (default 8192)\n"
             << "  --msh22           write .msh in Gmsh format 2.2 instead of 4.1\n"
@@ -509,7 +512,7 @@ int main(int argc, char** argv)
     else if(a == "--msh22") opt.msh22 = true;
     else if(a == "--quiet") opt.quiet = true;
     else if(a == "--tagging" || a == "--edge-length" || a == "--quads" || a == "--report" || a == "--svg" ||
-            a == "--memory-limit") {
+            a == "--memory-limit" || a == "--weight-search-faces") {
       const char* v = value(i, a);
       if(!v) return bad_usage(argv[0], a + " needs a value");
       const std::string t = v;
@@ -524,6 +527,10 @@ int main(int argc, char** argv)
       } else if(a == "--memory-limit") {
         if(!parse_positive(v, opt.memory_limit_mib))
           return bad_usage(argv[0], "--memory-limit takes a positive number of MiB, not '" + t + "'");
+      } else if(a == "--weight-search-faces") {
+        if(t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos)
+          return bad_usage(argv[0], "--weight-search-faces takes a number of faces from 0 to 999999999, not '" + t + "'");
+        opt.weight_search_faces = std::size_t(std::stoul(t));
       } else if(a == "--report") opt.report = t;
       else opt.svg = t;
     } else if(!a.empty() && a[0] == '-') return bad_usage(argv[0], "unknown option '" + a + "'");
@@ -573,14 +580,14 @@ int main(int argc, char** argv)
                                             boost::make_assoc_property_map(cylinder));
   // (with --quiet the visitor is passed anyway, disabled: one parameter pack type, one pipeline compiled)
   Progress progress(!opt.quiet, FQM_ISATTY(2) != 0);
-  const auto base = FQMP::parallel_taggings(
+  const auto base = FQMP::weight_search_face_limit(FQMP::parallel_taggings(
     FQMP::visitor(
       FQMP::smooth_quad_mesh(
         FQMP::memory_limit(FQMP::automatic_star_weights(FQMP::allow_concave_corners(opt.allow_concave), !opt.equal_weights),
                            opt.memory_limit_mib * 1024. * 1024.),
         !opt.no_smoothing),
       std::ref(progress)),
-    !opt.sequential);
+    !opt.sequential), opt.weight_search_faces);
   const Result r = opt.tagging >= 0 ? run_with_size(mesh, quads, opt, FQMP::tagging(base, opt.tagging), maps)
                                     : run_with_size(mesh, quads, opt, base, maps);
   progress.finish();
