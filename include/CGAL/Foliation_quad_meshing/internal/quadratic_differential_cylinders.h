@@ -221,9 +221,15 @@ struct Cylinder_conjugate
     }
     C.remove_property_map(sem);
     C.remove_property_map(svm);
-    Eigen::SparseMatrix<double> A{Eigen::Index(nv), Eigen::Index(nv)};
-    A.setFromTriplets(trip.begin(), trip.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > solver(A);
+    // (the triplets, then the matrix, are freed as soon as they are used: the largest cylinder's
+    // factorisation is its tagging's memory high-water mark, benchmark notes)
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > solver;
+    {
+      Eigen::SparseMatrix<double> A{Eigen::Index(nv), Eigen::Index(nv)};
+      A.setFromTriplets(trip.begin(), trip.end());
+      std::vector<Eigen::Triplet<double> >().swap(trip);
+      solver.compute(A);
+    }
     if(solver.info() != Eigen::Success) {
       error = "the conjugate's factorisation failed";
       return false;
