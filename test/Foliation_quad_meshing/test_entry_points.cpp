@@ -127,6 +127,10 @@ FQM::Foliation_quad_mesh_result<Mesh> plain_and_check(const std::string& name, c
 
 fqm_test::Soup one_hole() { return fqm_test::rectangle_with_holes(3, 2, {{1.5, 1.0, 0.45}}, 0.08); }
 fqm_test::Soup two_holes() { return fqm_test::rectangle_with_holes(4, 2, {{1.0, 1.0, 0.4}, {3.0, 0.9, 0.3}}, 0.08); }
+fqm_test::Soup two_holes_on_saddle()
+{
+  return fqm_test::mapped(two_holes(), [](const Point_3& p) { return fqm_test::on_saddle(p, 0.15, 2.0, 1.0); });
+}
 
 // The output maps of the entry points, checked against the mesh's own combinatorics: a regular
 // vertex is interior with 4 edges, a boundary vertex has 2 quads, a corner is at an input corner,
@@ -202,12 +206,11 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(rectangle_is_a_regular_grid, Mesh, fqm_test::Mesh_
 BOOST_AUTO_TEST_CASE_TEMPLATE(plates_with_holes, Mesh, fqm_test::Mesh_types)
 {
   const auto saddle1 = [](const Point_3& p) { return fqm_test::on_saddle(p, 0.2, 1.5, 1.0); };
-  const auto saddle2 = [](const Point_3& p) { return fqm_test::on_saddle(p, 0.15, 2.0, 1.0); };
   const std::vector<std::pair<std::string, fqm_test::Soup> > inputs = {
     {"one hole", one_hole()},
     {"two holes", two_holes()},
     {"one hole, saddle", fqm_test::mapped(one_hole(), saddle1)},
-    {"two holes, saddle", fqm_test::mapped(two_holes(), saddle2)}};
+    {"two holes, saddle", two_holes_on_saddle()}};
   for(const auto& in : inputs) {
     const Mesh m = fqm_test::to_mesh<Mesh>(in.second);
     Mesh q1, q2;
@@ -709,9 +712,8 @@ BOOST_AUTO_TEST_CASE(default_grid_steps_fall_back_to_one_step)
 BOOST_AUTO_TEST_CASE(smoothing_is_on_by_default)
 {
   typedef boost::graph_traits<Surface_mesh>::vertex_descriptor vertex_descriptor;
-  const auto saddle2 = [](const Point_3& p) { return fqm_test::on_saddle(p, 0.15, 2.0, 1.0); };
   const std::vector<std::pair<std::string, fqm_test::Soup> > inputs = {
-    {"one hole", one_hole()}, {"two holes, saddle", fqm_test::mapped(two_holes(), saddle2)}};
+    {"one hole", one_hole()}, {"two holes, saddle", two_holes_on_saddle()}};
   for(const auto& in : inputs)
     for(int corner = 0; corner < 2; ++corner) {
       const std::string name = in.first + (corner ? ", corner" : ", plain");
@@ -1191,7 +1193,7 @@ BOOST_AUTO_TEST_CASE(visitor_sees_every_stage)
     BOOST_REQUIRE_EQUAL(r.tagging_candidates.size(), 2u);
     check_visits(parallel ? "plain, three loops" : "plain, three loops, sequential", v, r, false, true);
   }
-    // reflex corners: the metric tree, no star graph, every tagging
+  // reflex corners: the metric tree, no star graph, every tagging
   for(bool parallel : {true, false}) {
     const Surface_mesh l = fqm_test::to_mesh<Surface_mesh>(fqm_test::l_shape(0.08));
     Recording_visitor v;
@@ -1235,6 +1237,36 @@ std::pair<std::vector<Point_3>, std::vector<std::vector<std::size_t> > > mesh_ar
 
 bool same_number(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
+// Two runs of an entry point on the same input (at once and one after the other) gave the same
+// result: every candidate, the one kept and why, and the mesh point for point, face for face.
+template <typename Result, typename Mesh>
+void check_same_run(const std::string& name, const Result& rp, const Result& rs, const Mesh& a, const Mesh& b)
+{
+  BOOST_TEST_INFO(name);
+  BOOST_CHECK(rp.status == rs.status);
+  BOOST_CHECK_EQUAL(rp.message, rs.message);
+  BOOST_CHECK_EQUAL(rp.tagging, rs.tagging);
+  BOOST_CHECK_EQUAL(rp.tagging_reason, rs.tagging_reason);
+  BOOST_CHECK_EQUAL(rp.number_of_quads, rs.number_of_quads);
+  BOOST_CHECK(rp.star_weights == rs.star_weights);
+  BOOST_CHECK(rp.cylinder_heights == rs.cylinder_heights);
+  BOOST_CHECK_EQUAL(rp.min_scaled_jacobian, rs.min_scaled_jacobian);
+  BOOST_REQUIRE_EQUAL(rp.tagging_candidates.size(), rs.tagging_candidates.size());
+  for(std::size_t i = 0; i < rp.tagging_candidates.size(); ++i) {
+    const FQM::Tagging_candidate &p = rp.tagging_candidates[i], &s = rs.tagging_candidates[i];
+    BOOST_CHECK(p.status == s.status);
+    BOOST_CHECK_EQUAL(p.message, s.message);
+    BOOST_CHECK_EQUAL(p.tagging, s.tagging);
+    BOOST_CHECK_EQUAL(p.number_of_quads, s.number_of_quads);
+    BOOST_CHECK(p.star_weights == s.star_weights);
+    BOOST_CHECK(same_number(p.objective, s.objective));
+    BOOST_CHECK(same_number(p.edge_length_variation, s.edge_length_variation));
+    BOOST_CHECK(same_number(p.quality.min_scaled_jacobian, s.quality.min_scaled_jacobian));
+    BOOST_CHECK_EQUAL(p.number_of_size_refinements, s.number_of_size_refinements);
+  }
+  BOOST_CHECK_MESSAGE(mesh_arrays(a) == mesh_arrays(b), name << ": the meshes differ");
+}
+
 // A visitor that throws when tagging 1's cover starts.
 struct Throwing_visitor : FQM::Default_foliation_quad_mesh_visitor
 {
@@ -1271,56 +1303,21 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(parallel_taggings_give_the_sequential_output, Mesh
     const auto rs = CGAL::corner_preserving_foliation_quad_mesh(m, b, FQMP::parallel_taggings(false));
     BOOST_REQUIRE_MESSAGE(rp.ok() && rs.ok(), input.first << ": " << rp.message << " / " << rs.message);
     BOOST_CHECK_GE(rp.tagging_candidates.size(), input.first == "one hole" ? 2u : 4u);
-    BOOST_CHECK(rp.status == rs.status);
-    BOOST_CHECK_EQUAL(rp.message, rs.message);
-    BOOST_CHECK_EQUAL(rp.tagging, rs.tagging);
-    BOOST_CHECK_EQUAL(rp.tagging_reason, rs.tagging_reason);
-    BOOST_CHECK_EQUAL(rp.number_of_quads, rs.number_of_quads);
-    BOOST_CHECK(rp.star_weights == rs.star_weights);
-    BOOST_CHECK(rp.cylinder_heights == rs.cylinder_heights);
-    BOOST_CHECK_EQUAL(rp.min_scaled_jacobian, rs.min_scaled_jacobian);
-    BOOST_REQUIRE_EQUAL(rp.tagging_candidates.size(), rs.tagging_candidates.size());
-    for(std::size_t i = 0; i < rp.tagging_candidates.size(); ++i) {
-      const FQM::Tagging_candidate &p = rp.tagging_candidates[i], &s = rs.tagging_candidates[i];
-      BOOST_CHECK(p.status == s.status);
-      BOOST_CHECK_EQUAL(p.message, s.message);
-      BOOST_CHECK_EQUAL(p.tagging, s.tagging);
-      BOOST_CHECK_EQUAL(p.number_of_quads, s.number_of_quads);
-      BOOST_CHECK(p.star_weights == s.star_weights);
-      BOOST_CHECK(same_number(p.objective, s.objective));
-      BOOST_CHECK(same_number(p.edge_length_variation, s.edge_length_variation));
-      BOOST_CHECK(same_number(p.quality.min_scaled_jacobian, s.quality.min_scaled_jacobian));
-      BOOST_CHECK_EQUAL(p.number_of_size_refinements, s.number_of_size_refinements);
-    }
-    BOOST_CHECK_MESSAGE(mesh_arrays(a) == mesh_arrays(b), input.first << ": the meshes differ");
+    check_same_run(input.first, rp, rs, a, b);
     BOOST_TEST_MESSAGE(input.first << ": " << rp.tagging_candidates.size() << " candidates, " << rp.timings.total
                                    << " s at once, " << rs.timings.total << " s one after the other");
   }
   // the plain method with three boundary loops: the equal-weight candidate alongside the search
   // and the automatic candidate, against the two one after the other
   for(const auto& input : {std::make_pair(std::string("two holes"), two_holes()),
-                           std::make_pair(std::string("two holes, saddle"),
-                                          fqm_test::mapped(two_holes(), [](const fqm_test::Point_3& q) {
-                                            return fqm_test::on_saddle(q, 0.15, 2.0, 1.0);
-                                          }))}) {
+                           std::make_pair(std::string("two holes, saddle"), two_holes_on_saddle())}) {
     const Mesh m = fqm_test::to_mesh<Mesh>(input.second);
     Mesh a, b;
     const auto rp = CGAL::foliation_quad_mesh(m, a);
     const auto rs = CGAL::foliation_quad_mesh(m, b, FQMP::parallel_taggings(false));
     BOOST_REQUIRE_MESSAGE(rp.ok() && rs.ok(), input.first << ": " << rp.message << " / " << rs.message);
     BOOST_CHECK_EQUAL(rp.tagging_candidates.size(), 2u);
-    BOOST_CHECK_EQUAL(rp.message, rs.message);
-    BOOST_CHECK_EQUAL(rp.tagging_reason, rs.tagging_reason);
-    BOOST_CHECK(rp.star_weights == rs.star_weights);
-    BOOST_REQUIRE_EQUAL(rp.tagging_candidates.size(), rs.tagging_candidates.size());
-    for(std::size_t i = 0; i < rp.tagging_candidates.size(); ++i) {
-      const FQM::Tagging_candidate &p = rp.tagging_candidates[i], &s = rs.tagging_candidates[i];
-      BOOST_CHECK(p.status == s.status);
-      BOOST_CHECK(p.star_weights == s.star_weights);
-      BOOST_CHECK(same_number(p.objective, s.objective));
-      BOOST_CHECK(same_number(p.quality.min_scaled_jacobian, s.quality.min_scaled_jacobian));
-    }
-    BOOST_CHECK_MESSAGE(mesh_arrays(a) == mesh_arrays(b), input.first << ", plain: the meshes differ");
+    check_same_run(input.first + ", plain", rp, rs, a, b);
     BOOST_TEST_MESSAGE(input.first << ", plain: " << rp.timings.total << " s at once, " << rs.timings.total
                                    << " s one after the other");
   }

@@ -86,9 +86,9 @@ std::size_t check_plain_copy(const std::string& what, const Mesh& m, const FQM::
                     2 - long(rep.boundary_loops.size()));
   BOOST_CHECK(CGAL::is_triangle_mesh(c));
   std::map<std::array<double, 3>, int> border_of_surface, border_of_copy;
-  std::vector<Copy::Vertex_index> copy_vertex(X.fixed.size());
+  BOOST_REQUIRE_EQUAL(X.vertex.size(), X.fixed.size());
   for(Copy::Vertex_index v : c.vertices()) {
-    copy_vertex[X.index[v]] = v;
+    BOOST_CHECK(X.vertex[X.index[v]] == v);
     const auto& q = c.point(v);
     if(c.is_border(v)) border_of_copy[{{q.x(), q.y(), q.z()}}] = X.fixed[X.index[v]];
     else BOOST_CHECK_EQUAL(X.fixed[X.index[v]], -1);
@@ -98,7 +98,7 @@ std::size_t check_plain_copy(const std::string& what, const Mesh& m, const FQM::
     const auto& q = get(vpm, v);
     if(CGAL::is_border(v, m) != boost::none) {
       border_of_surface[{{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}}] = get(fixed, v);
-      const auto& r = c.point(copy_vertex[X.representative[i]]);
+      const auto& r = c.point(X.vertex[X.representative[i]]);
       BOOST_CHECK(r.x() == CGAL::to_double(q.x()) && r.y() == CGAL::to_double(q.y()) && r.z() == CGAL::to_double(q.z()));
     }
     ++i;

@@ -114,6 +114,14 @@ int bad_usage(const char* program, const std::string& why)
   return EXIT_FAILURE;
 }
 
+// a count of at most `digits` decimal digits, no sign
+bool parse_count(const std::string& s, std::size_t digits, std::size_t& x)
+{
+  if(s.empty() || s.size() > digits || s.find_first_not_of("0123456789") != std::string::npos) return false;
+  x = std::size_t(std::stoull(s));
+  return true;
+}
+
 bool parse_positive(const char* s, double& x)
 {
   char* end = nullptr;
@@ -517,10 +525,11 @@ int main(int argc, char** argv)
       const char* v = value(i, a);
       if(!v) return bad_usage(argv[0], a + " needs a value");
       const std::string t = v;
+      std::size_t count = 0;
       if(a == "--tagging") {
-        if(t.empty() || t.size() > 2 || t.find_first_not_of("0123456789") != std::string::npos)
+        if(!parse_count(t, 2, count))
           return bad_usage(argv[0], "--tagging takes 0 or 1 (0 to 2^k - 1 with k cornered loops), not '" + t + "'");
-        opt.tagging = std::stoi(t);
+        opt.tagging = int(count);
       } else if(a == "--edge-length") {
         if(!parse_positive(v, opt.edge_length)) return bad_usage(argv[0], "--edge-length takes a positive finite number, not '" + t + "'");
       } else if(a == "--quads") {
@@ -529,9 +538,8 @@ int main(int argc, char** argv)
         if(!parse_positive(v, opt.memory_limit_mib))
           return bad_usage(argv[0], "--memory-limit takes a positive number of MiB, not '" + t + "'");
       } else if(a == "--weight-search-faces") {
-        if(t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos)
+        if(!parse_count(t, 9, opt.weight_search_faces))
           return bad_usage(argv[0], "--weight-search-faces takes a number of faces from 0 to 999999999, not '" + t + "'");
-        opt.weight_search_faces = std::size_t(std::stoul(t));
       } else if(a == "--report") opt.report = t;
       else opt.svg = t;
     } else if(!a.empty() && a[0] == '-') return bad_usage(argv[0], "unknown option '" + a + "'");
