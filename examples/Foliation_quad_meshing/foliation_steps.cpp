@@ -55,11 +55,11 @@ int main(int argc, char** argv)
   std::cout << "step 4: " << star.message << "\n";
   // Step 5: the harmonic map from the cover to the star, each boundary at the end of its leg.
   std::vector<FQM::Star_point> phi(cover.mesh().number_of_vertices());
-  const FQM::Harmonic_map_report map = FQM::compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi));
+  const FQM::Harmonic_map_report map = FQM::compute_harmonic_map(cover, star, CGAL::make_property_map(phi));
   std::cout << "step 5: " << FQM::status_name(map.status) << ", energy " << map.energy << ": " << map.message << "\n";
   if(!map.ok()) return 2;
   // Step 6: the quadratic differential: its zeros, the critical graph and the cylinders.
-  const auto fs = FQM::compute_cover_foliation_structure(cover, star, CGAL::make_property_map(phi));
+  const auto fs = FQM::compute_foliation_structure(cover, star, CGAL::make_property_map(phi));
   std::cout << "step 6: " << FQM::status_name(fs.status) << ", " << fs.cylinders.size() << " cylinders, "
             << fs.zeros.size() << " zeros: " << fs.message << "\n";
   if(!fs.ok()) return 2;

@@ -9,6 +9,7 @@
 
 #include <CGAL/Foliation_quad_meshing/boundary_corners.h>
 #include <CGAL/Foliation_quad_meshing/feasibility.h>
+#include <CGAL/Foliation_quad_meshing/foliation_domain.h>
 #include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
 #include <CGAL/Foliation_quad_meshing/metric_star_graph.h>
 #include <CGAL/Foliation_quad_meshing/parameters.h>
@@ -52,6 +53,7 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <numeric>
 #include <thread>
 #include <type_traits>
 #include <unordered_map>
@@ -1020,23 +1022,131 @@ auto ep_cover_parameters(const Cover& cover, const NamedParameters& np)
   return np.vertex_point_map(get(CGAL::vertex_point, cover.sheet())).vertex_index_map(get(boost::vertex_index, cover.sheet()));
 }
 
-// Step 7 on the cover: the trajectories traced into quads, the half on the input's sheet kept.
-// (`np` is the input's pack: the evaluation reads the input's points from it; `cnp` the cover's.)
-template <typename TriangleMesh, typename Cover, typename Foliation, typename NamedParameters, typename CoverParameters,
+// Step 7 on a foliation domain: the trajectories traced into quads (on the cover, the half on the
+// input's sheet kept). `np` is the input's pack: the evaluation reads the input's points from it;
+// `dnp` the domain's (the cover's own maps, or `np` itself for the plain method).
+template <typename TriangleMesh, typename Domain, typename Foliation, typename NamedParameters, typename DomainParameters,
           typename QuadMesh, typename Visitor>
-void ep_extract_on_cover(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, const Ep_input& input,
-                         std::size_t tolerated, const Cover& cover, const Foliation& fs, const NamedParameters& np,
-                         const CoverParameters& cnp, Ep_run<QuadMesh>& run, Visitor& vis)
+void ep_extract_on(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, const Ep_input& input,
+                   std::size_t tolerated, const Domain& domain, const Foliation& fs, const NamedParameters& np,
+                   const DomainParameters& dnp, Ep_run<QuadMesh>& run, Visitor& vis)
 {
   ep_extract_and_evaluate(tm, report, input, tolerated, np,
                           [&](QuadMesh& out, double h, bool local) {
                             const auto onp = parameters::local_grid_steps(
-                              run.output_maps(cnp.vertex_point_map(get(CGAL::vertex_point, out))), local);
-                            return h > 0 ? extract_corner_preserving_quad_mesh(cover, fs, out,
-                                                                               parameters::target_edge_length(onp, h))
-                                         : extract_corner_preserving_quad_mesh(cover, fs, out, onp);
+                              run.output_maps(dnp.vertex_point_map(get(CGAL::vertex_point, out))), local);
+                            return h > 0 ? extract_quad_mesh(domain, fs, out, parameters::target_edge_length(onp, h))
+                                         : extract_quad_mesh(domain, fs, out, onp);
                           },
                           run, vis);
+}
+
+// What the step runner needs of each model of FoliationDomain besides the concept: the mesh the
+// weight search solved on (the cover's sheet: one sheet is enough; the input itself), the search's
+// map on it (in the order of its vertices) as a warm start, storage for the map on the domain, and
+// the weight objective of that map (on the cover's own points; on the input's, from `np`).
+template <typename TriangleMesh, typename GeomTraits>
+const typename Partial_double_cover<TriangleMesh, GeomTraits>::Mesh&
+ep_search_mesh(const Partial_double_cover<TriangleMesh, GeomTraits>& cover) { return cover.sheet(); }
+template <typename TriangleMesh>
+const TriangleMesh& ep_search_mesh(const Plain_foliation_domain<TriangleMesh>& domain) { return domain.mesh(); }
+
+template <typename TriangleMesh, typename GeomTraits>
+auto ep_initial_map(const Partial_double_cover<TriangleMesh, GeomTraits>&, const std::vector<Star_point>& searched)
+{
+  return CGAL::make_property_map(searched); // (sheet indices)
+}
+template <typename TriangleMesh>
+auto ep_initial_map(const Plain_foliation_domain<TriangleMesh>& domain, const std::vector<Star_point>& searched)
+{
+  auto m = get(CGAL::dynamic_vertex_property_t<Star_point>(), domain.mesh());
+  std::size_t i = 0;
+  for(auto v : vertices(domain.mesh())) put(m, v, searched[i++]);
+  return m;
+}
+
+template <typename TriangleMesh, typename GeomTraits>
+auto ep_map_storage(const Partial_double_cover<TriangleMesh, GeomTraits>& cover, std::vector<Star_point>& storage)
+{
+  storage.resize(cover.mesh().number_of_vertices());
+  return CGAL::make_property_map(storage);
+}
+template <typename TriangleMesh>
+auto ep_map_storage(const Plain_foliation_domain<TriangleMesh>& domain, std::vector<Star_point>&)
+{
+  return get(CGAL::dynamic_vertex_property_t<Star_point>(), domain.mesh());
+}
+
+template <typename TriangleMesh, typename GeomTraits, typename Map, typename NamedParameters>
+double ep_objective(const Partial_double_cover<TriangleMesh, GeomTraits>& cover, Map phi, const NamedParameters&)
+{
+  return evaluate_star_weight_objective(cover.mesh(), phi);
+}
+template <typename TriangleMesh, typename Map, typename NamedParameters>
+double ep_objective(const Plain_foliation_domain<TriangleMesh>& domain, Map phi, const NamedParameters& np)
+{
+  return evaluate_star_weight_objective(domain.mesh(), phi, np);
+}
+
+// Steps 4 to 7 on a foliation domain (the cover of one tagging, or the input itself for the plain
+// method), with the weights of `mode`: `automatic` is the search's choice for Ep_weights::AUTOMATIC
+// (read in that mode only), `tolerated` the inverted quad corners the input's concave corners make
+// anyway, `np` the input's pack and `dnp` the domain's (ep_extract_on()).
+template <typename TriangleMesh, typename Domain, typename QuadMesh, typename NamedParameters,
+          typename DomainParameters, typename Visitor>
+void ep_run_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, const Domain& domain,
+                  Ep_weights mode, const Star_weight_choice* automatic, std::size_t tolerated, const Ep_input& input,
+                  const NamedParameters& np, const DomainParameters& dnp, Ep_run<QuadMesh>& run, Visitor& vis)
+{
+  const int tagging = run.candidate.tagging;
+  std::vector<double> weights(domain.number_of_boundaries(), 1.);
+  if(mode == Ep_weights::AUTOMATIC) {
+    if(!ep_record_weight_choice(*automatic, automatic->time, run)) return;
+    weights = automatic->weights;
+  }
+
+  // Step 4: the metric star graph, one edge per boundary of the domain.
+  vis.stage_started(Stage::STAR_GRAPH, tagging);
+  auto t = std::chrono::steady_clock::now();
+  const Metric_star_graph star = mode == Ep_weights::GIVEN
+                                   ? make_metric_star_graph(domain, np)
+                                   : make_metric_star_graph(domain, parameters::boundary_weights(weights));
+  run.candidate.timings.star_graph = ep_seconds(t);
+  vis.stage_finished(Stage::STAR_GRAPH, tagging, run.candidate.timings.star_graph);
+  if(star.status != Status::OK) return ep_fail(run, star.status, "metric star graph", star.message);
+  for(std::size_t i = 0; i < star.number_of_edges(); ++i) run.candidate.star_weights.push_back(star.weight(i));
+
+  // Step 5: the graph-valued harmonic map from the domain to the star, warm-started from the
+  // search's map when there is one (the same minimiser, fewer factorisations).
+  vis.stage_started(Stage::HARMONIC_MAP, tagging);
+  t = std::chrono::steady_clock::now();
+  const auto& searched_on = ep_search_mesh(domain);
+  const bool warm = mode == Ep_weights::AUTOMATIC &&
+                    automatic->harmonic_map.size() == std::size_t(num_vertices(searched_on));
+  std::vector<Star_point> storage;
+  auto phi = ep_map_storage(domain, storage);
+  run.harmonic_map =
+    warm ? compute_harmonic_map(domain, star, phi,
+                                parameters::initial_harmonic_map(dnp, ep_initial_map(domain, automatic->harmonic_map)))
+         : compute_harmonic_map(domain, star, phi, dnp);
+  run.candidate.timings.harmonic_map = ep_seconds(t);
+  vis.stage_finished(Stage::HARMONIC_MAP, tagging, run.candidate.timings.harmonic_map);
+  if(!run.harmonic_map.ok()) return ep_fail(run, run.harmonic_map.status, "harmonic map", run.harmonic_map.message);
+  // (a search on a simplified copy gives the copy's objective: the ranking compares the surface's)
+  if(mode != Ep_weights::AUTOMATIC || automatic->number_of_search_faces != std::size_t(faces(searched_on).size()))
+    run.candidate.objective = ep_objective(domain, phi, dnp);
+
+  // Step 6: the holomorphic quadratic differential: zeros, critical graph, cylinders.
+  vis.stage_started(Stage::FOLIATION, tagging);
+  t = std::chrono::steady_clock::now();
+  const auto fs = compute_foliation_structure(domain, star, phi, dnp);
+  run.candidate.timings.foliation = ep_seconds(t);
+  vis.stage_finished(Stage::FOLIATION, tagging, run.candidate.timings.foliation);
+  ep_record_foliation(fs, run);
+  if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
+
+  // Step 7: the trajectories traced into quads.
+  ep_extract_on(tm, report, input, tolerated, domain, fs, np, dnp, run, vis);
 }
 
 // Steps 3 to 7 of the corner-preserving method for one tagging, with the weights of `mode`.
@@ -1048,65 +1158,18 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   typedef typename Get_traits<TriangleMesh, NamedParameters>::type GT;
   Partial_double_cover<TriangleMesh, GT> cover;
   if(!ep_make_cover(tm, report, tagging, np, cover, run, vis)) return;
-  const auto cnp = ep_cover_parameters(cover, np);
-  auto t = std::chrono::steady_clock::now();
-
   // The star weights: the automatic choice (the weights that make the quad sizes most even),
   // equal weights, or the user's.
-  std::vector<double> weights(cover.number_of_boundaries(), 1.);
-  std::vector<Star_point> searched; // the search's map at the chosen weights, on the sheet
-  bool searched_on_copy = false;     // the search ran on a simplified copy of the sheet
+  Star_weight_choice w;
   if(mode == Ep_weights::AUTOMATIC) {
+    // (the search times itself: its `time` is what the timings record)
     vis.stage_started(Stage::STAR_WEIGHTS, tagging);
-    t = std::chrono::steady_clock::now();
-    Star_weight_choice w = choose_star_weights(cover, np);
-    const double seconds = ep_seconds(t);
-    vis.stage_finished(Stage::STAR_WEIGHTS, tagging, seconds);
-    if(!ep_record_weight_choice(w, seconds, run)) return;
-    weights = w.weights;
-    searched.swap(w.harmonic_map);
-    searched_on_copy = w.number_of_search_faces != std::size_t(faces(cover.sheet()).size());
+    w = choose_star_weights(cover, np);
+    vis.stage_finished(Stage::STAR_WEIGHTS, tagging, w.time);
   }
-
-  // Step 4: the metric star graph, one edge per boundary of the cover.
-  vis.stage_started(Stage::STAR_GRAPH, tagging);
-  t = std::chrono::steady_clock::now();
-  const Metric_star_graph star = mode == Ep_weights::GIVEN
-                                   ? make_metric_star_graph(cover, np)
-                                   : make_metric_star_graph(cover, parameters::boundary_weights(weights));
-  run.candidate.timings.star_graph = ep_seconds(t);
-  vis.stage_finished(Stage::STAR_GRAPH, tagging, run.candidate.timings.star_graph);
-  if(star.status != Status::OK) return ep_fail(run, star.status, "metric star graph", star.message);
-  for(std::size_t i = 0; i < star.number_of_edges(); ++i) run.candidate.star_weights.push_back(star.weight(i));
-
-  // Step 5: the graph-valued harmonic map from the cover to the star.
-  vis.stage_started(Stage::HARMONIC_MAP, tagging);
-  t = std::chrono::steady_clock::now();
-  std::vector<Star_point> phi(cover.mesh().number_of_vertices());
-  // (warm-started from the search's map when there is one: the same minimiser, fewer factorisations)
-  run.harmonic_map =
-    searched.size() == cover.sheet().number_of_vertices()
-      ? compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi),
-                                   parameters::initial_harmonic_map(cnp, CGAL::make_property_map(searched)))
-      : compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi), cnp);
-  run.candidate.timings.harmonic_map = ep_seconds(t);
-  vis.stage_finished(Stage::HARMONIC_MAP, tagging, run.candidate.timings.harmonic_map);
-  if(!run.harmonic_map.ok()) return ep_fail(run, run.harmonic_map.status, "harmonic map", run.harmonic_map.message);
-  // (a search on a simplified copy gives the copy's objective: the ranking compares the surface's)
-  if(mode != Ep_weights::AUTOMATIC || searched_on_copy)
-    run.candidate.objective = evaluate_star_weight_objective(cover.mesh(), CGAL::make_property_map(phi));
-
-  // Step 6: the holomorphic quadratic differential: zeros, critical graph, cylinders.
-  vis.stage_started(Stage::FOLIATION, tagging);
-  t = std::chrono::steady_clock::now();
-  const auto fs = compute_cover_foliation_structure(cover, star, CGAL::make_property_map(phi), cnp);
-  run.candidate.timings.foliation = ep_seconds(t);
-  vis.stage_finished(Stage::FOLIATION, tagging, run.candidate.timings.foliation);
-  ep_record_foliation(fs, run);
-  if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
-
-  // Step 7 (a concave corner in one quad makes inverted corners anyway: tolerated)
-  ep_extract_on_cover(tm, report, input, report.number_of_concave_corners, cover, fs, np, cnp, run, vis);
+  // (a concave corner in one quad makes inverted corners anyway: tolerated)
+  ep_run_steps(tm, report, cover, mode, &w, report.number_of_concave_corners, input, np, ep_cover_parameters(cover, np),
+               run, vis);
 }
 
 // ep_run_reflex_steps() lengthens the holes' legs once when the shortest is below this fraction of
@@ -1174,13 +1237,13 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
     // Step 6 on the graph, step 7 unchanged.
     vis.stage_started(Stage::FOLIATION, tagging);
     t = std::chrono::steady_clock::now();
-    const auto fs = compute_cover_tree_foliation_structure(cover, tree, cover_map, cnp);
+    const auto fs = compute_foliation_structure(cover, tree, cover_map, cnp);
     const double foliation_seconds = ep_seconds(t);
     out.candidate.timings.foliation += foliation_seconds;
     vis.stage_finished(Stage::FOLIATION, tagging, foliation_seconds);
     ep_record_foliation(fs, out);
     if(!fs.ok()) return ep_fail(out, fs.status, "foliation", fs.message);
-    ep_extract_on_cover(tm, report, input, 0, cover, fs, np, cnp, out, vis); // every corner exact: nothing tolerated
+    ep_extract_on(tm, report, input, 0, cover, fs, np, cnp, out, vis); // every corner exact: nothing tolerated
   };
   const double tolerance = choose_parameter(get_parameter(np, fqm_np::reflex_level_tolerance), 1e-3);
   const double leg_factor = choose_parameter(get_parameter(np, fqm_np::hole_leg_length), 0.5);
@@ -1262,69 +1325,6 @@ bool ep_reflex_corners_supported(const Feasibility_report<TriangleMesh>& f, std:
     return false;
   }
   return true;
-}
-
-// Steps 4 to 7 of the plain method (there is no step 3), with the weights of `mode`
-// (`automatic`, for Ep_weights::AUTOMATIC, is the choice already made; read in that mode only).
-template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Visitor>
-void ep_run_plain_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, Ep_weights mode,
-                        const Star_weight_choice* automatic, const Ep_input& input, const NamedParameters& np,
-                        Ep_run<QuadMesh>& run, Visitor& vis)
-{
-  run.candidate.tagging = -1;
-  std::vector<double> weights(report.boundary_loops.size(), 1.);
-  if(mode == Ep_weights::AUTOMATIC) {
-    if(!ep_record_weight_choice(*automatic, automatic->time, run)) return;
-    weights = automatic->weights;
-  }
-
-  // Step 4: the metric star graph, one edge per boundary loop.
-  vis.stage_started(Stage::STAR_GRAPH, -1);
-  auto t = std::chrono::steady_clock::now();
-  const Metric_star_graph star = mode == Ep_weights::GIVEN
-                                   ? make_plain_metric_star_graph(report, np)
-                                   : make_plain_metric_star_graph(report, parameters::boundary_weights(weights));
-  run.candidate.timings.star_graph = ep_seconds(t);
-  vis.stage_finished(Stage::STAR_GRAPH, -1, run.candidate.timings.star_graph);
-  if(star.status != Status::OK) return ep_fail(run, star.status, "metric star graph", star.message);
-  for(std::size_t i = 0; i < star.number_of_edges(); ++i) run.candidate.star_weights.push_back(star.weight(i));
-
-  // Step 5: the graph-valued harmonic map from the input to the star.
-  vis.stage_started(Stage::HARMONIC_MAP, -1);
-  t = std::chrono::steady_clock::now();
-  auto phi = get(CGAL::dynamic_vertex_property_t<Star_point>(), tm);
-  if(mode == Ep_weights::AUTOMATIC && automatic->harmonic_map.size() == std::size_t(num_vertices(tm))) {
-    // warm-started from the search's map (in the order of vertices(tm)): fewer factorisations
-    auto searched = get(CGAL::dynamic_vertex_property_t<Star_point>(), tm);
-    std::size_t i = 0;
-    for(auto v : vertices(tm)) put(searched, v, automatic->harmonic_map[i++]);
-    run.harmonic_map = compute_plain_harmonic_map(tm, report, star, phi, parameters::initial_harmonic_map(np, searched));
-  } else
-    run.harmonic_map = compute_plain_harmonic_map(tm, report, star, phi, np);
-  run.candidate.timings.harmonic_map = ep_seconds(t);
-  vis.stage_finished(Stage::HARMONIC_MAP, -1, run.candidate.timings.harmonic_map);
-  if(!run.harmonic_map.ok()) return ep_fail(run, run.harmonic_map.status, "harmonic map", run.harmonic_map.message);
-  if(mode != Ep_weights::AUTOMATIC || automatic->number_of_search_faces != std::size_t(faces(tm).size()))
-    run.candidate.objective = evaluate_star_weight_objective(tm, phi, np);
-
-  // Step 6: the holomorphic quadratic differential.
-  vis.stage_started(Stage::FOLIATION, -1);
-  t = std::chrono::steady_clock::now();
-  const auto fs = compute_foliation_structure(tm, star, phi, np);
-  run.candidate.timings.foliation = ep_seconds(t);
-  vis.stage_finished(Stage::FOLIATION, -1, run.candidate.timings.foliation);
-  ep_record_foliation(fs, run);
-  if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
-
-  // Step 7: the trajectories traced into quads.
-  ep_extract_and_evaluate(tm, report, input, 0, np,
-                          [&](QuadMesh& out, double h, bool local) {
-                            const auto onp = parameters::local_grid_steps(
-                              run.output_maps(np.vertex_point_map(get(CGAL::vertex_point, out))), local);
-                            return h > 0 ? extract_quad_mesh(fs, out, parameters::target_edge_length(onp, h))
-                                         : extract_quad_mesh(fs, out, onp);
-                          },
-                          run, vis);
 }
 
 // Emptying the output before it is written. Surface_mesh::clear() would also remove the property
@@ -1598,7 +1598,7 @@ void ep_corner_outcomes(const TriangleMesh& tm, const QuadMesh& quads, const Nam
   typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
   const Point_of_index point_of(CGAL::make_property_map(points));
   std::vector<std::size_t> indices(points.size());
-  for(std::size_t i = 0; i < indices.size(); ++i) indices[i] = i;
+  std::iota(indices.begin(), indices.end(), std::size_t(0));
   typename Search::Tree tree(indices.begin(), indices.end(), typename Search::Tree::Splitter(), Traits(point_of));
   // positions in vertices(tm)
   auto vindex = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
@@ -1726,39 +1726,40 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
   std::deque<FQM::internal::Ep_run<QuadMesh> > runs(mode == FQM::internal::Ep_weights::AUTOMATIC ? 2 : 1);
   const bool speculative = runs.size() == 2 && r.feasibility.boundary_loops.size() >= 3 &&
                            FQM::internal::ep_workers<TriangleMesh>(np, 2, estimate) >= 2;
+  const FQM::Plain_foliation_domain<TriangleMesh> domain(tm, r.feasibility);
+  // a candidate's steps 4 to 7 (the plain method's `tagging` is -1; the equal-weight run reads no
+  // search, which may still be running: nullptr)
+  auto run_steps = [&](FQM::internal::Ep_weights m, const FQM::Star_weight_choice* searched,
+                       FQM::internal::Ep_run<QuadMesh>& run, auto& visitor) {
+    run.candidate.tagging = -1;
+    FQM::internal::ep_run_steps(tm, r.feasibility, domain, m, searched, 0, input, qnp, qnp, run, visitor);
+    visitor.candidate_finished(run.candidate);
+  };
   // (the automatic candidate's thread is the only one that calls `vis` while both run)
   auto automatic_run = [&] {
     if(mode == FQM::internal::Ep_weights::AUTOMATIC) {
       // the search times itself: its `time` is what the timings record
       vis.stage_started(Stage::STAR_WEIGHTS, -1);
-      w = FQM::choose_plain_star_weights(tm, r.feasibility, snp);
+      w = FQM::choose_star_weights(domain, snp);
       vis.stage_finished(Stage::STAR_WEIGHTS, -1, w.time);
     }
-    FQM::internal::ep_run_plain_steps(tm, r.feasibility, mode, &w, input, qnp, runs[0], vis);
-    vis.candidate_finished(runs[0].candidate);
+    run_steps(mode, &w, runs[0], vis);
   };
-  // (the equal-weight run reads no search, which may still be running: nullptr)
+  // the search kept equal weights: the equal-weight candidate would be the same
+  auto search_kept_equal_weights = [&] { return w.ok() && FQM::internal::ep_all_weights_one(w.weights); };
   if(speculative) {
     // its calls kept, and replayed after the automatic candidate's: the sequential order
     FQM::internal::Ep_recorded_visitor recorded;
     FQM::internal::ep_run_candidates(2, 2, [&](std::size_t i) {
       if(i == 0) automatic_run();
-      else {
-        FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, nullptr, input, qnp,
-                                          runs[1], recorded);
-        recorded.candidate_finished(runs[1].candidate);
-      }
+      else run_steps(FQM::internal::Ep_weights::EQUAL, nullptr, runs[1], recorded);
     });
-    if(w.ok() && FQM::internal::ep_all_weights_one(w.weights)) runs.pop_back();
+    if(search_kept_equal_weights()) runs.pop_back();
     else recorded.replay(vis);
   } else {
     automatic_run();
-    if(runs.size() == 2 && w.ok() && FQM::internal::ep_all_weights_one(w.weights)) runs.pop_back();
-    else if(runs.size() == 2) {
-      FQM::internal::ep_run_plain_steps(tm, r.feasibility, FQM::internal::Ep_weights::EQUAL, nullptr, input, qnp, runs[1],
-                                        vis);
-      vis.candidate_finished(runs[1].candidate);
-    }
+    if(runs.size() == 2 && search_kept_equal_weights()) runs.pop_back();
+    else if(runs.size() == 2) run_steps(FQM::internal::Ep_weights::EQUAL, nullptr, runs[1], vis);
   }
   for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
   const std::size_t kept = FQM::internal::ep_pick(runs, FQM::internal::ep_ranking(np), r.tagging_reason);

@@ -8,8 +8,10 @@
 #define BOOST_TEST_MODULE test_quad_extraction
 #include <boost/test/unit_test.hpp>
 
+#include <CGAL/Foliation_quad_meshing/foliation_domain.h>
 #include <CGAL/Foliation_quad_meshing/quad_extraction.h>
 #include <CGAL/Foliation_quad_meshing/quad_mesh_quality.h>
+#include <CGAL/Foliation_quad_meshing/star_weights.h>
 
 #include "fqm_test_meshes.h"
 
@@ -509,4 +511,138 @@ BOOST_AUTO_TEST_CASE(sizing_field_in_the_quantisation)
       else BOOST_CHECK_LT(std::abs(ratio_sized - 1), 0.1);
     }
   }
+}
+
+namespace {
+
+// Every field of two maps on the same vertices agrees exactly (the same arithmetic).
+template <typename Mesh, typename MapA, typename MapB>
+std::size_t map_differences(const Mesh& m, MapA a, MapB b)
+{
+  std::size_t d = 0;
+  for(auto v : vertices(m)) {
+    const Star_point p = get(a, v), q = get(b, v);
+    if(p.is_center() != q.is_center() || (!p.is_center() && (p.edge != q.edge || p.t != q.t))) ++d;
+  }
+  return d;
+}
+
+// Two quad meshes with the same points in the same order and the same number of faces.
+template <typename QuadMesh>
+bool same_quads(const QuadMesh& a, const QuadMesh& b)
+{
+  if(num_vertices(a) != num_vertices(b) || num_faces(a) != num_faces(b)) return false;
+  auto pa = vertices(a).begin();
+  for(auto v : vertices(b)) {
+    if(get(CGAL::vertex_point, a, *pa) != get(CGAL::vertex_point, b, v)) return false;
+    ++pa;
+  }
+  return true;
+}
+
+// The steps on a FoliationDomain: the plain method's domain and the partial double cover give,
+// step by step, exactly what the method-specific functions give, and a quad mesh that passes the
+// independent checker (Gauss-Bonnet: the zero orders sum to -2 chi of the foliated surface).
+template <typename Mesh>
+void check_domain_steps(const Mesh& m, const std::string& name)
+{
+  {
+    const auto rep = FQM::analyze_plain_foliation_feasibility(m);
+    BOOST_REQUIRE_MESSAGE(rep.ok(), rep.message);
+    const FQM::Plain_foliation_domain<Mesh> domain(m, rep);
+    BOOST_CHECK(domain.status() == FQM::Status::OK);
+    BOOST_CHECK_EQUAL(&domain.mesh(), &m);
+    BOOST_REQUIRE_EQUAL(domain.number_of_boundaries(), rep.boundary_loops.size());
+    const std::vector<std::size_t> partners = domain.boundary_partners();
+    for(std::size_t i = 0; i < partners.size(); ++i) BOOST_CHECK_EQUAL(partners[i], i);
+
+    const FQM::Star_weight_choice w = FQM::choose_star_weights(domain), w0 = FQM::choose_plain_star_weights(m, rep);
+    BOOST_REQUIRE_MESSAGE(w.ok(), w.message);
+    BOOST_CHECK(w.weights == w0.weights);
+    BOOST_CHECK_EQUAL(w.objective, w0.objective);
+    const auto star = FQM::make_metric_star_graph(domain, FQMP::boundary_weights(w.weights));
+    const auto star0 = FQM::make_plain_metric_star_graph(rep, FQMP::boundary_weights(w.weights));
+    BOOST_REQUIRE(star.status == FQM::Status::OK);
+    BOOST_CHECK(star.partner == star0.partner);
+    for(std::size_t i = 0; i < star.number_of_edges(); ++i) BOOST_CHECK_EQUAL(star.weight(i), star0.weight(i));
+
+    auto phi = get(CGAL::dynamic_vertex_property_t<Star_point>(), m);
+    auto phi0 = get(CGAL::dynamic_vertex_property_t<Star_point>(), m);
+    const auto r = FQM::compute_harmonic_map(domain, star, phi);
+    const auto r0 = FQM::compute_plain_harmonic_map(m, rep, star, phi0);
+    BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+    BOOST_CHECK_EQUAL(r.energy, r0.energy);
+    BOOST_CHECK_EQUAL(map_differences(m, phi, phi0), 0u);
+
+    const Structure fs = FQM::compute_foliation_structure(domain, star, phi);
+    const Structure fs0 = FQM::compute_foliation_structure(m, star, phi0);
+    BOOST_REQUIRE_MESSAGE(fs.ok(), fs.message);
+    BOOST_CHECK_EQUAL(fs.cylinders.size(), fs0.cylinders.size());
+    BOOST_CHECK_EQUAL(fs.zeros.size(), fs0.zeros.size());
+    const int chi = int(vertices(m).size()) - int(edges(m).size()) + int(faces(m).size());
+    BOOST_CHECK_EQUAL(fs.total_order(), -2 * chi);
+
+    Mesh quads, quads0;
+    const auto x = FQM::extract_quad_mesh(domain, fs, quads, FQMP::target_edge_length(0.2));
+    const auto x0 = FQM::extract_quad_mesh(fs0, quads0, FQMP::target_edge_length(0.2));
+    BOOST_REQUIRE_MESSAGE(x.ok(), name << ", plain: " << x.message);
+    BOOST_CHECK(same_quads(quads, quads0));
+    const auto q = FQM::evaluate_quad_mesh_quality(quads, m, FQM::Method::PLAIN);
+    print(name + ", plain domain", x, q);
+    check_quality(name + ", plain domain", q, 4.);
+  }
+  {
+    const auto rep = FQM::analyze_corner_preserving_feasibility(m);
+    BOOST_REQUIRE_MESSAGE(rep.ok(), rep.message);
+    FQM::Partial_double_cover<Mesh> cover;
+    BOOST_REQUIRE(FQM::make_partial_double_cover(m, rep, cover, FQMP::tagging(0)) == FQM::Status::OK);
+    // (equal weights: the cover's weight search has no method-specific form to compare with)
+    const auto star = FQM::make_metric_star_graph(cover);
+    const auto star0 = FQM::make_metric_star_graph(cover.boundary_partners());
+    BOOST_REQUIRE(star.status == FQM::Status::OK);
+    BOOST_CHECK(star.partner == star0.partner);
+    for(std::size_t i = 0; i < star.number_of_edges(); ++i) BOOST_CHECK_EQUAL(star.weight(i), star0.weight(i));
+
+    const auto& D = cover.mesh();
+    std::vector<Star_point> phi(D.number_of_vertices()), phi0(D.number_of_vertices()),
+      sheet(cover.sheet().number_of_vertices());
+    const auto r = FQM::compute_harmonic_map(cover, star, CGAL::make_property_map(phi));
+    const auto r0 = FQM::compute_cover_harmonic_map(cover, star, CGAL::make_property_map(phi0));
+    const auto rs = FQM::compute_one_sheet_harmonic_map(cover, star, CGAL::make_property_map(sheet));
+    BOOST_REQUIRE_MESSAGE(r.ok() && rs.ok(), r.message << "; " << rs.message);
+    BOOST_CHECK_EQUAL(r.energy, r0.energy);
+    BOOST_CHECK_CLOSE(r.energy, 2 * rs.energy, 1e-9); // the cover's energy is twice one sheet's
+    BOOST_CHECK_EQUAL(map_differences(D, CGAL::make_property_map(phi), CGAL::make_property_map(phi0)), 0u);
+
+    const Structure fs = FQM::compute_foliation_structure(cover, star, CGAL::make_property_map(phi));
+    const Structure fs0 = FQM::compute_cover_foliation_structure(cover, star, CGAL::make_property_map(phi0));
+    BOOST_REQUIRE_MESSAGE(fs.ok(), fs.message);
+    BOOST_CHECK_EQUAL(fs.cylinders.size(), fs0.cylinders.size());
+    BOOST_CHECK_EQUAL(fs.zeros.size(), fs0.zeros.size());
+    const int chi_D = int(D.number_of_vertices()) - int(D.number_of_edges()) + int(D.number_of_faces());
+    BOOST_CHECK_EQUAL(fs.total_order(), -2 * chi_D);
+
+    Mesh quads, quads0;
+    const auto x = FQM::extract_quad_mesh(cover, fs, quads, FQMP::target_edge_length(0.2));
+    const auto x0 = FQM::extract_corner_preserving_quad_mesh(cover, fs0, quads0, FQMP::target_edge_length(0.2));
+    BOOST_REQUIRE_MESSAGE(x.ok(), name << ", cover: " << x.message);
+    BOOST_CHECK(same_quads(quads, quads0));
+    const auto q = FQM::evaluate_quad_mesh_quality(quads, m);
+    print(name + ", cover domain", x, q);
+    check_quality(name + ", cover domain", q, 4.);
+    BOOST_CHECK_EQUAL(q.preserved_corners, q.number_of_corners);
+  }
+}
+
+} // namespace
+
+// One function per step on both models of FoliationDomain, on a curved plate with two holes
+// (three loops: the weight search is not trivial), input on Surface_mesh and on Polyhedron_3.
+BOOST_AUTO_TEST_CASE(foliation_domain_steps_match_the_method_specific_forms)
+{
+  const fqm_test::Soup saddle = fqm_test::mapped(
+    fqm_test::rectangle_with_holes(4, 2, {{1.0, 1.0, 0.4}, {3.0, 0.9, 0.3}}, 0.08),
+    [](const fqm_test::Point_3& p) { return fqm_test::on_saddle(p, 0.15, 2.0, 1.0); });
+  check_domain_steps(fqm_test::to_mesh<Surface_mesh>(saddle), "two holes, saddle, Surface_mesh");
+  check_domain_steps(fqm_test::to_mesh<Polyhedron>(saddle), "two holes, saddle, Polyhedron_3");
 }

@@ -8,6 +8,7 @@
 #define CGAL_FOLIATION_QUAD_MESHING_GRAPH_VALUED_HARMONIC_MAP_H
 
 #include <CGAL/Foliation_quad_meshing/feasibility.h>
+#include <CGAL/Foliation_quad_meshing/foliation_domain.h>
 #include <CGAL/Foliation_quad_meshing/metric_star_graph.h>
 #include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
@@ -883,6 +884,48 @@ Harmonic_map_report compute_cover_harmonic_map(const Partial_double_cover<Triang
     }
   rs.time_total = internal::seconds_since(t0);
   return rs;
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief step 5 on the plain method's domain (`FoliationDomain`): boundary loop `i` fixed at the
+  end of leg `i`; this is `compute_plain_harmonic_map(domain.mesh(), domain.feasibility(), star, out, np)`.
+
+  \tparam OutputMap a model of `WritablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+          as key type and `Star_point` as value type
+  \param domain the input with its feasibility analysis
+  \param star the star, e.g. from `make_metric_star_graph(domain)`
+  \param out receives the map
+  \param np the named parameters of `compute_plain_harmonic_map()`
+*/
+template <typename TriangleMesh, typename OutputMap, typename NamedParameters = parameters::Default_named_parameters>
+Harmonic_map_report compute_harmonic_map(const Plain_foliation_domain<TriangleMesh>& domain,
+                                         const Metric_star_graph& star, OutputMap out,
+                                         const NamedParameters& np = parameters::default_values())
+{
+  return compute_plain_harmonic_map(domain.mesh(), domain.feasibility(), star, out, np);
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief step 5 on the corner-preserving method's domain (`FoliationDomain`), the partial double
+  cover: boundary `i` of the cover fixed at the end of leg `i`, the map on every vertex of
+  `cover.mesh()`; this is `compute_cover_harmonic_map(cover, star, out, np)`.
+
+  \tparam OutputMap a model of `WritablePropertyMap` with `Partial_double_cover<TriangleMesh, GeomTraits>::Vertex`
+          as key type and `Star_point` as value type
+  \param cover the partial double cover
+  \param star the star of the cover, e.g. from `make_metric_star_graph(cover)`
+  \param out receives the map on the vertices of `cover.mesh()`
+  \param np the named parameters of `compute_cover_harmonic_map()`
+*/
+template <typename TriangleMesh, typename GeomTraits, typename OutputMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+Harmonic_map_report compute_harmonic_map(const Partial_double_cover<TriangleMesh, GeomTraits>& cover,
+                                         const Metric_star_graph& star, OutputMap out,
+                                         const NamedParameters& np = parameters::default_values())
+{
+  return compute_cover_harmonic_map(cover, star, out, np);
 }
 
 } // namespace Foliation_quad_meshing

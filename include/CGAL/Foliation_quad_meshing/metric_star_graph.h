@@ -7,6 +7,7 @@
 #define CGAL_FOLIATION_QUAD_MESHING_METRIC_STAR_GRAPH_H
 
 #include <CGAL/Foliation_quad_meshing/feasibility.h>
+#include <CGAL/Foliation_quad_meshing/foliation_domain.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
 #include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
@@ -193,6 +194,22 @@ Metric_star_graph make_metric_star_graph(const Partial_double_cover<TriangleMesh
                                          const NamedParameters& np = parameters::default_values())
 {
   return make_metric_star_graph(cover.boundary_partners(), np);
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief builds the metric star graph of the plain method on its domain (`FoliationDomain`): one
+  edge per boundary loop of the input, in the order of the report's loops, no two swapped; the
+  same graph as `make_plain_metric_star_graph(domain.feasibility(), np)`.
+
+  \param domain the input with its feasibility analysis
+  \param np optional named parameters: `boundary_weights`, as for `make_metric_star_graph()`
+*/
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+Metric_star_graph make_metric_star_graph(const Plain_foliation_domain<TriangleMesh>& domain,
+                                         const NamedParameters& np = parameters::default_values())
+{
+  return make_metric_star_graph(domain.boundary_partners(), np);
 }
 
 } // namespace Foliation_quad_meshing

@@ -56,6 +56,8 @@ Status make_partial_double_cover(const TriangleMesh& tm, const Feasibility_repor
 
   Vertices of `D` and of `S` are `Surface_mesh` indices; `D` is garbage-collected.
 
+  \cgalModels `FoliationDomain` (the surface `mesh()` is `D`)
+
   \tparam TriangleMesh the input mesh type, a model of `FaceListGraph`
   \tparam GeomTraits a model of `FoliationQuadMeshTraits_3`
 */

@@ -7,6 +7,7 @@
 #ifndef CGAL_FOLIATION_QUAD_MESHING_QUAD_EXTRACTION_H
 #define CGAL_FOLIATION_QUAD_MESHING_QUAD_EXTRACTION_H
 
+#include <CGAL/Foliation_quad_meshing/foliation_domain.h>
 #include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
 #include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
@@ -587,6 +588,46 @@ Quad_extraction_report extract_corner_preserving_quad_mesh(const Partial_double_
       return r;
     }
   return internal::extract_quads_impl(fs, sheet, 0, out, np);
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief step 7 on the plain method's domain (`FoliationDomain`): the whole quad mesh of the
+  foliation structure; this is `extract_quad_mesh(fs, out, np)`.
+
+  \param domain the input with its feasibility analysis (the structure's surface)
+  \param fs the foliation structure, e.g. from `compute_foliation_structure(domain, star, phi)`
+  \param out receives the quad mesh
+  \param np the named parameters of `extract_quad_mesh()`
+*/
+template <typename TriangleMesh, typename Point_3, typename QuadMesh,
+          typename NamedParameters = parameters::Default_named_parameters>
+Quad_extraction_report extract_quad_mesh(const Plain_foliation_domain<TriangleMesh>& domain,
+                                         const Foliation_structure<Point_3>& fs, QuadMesh& out,
+                                         const NamedParameters& np = parameters::default_values())
+{
+  (void)domain; // the plain method keeps every quad: the structure alone is enough
+  return extract_quad_mesh(fs, out, np);
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief step 7 on the corner-preserving method's domain (`FoliationDomain`), the partial double
+  cover: the quad mesh restricted to the input's sheet; this is
+  `extract_corner_preserving_quad_mesh(cover, fs, out, np)`.
+
+  \param cover the partial double cover (the structure's surface)
+  \param fs the foliation structure computed on `cover.mesh()`
+  \param out receives the quad mesh
+  \param np the named parameters of `extract_corner_preserving_quad_mesh()`
+*/
+template <typename TriangleMesh, typename GeomTraits, typename Point_3, typename QuadMesh,
+          typename NamedParameters = parameters::Default_named_parameters>
+Quad_extraction_report extract_quad_mesh(const Partial_double_cover<TriangleMesh, GeomTraits>& cover,
+                                         const Foliation_structure<Point_3>& fs, QuadMesh& out,
+                                         const NamedParameters& np = parameters::default_values())
+{
+  return extract_corner_preserving_quad_mesh(cover, fs, out, np);
 }
 
 } // namespace Foliation_quad_meshing

@@ -7,6 +7,7 @@
 #ifndef CGAL_FOLIATION_QUAD_MESHING_QUADRATIC_DIFFERENTIAL_H
 #define CGAL_FOLIATION_QUAD_MESHING_QUADRATIC_DIFFERENTIAL_H
 
+#include <CGAL/Foliation_quad_meshing/foliation_domain.h>
 #include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
 #include <CGAL/Foliation_quad_meshing/metric_star_graph.h>
 #include <CGAL/Foliation_quad_meshing/metric_tree.h>
@@ -35,6 +36,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -373,10 +375,13 @@ void finish_base(Refined_foliation<Point_3>& W)
     (`Status::INVALID_PARAMETER` otherwise).
   \return the foliation structure, with its status
 */
-template <typename TriangleMesh, typename StarPointMap, typename NamedParameters = parameters::Default_named_parameters>
 #ifdef DOXYGEN_RUNNING
+template <typename TriangleMesh, typename StarPointMap, typename NamedParameters = parameters::Default_named_parameters>
 Foliation_structure<Point_3>
 #else
+// (not for a FoliationDomain, which has its own overloads below)
+template <typename TriangleMesh, typename StarPointMap, typename NamedParameters = parameters::Default_named_parameters,
+          typename = std::enable_if_t<!internal::Is_foliation_domain<TriangleMesh>::value> >
 Foliation_structure<typename internal::Get_traits<TriangleMesh, NamedParameters>::type::Point_3>
 #endif
 compute_foliation_structure(const TriangleMesh& tm, const Metric_star_graph& star, StarPointMap phi,
@@ -641,6 +646,70 @@ compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, 
   internal::build_foliation_structure(W, star, tol, verbose, out, &pinned, pinned_levels);
   out.time_total = internal::qd_seconds(t0);
   return out;
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief step 6 on the plain method's domain (`FoliationDomain`): the foliation structure of a
+  map from the input to the star; this is `compute_foliation_structure(domain.mesh(), star, phi, np)`.
+
+  \tparam StarPointMap a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+          as key type and `Star_point` as value type
+  \param domain the input with its feasibility analysis
+  \param star the star
+  \param phi the map, e.g. from `compute_harmonic_map(domain, star, phi)`
+  \param np the named parameters of `compute_foliation_structure()` on a mesh
+*/
+template <typename TriangleMesh, typename StarPointMap, typename NamedParameters = parameters::Default_named_parameters>
+#ifdef DOXYGEN_RUNNING
+Foliation_structure<Point_3>
+#else
+Foliation_structure<typename internal::Get_traits<TriangleMesh, NamedParameters>::type::Point_3>
+#endif
+compute_foliation_structure(const Plain_foliation_domain<TriangleMesh>& domain, const Metric_star_graph& star,
+                            StarPointMap phi, const NamedParameters& np = parameters::default_values())
+{
+  return compute_foliation_structure(domain.mesh(), star, phi, np);
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief step 6 on the corner-preserving method's domain (`FoliationDomain`), the partial double
+  cover, for a map into the star; this is `compute_cover_foliation_structure(cover, star, phi, np)`.
+
+  \tparam StarPointMap a model of `ReadablePropertyMap` with `Partial_double_cover<TriangleMesh, GeomTraits>::Vertex`
+          as key type and `Star_point` as value type
+  \param cover the partial double cover
+  \param star its star
+  \param phi the map on the vertices of `cover.mesh()`
+  \param np the named parameters `level_tolerance` and `verbose` of `compute_foliation_structure()`
+*/
+template <typename TriangleMesh, typename GeomTraits, typename StarPointMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+Foliation_structure<typename GeomTraits::Point_3>
+compute_foliation_structure(const Partial_double_cover<TriangleMesh, GeomTraits>& cover, const Metric_star_graph& star,
+                            StarPointMap phi, const NamedParameters& np = parameters::default_values())
+{
+  return compute_cover_foliation_structure(cover, star, phi, np);
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief step 6 on the partial double cover for a map into a metric tree or graph (reflex corners,
+  user manual section "Target Graphs beyond the Star"); this is
+  `compute_cover_tree_foliation_structure(cover, tree, phi, np)`.
+
+  \param cover the partial double cover, without corner-free loops
+  \param tree the leaf-space graph
+  \param phi the map on the vertices of `cover.mesh()` (indexed by the vertex index)
+  \param np the named parameters `level_tolerance` and `verbose` of `compute_foliation_structure()`
+*/
+template <typename TriangleMesh, typename GeomTraits, typename NamedParameters = parameters::Default_named_parameters>
+Foliation_structure<typename GeomTraits::Point_3>
+compute_foliation_structure(const Partial_double_cover<TriangleMesh, GeomTraits>& cover, const Metric_tree& tree,
+                            const std::vector<Tree_point>& phi, const NamedParameters& np = parameters::default_values())
+{
+  return compute_cover_tree_foliation_structure(cover, tree, phi, np);
 }
 
 } // namespace Foliation_quad_meshing

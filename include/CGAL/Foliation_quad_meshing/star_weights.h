@@ -8,6 +8,7 @@
 #define CGAL_FOLIATION_QUAD_MESHING_STAR_WEIGHTS_H
 
 #include <CGAL/Foliation_quad_meshing/feasibility.h>
+#include <CGAL/Foliation_quad_meshing/foliation_domain.h>
 #include <CGAL/Foliation_quad_meshing/graph_valued_harmonic_map.h>
 #include <CGAL/Foliation_quad_meshing/internal/star_weights_objective.h>
 #include <CGAL/Foliation_quad_meshing/internal/star_weights_proxy.h>
@@ -811,6 +812,21 @@ Star_weight_choice choose_plain_star_weights(const TriangleMesh& tm, const Feasi
   Star_weight_choice c;
   internal::sw_search_problem<Point>(R, G, std::size_t(faces(tm).size()), partner, hole, np, c);
   return c;
+}
+
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief the automatic star weights on the plain method's domain (`FoliationDomain`); this is
+  `choose_plain_star_weights(domain.mesh(), domain.feasibility(), np)`.
+
+  \param domain the input with its feasibility analysis
+  \param np the named parameters of `choose_plain_star_weights()`
+*/
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+Star_weight_choice choose_star_weights(const Plain_foliation_domain<TriangleMesh>& domain,
+                                       const NamedParameters& np = parameters::default_values())
+{
+  return choose_plain_star_weights(domain.mesh(), domain.feasibility(), np);
 }
 
 } // namespace Foliation_quad_meshing
