@@ -21,6 +21,7 @@
 #include <CGAL/Foliation_quad_meshing/star_weights.h>
 #include <CGAL/Foliation_quad_meshing/tree_valued_harmonic_map.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
+#include <CGAL/Foliation_quad_meshing/internal/elapsed_seconds.h>
 #include <CGAL/Foliation_quad_meshing/internal/scale_normalisation.h>
 #include <CGAL/Foliation_quad_meshing/internal/vertex_sizing_field.h>
 
@@ -564,11 +565,6 @@ auto ep_ranking(const NamedParameters& np)
 
 namespace internal {
 
-inline double ep_seconds(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // Irregular vertices of a quad mesh, from the checker's histograms.
 inline std::size_t ep_singularities(const Quad_mesh_quality& q)
 {
@@ -843,7 +839,7 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
     run.vertex_kind.clear();
     run.candidate.local_grid_steps = local;
     run.quad_extraction = extract(run.quads, h, local);
-    const double extraction_seconds = ep_seconds(t);
+    const double extraction_seconds = seconds_since(t);
     run.candidate.timings.quad_extraction += extraction_seconds;
     vis.stage_finished(Stage::QUAD_EXTRACTION, tagging, extraction_seconds);
     run.candidate.status = run.quad_extraction.status;
@@ -857,7 +853,7 @@ void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<Tr
       vis.stage_started(Stage::QUALITY, tagging);
       const auto t = std::chrono::steady_clock::now();
       run.candidate.quality = evaluate_quad_mesh_quality_against(run.quads, tm, report, parameters::default_values(), np);
-      const double quality_seconds = ep_seconds(t);
+      const double quality_seconds = seconds_since(t);
       run.candidate.timings.quality += quality_seconds;
       vis.stage_finished(Stage::QUALITY, tagging, quality_seconds);
     };
@@ -1002,7 +998,7 @@ bool ep_make_cover(const TriangleMesh& tm, const Feasibility_report<TriangleMesh
   vis.stage_started(Stage::COVER, tagging);
   const auto t = std::chrono::steady_clock::now();
   const Status cs = make_partial_double_cover(tm, report, cover, parameters::tagging(np, tagging));
-  run.candidate.timings.cover = ep_seconds(t);
+  run.candidate.timings.cover = seconds_since(t);
   vis.stage_finished(Stage::COVER, tagging, run.candidate.timings.cover);
   run.candidate.status = cs;
   run.candidate.message = cover.message();
@@ -1111,7 +1107,7 @@ void ep_run_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>
   const Metric_star_graph star = mode == Ep_weights::GIVEN
                                    ? make_metric_star_graph(domain, np)
                                    : make_metric_star_graph(domain, parameters::boundary_weights(weights));
-  run.candidate.timings.star_graph = ep_seconds(t);
+  run.candidate.timings.star_graph = seconds_since(t);
   vis.stage_finished(Stage::STAR_GRAPH, tagging, run.candidate.timings.star_graph);
   if(star.status != Status::OK) return ep_fail(run, star.status, "metric star graph", star.message);
   for(std::size_t i = 0; i < star.number_of_edges(); ++i) run.candidate.star_weights.push_back(star.weight(i));
@@ -1129,7 +1125,7 @@ void ep_run_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>
     warm ? compute_harmonic_map(domain, star, phi,
                                 parameters::initial_harmonic_map(dnp, ep_initial_map(domain, automatic->harmonic_map)))
          : compute_harmonic_map(domain, star, phi, dnp);
-  run.candidate.timings.harmonic_map = ep_seconds(t);
+  run.candidate.timings.harmonic_map = seconds_since(t);
   vis.stage_finished(Stage::HARMONIC_MAP, tagging, run.candidate.timings.harmonic_map);
   if(!run.harmonic_map.ok()) return ep_fail(run, run.harmonic_map.status, "harmonic map", run.harmonic_map.message);
   // (a search on a simplified copy gives the copy's objective: the ranking compares the surface's)
@@ -1140,7 +1136,7 @@ void ep_run_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>
   vis.stage_started(Stage::FOLIATION, tagging);
   t = std::chrono::steady_clock::now();
   const auto fs = compute_foliation_structure(domain, star, phi, dnp);
-  run.candidate.timings.foliation = ep_seconds(t);
+  run.candidate.timings.foliation = seconds_since(t);
   vis.stage_finished(Stage::FOLIATION, tagging, run.candidate.timings.foliation);
   ep_record_foliation(fs, run);
   if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
@@ -1219,7 +1215,7 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
         cover_report = compute_cover_tree_harmonic_map(cover, tree, sheet_map, cover_map, heights, np);
     }
     // (a failed graph is not added to the timings; the visitor still sees the stage end)
-    const double map_seconds = ep_seconds(t);
+    const double map_seconds = seconds_since(t);
     vis.stage_finished(Stage::HARMONIC_MAP, tagging, map_seconds);
     if(!out.tree_harmonic_map.ok())
       return ep_fail(out, out.tree_harmonic_map.status, "reflex-corner foliation", out.tree_harmonic_map.message);
@@ -1238,7 +1234,7 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
     vis.stage_started(Stage::FOLIATION, tagging);
     t = std::chrono::steady_clock::now();
     const auto fs = compute_foliation_structure(cover, tree, cover_map, cnp);
-    const double foliation_seconds = ep_seconds(t);
+    const double foliation_seconds = seconds_since(t);
     out.candidate.timings.foliation += foliation_seconds;
     vis.stage_finished(Stage::FOLIATION, tagging, foliation_seconds);
     ep_record_foliation(fs, out);
@@ -1681,7 +1677,7 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
   r.method = FQM::Method::PLAIN;
 
   if(!FQM::internal::ep_vertex_sizing_map_usable(tm, np, r)) {
-    r.timings.total = FQM::internal::ep_seconds(t0);
+    r.timings.total = FQM::internal::seconds_since(t0);
     return r;
   }
 
@@ -1692,12 +1688,12 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
   // Step 2 (there is no step 1: no corners): the topology, Q = 2 chi, and the conditions.
   vis.stage_started(Stage::FEASIBILITY, -1);
   r.feasibility = FQM::analyze_plain_foliation_feasibility(tm, pnp);
-  r.timings.feasibility = FQM::internal::ep_seconds(t0);
+  r.timings.feasibility = FQM::internal::seconds_since(t0);
   vis.stage_finished(Stage::FEASIBILITY, -1, r.timings.feasibility);
   if(!r.feasibility.ok()) {
     r.status = r.feasibility.status;
     r.message = r.feasibility.message;
-    r.timings.total = FQM::internal::ep_seconds(t0);
+    r.timings.total = FQM::internal::seconds_since(t0);
     return r;
   }
   // the vertex_sizing_map, if any, as the sizing field from here on (its tree built once)
@@ -1705,7 +1701,7 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
   const FQM::internal::Ep_input input = FQM::internal::ep_input(tm, scale, snp);
   double estimate = 0; // the memory of one run
   if(!FQM::internal::ep_check_size(tm, input, snp, r, &estimate)) {
-    r.timings.total = FQM::internal::ep_seconds(t0);
+    r.timings.total = FQM::internal::seconds_since(t0);
     return r;
   }
   // one AABB tree of the input for every smoothing pass and quality check of the run
@@ -1770,7 +1766,7 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
         << " singularities, " << r.zero_orders.size() << " zero(s)";
     r.message = msg.str();
   }
-  r.timings.total = FQM::internal::ep_seconds(t0);
+  r.timings.total = FQM::internal::seconds_since(t0);
   return r;
 }
 } // namespace internal
@@ -2136,7 +2132,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
 {
   namespace FQM = Foliation_quad_meshing;
   FQM::internal::ep_check_output_maps_not_in_input<NamedParameters>();
-  using FQM::internal::ep_seconds;
+  using FQM::internal::seconds_since;
   typedef FQM::Stage Stage;
   const auto t0 = std::chrono::steady_clock::now();
   FQM::Foliation_quad_mesh_result<TriangleMesh> r;
@@ -2147,7 +2143,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   auto& vis = FQM::internal::ep_visitor_ref(visitor);
 
   if(!FQM::internal::ep_vertex_sizing_map_usable(tm, np, r)) {
-    r.timings.total = ep_seconds(t0);
+    r.timings.total = seconds_since(t0);
     return r;
   }
 
@@ -2159,7 +2155,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   // condition of the method; the analysis checks the mesh before classifying its corners.
   vis.stage_started(Stage::FEASIBILITY, -1);
   r.feasibility = FQM::analyze_corner_preserving_feasibility(tm, pnp);
-  r.timings.feasibility = ep_seconds(t0);
+  r.timings.feasibility = seconds_since(t0);
   vis.stage_finished(Stage::FEASIBILITY, -1, r.timings.feasibility);
 
   // No corner at all: nothing to preserve, so the plain method runs (documented above).
@@ -2175,7 +2171,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     FQM::Foliation_quad_mesh_result<TriangleMesh> p = FQM::internal::ep_foliation_quad_mesh(tm, quad_mesh, np, np_out, vis);
     p.ran_plain_method_without_corners = true;
     p.message = "no corners: the plain method was run; " + p.message;
-    p.timings.total = ep_seconds(t0);
+    p.timings.total = seconds_since(t0);
     return p;
   }
   // Reflex corners (n = -1), every loop cornered: the target graph is a metric tree, or a graph
@@ -2192,7 +2188,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   if(!r.feasibility.ok()) {
     r.status = r.feasibility.status;
     r.message = r.feasibility.message;
-    r.timings.total = ep_seconds(t0);
+    r.timings.total = seconds_since(t0);
     return r;
   }
   // the vertex_sizing_map, if any, as the sizing field from here on (its tree built once, after
@@ -2201,7 +2197,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   const FQM::internal::Ep_input input = FQM::internal::ep_input(tm, scale, snp);
   double estimate = 0; // the memory of one run
   if(!FQM::internal::ep_check_size(tm, input, snp, r, &estimate)) {
-    r.timings.total = ep_seconds(t0);
+    r.timings.total = seconds_since(t0);
     return r;
   }
   // one AABB tree of the input for every smoothing pass and quality check of the run, shared by
@@ -2270,7 +2266,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
     }
     r.message = msg.str();
   }
-  r.timings.total = ep_seconds(t0);
+  r.timings.total = seconds_since(t0);
   return r;
 }
 

@@ -13,6 +13,7 @@
 #include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
+#include <CGAL/Foliation_quad_meshing/internal/elapsed_seconds.h>
 #include <CGAL/Foliation_quad_meshing/internal/harmonic_map_solver.h>
 #include <CGAL/Foliation_quad_meshing/internal/intrinsic_delaunay_laplacian.h>
 
@@ -336,11 +337,6 @@ struct Vector_vertex_map
   friend T& get(const Vector_vertex_map& m, Index i) { return (*m.v)[std::size_t(i)]; }
   friend void put(const Vector_vertex_map& m, Index i, const T& x) { (*m.v)[std::size_t(i)] = x; }
 };
-
-inline double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // A star-map problem whose graph (Laplacian, Dirichlet vertices, restricted vertices) stays
 // fixed while the star's leg lengths change. Every harmonic map function builds one and

@@ -229,7 +229,7 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
   auto finish = [&](Status s, const std::string& m) {
     r.status = s;
     r.message = m;
-    r.time_total = qx_seconds(t0);
+    r.time_total = seconds_since(t0);
     if(o.verbose) std::cerr << "[quad extraction] " << m << std::endl;
     return r;
   };
@@ -328,7 +328,7 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
       put(kind_map, image[i], Quad_vertex_kind(k));
     }
   }
-  r.time_output = qx_seconds(t1);
+  r.time_output = seconds_since(t1);
   if(failed > 0) {
     std::ostringstream s;
     s << failed << " of " << (failed + r.number_of_quads) << " quads could not be added (the quads do not form a manifold mesh)";

@@ -432,7 +432,7 @@ compute_foliation_structure(const TriangleMesh& tm, const Metric_star_graph& sta
   }
   internal::finish_base(W);
   internal::build_foliation_structure(W, star, tol, verbose, out);
-  out.time_total = internal::qd_seconds(t0);
+  out.time_total = internal::seconds_since(t0);
   return out;
 }
 
@@ -496,7 +496,7 @@ compute_cover_foliation_structure(const Partial_double_cover<TriangleMesh, GeomT
   }
   internal::finish_base(W);
   internal::build_foliation_structure(W, star, tol, verbose, out);
-  out.time_total = internal::qd_seconds(t0);
+  out.time_total = internal::seconds_since(t0);
   return out;
 }
 
@@ -644,7 +644,7 @@ compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, 
   }
   internal::finish_base(W);
   internal::build_foliation_structure(W, star, tol, verbose, out, &pinned, pinned_levels);
-  out.time_total = internal::qd_seconds(t0);
+  out.time_total = internal::seconds_since(t0);
   return out;
 }
 

@@ -273,7 +273,7 @@ struct Sw_options
   double tolerance = 0.35;
   std::size_t scan_points = 5;
   bool superposition = true;
-  std::string error;
+  Step_outcome validity; // INVALID_PARAMETER if a parameter is out of range
 };
 
 // The linear models of the search (with superposition): at most this many, each followed by one map.
@@ -301,8 +301,10 @@ Sw_options sw_options(const NamedParameters& np)
   o.tolerance = choose_parameter(get_parameter(np, fqm_np::weight_search_tolerance), 0.35);
   o.scan_points = std::size_t(choose_parameter(get_parameter(np, fqm_np::weight_scan_points), std::size_t(5)));
   o.superposition = choose_parameter(get_parameter(np, fqm_np::weight_search_superposition), true);
-  if(!(R >= 1) || !std::isfinite(R)) o.error = "weight_ratio_range must be finite and at least 1";
-  else if(!(o.tolerance > 0)) o.error = "weight_search_tolerance must be positive";
+  if(!(R >= 1) || !std::isfinite(R))
+    o.validity = step_failure(Status::INVALID_PARAMETER, "weight_ratio_range must be finite and at least 1");
+  else if(!(o.tolerance > 0))
+    o.validity = step_failure(Status::INVALID_PARAMETER, "weight_search_tolerance must be positive");
   o.log_range = std::log(R);
   return o;
 }
@@ -328,9 +330,9 @@ inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, con
   }
   c.number_of_orbits = orbit_root.size();
   c.weights.assign(n, 1.);
-  if(!o.error.empty()) {
-    c.status = Status::INVALID_PARAMETER;
-    c.message = o.error;
+  if(!o.validity.ok()) {
+    c.status = o.validity.status;
+    c.message = o.validity.message;
     return c;
   }
   auto weights_of = [&](const std::vector<double>& x) {

@@ -14,6 +14,7 @@
 #include <CGAL/Foliation_quad_meshing/metric_tree.h>
 #include <CGAL/Foliation_quad_meshing/partial_double_cover.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
+#include <CGAL/Foliation_quad_meshing/internal/elapsed_seconds.h>
 #include <CGAL/Foliation_quad_meshing/internal/indexed_union_find.h>
 
 #include <Eigen/Dense>
@@ -577,11 +578,6 @@ inline std::vector<double> distinct_levels(const std::vector<double>& h)
   return levels;
 }
 
-inline double seconds_from(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // `true` iff the cover has a boundary that is a corner-free loop (a hole's copy on one sheet,
 // swapped with its partner), which the height method cannot describe.
 template <typename Cover>
@@ -620,7 +616,7 @@ Tree_harmonic_map_report one_sheet_tree_map(const Cover& cover, Sheet_height_pro
     r.message = "the back substitution failed";
     return r;
   }
-  r.time_solves += seconds_from(t0);
+  r.time_solves += seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
   const std::vector<double> levels = distinct_levels(heights);
   if(levels.size() < 2) {
@@ -629,7 +625,7 @@ Tree_harmonic_map_report one_sheet_tree_map(const Cover& cover, Sheet_height_pro
     return r;
   }
   const Step_outcome leaves = leaf_space_tree(cover.sheet(), H.fixed, u, heights, tree, map, r);
-  r.time_tree = seconds_from(t1);
+  r.time_tree = seconds_since(t1);
   if(!leaves.ok()) {
     r.status = leaves.status;
     r.message = leaves.message;
@@ -681,7 +677,7 @@ bool reflex_corner_heights(const Feasibility_report<TriangleMesh>& report, const
   if(N < 2) { r.message = "the cover has fewer than two boundaries with Dirichlet data"; return false; }
 
   H.build(cover, np, neumann);
-  r.time_laplacian = seconds_from(t0);
+  r.time_laplacian = seconds_since(t0);
   if(!H.ok) { r.status = Status::SOLVER_FAILED; r.message = "the factorisation of the sheet Laplacian failed"; return false; }
 
   // basis solutions, one back substitution each
@@ -692,7 +688,7 @@ bool reflex_corner_heights(const Feasibility_report<TriangleMesh>& report, const
     e[active[j]] = 1;
     if(!H.solve(e, phi[j])) { r.status = Status::SOLVER_FAILED; r.message = "a back substitution failed"; return false; }
   }
-  r.time_solves = seconds_from(t1);
+  r.time_solves = seconds_since(t1);
 
   // the condition matrix C (R x N)
   t1 = std::chrono::steady_clock::now();
@@ -705,7 +701,7 @@ bool reflex_corner_heights(const Feasibility_report<TriangleMesh>& report, const
     if(!charts[p].ok) { r.status = Status::INVALID_PARAMETER; r.message = "too few vertices around a reflex corner for the fit"; return false; }
     for(std::size_t j = 0; j < N; ++j) C(Eigen::Index(p), Eigen::Index(j)) = charts[p].coefficients(phi[j])[0];
   }
-  r.time_fits = seconds_from(t1);
+  r.time_fits = seconds_since(t1);
 
   // solve C G y = 0 on the complement of the constants, G the grouping (boundary -> group)
   std::vector<std::size_t> group(N);
@@ -902,7 +898,7 @@ Tree_harmonic_map_report compute_one_sheet_tree_harmonic_map(const Feasibility_r
   for(std::size_t i = 0; i < heights.size(); ++i) heights[i] = target.node_height[target.boundary_node[i]];
   internal::Sheet_height_problem H;
   H.build(cover, np);
-  r.time_laplacian = internal::seconds_from(t0);
+  r.time_laplacian = internal::seconds_since(t0);
   if(!H.ok) { r.status = Status::SOLVER_FAILED; r.message = "the factorisation of the sheet Laplacian failed"; return r; }
   std::vector<double> u;
   Tree_harmonic_map_report m = internal::one_sheet_tree_map(cover, H, heights, u, leaf_space, out);
@@ -917,7 +913,7 @@ Tree_harmonic_map_report compute_one_sheet_tree_harmonic_map(const Feasibility_r
     m.message = "the leaf space of the height is not the target tree (the map would need a fold): leaf space " +
                 leaf_space.describe() + "; target " + target.describe();
   }
-  m.time_total = internal::seconds_from(t0);
+  m.time_total = internal::seconds_since(t0);
   return m;
 }
 
@@ -999,7 +995,7 @@ Tree_harmonic_map_report compute_reflex_corner_foliation(const Feasibility_repor
     m.message = msg.str();
     tree.message = m.message;
   }
-  m.time_total = internal::seconds_from(t0);
+  m.time_total = internal::seconds_since(t0);
   return m;
 }
 
@@ -1097,7 +1093,7 @@ Tree_harmonic_map_report compute_cover_tree_harmonic_map(const Partial_double_co
   }
   r.status = Status::OK;
   r.message = one_sheet ? "cover map copied from the one-sheet map" : "cover map solved on D";
-  r.time_total = internal::seconds_from(t0);
+  r.time_total = internal::seconds_since(t0);
   return r;
 }
 
@@ -1409,7 +1405,7 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
       << " (first heights: " << r.initial_max_abs_c1 << "); energy " << r.energy << "; " << last.message;
   r.message = msg.str();
   tree.message = r.message;
-  r.time_total = internal::seconds_from(t0);
+  r.time_total = internal::seconds_since(t0);
   return r;
 }
 

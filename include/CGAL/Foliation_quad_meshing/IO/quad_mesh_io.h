@@ -10,6 +10,7 @@
 #include <CGAL/Foliation_quad_meshing/feasibility.h>
 #include <CGAL/Foliation_quad_meshing/parameters.h>
 #include <CGAL/Foliation_quad_meshing/quad_extraction.h>
+#include <CGAL/Foliation_quad_meshing/status.h>
 #include <CGAL/Foliation_quad_meshing/internal/boundary_loops.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -403,16 +404,16 @@ struct Io_gmsh_layout
 };
 
 template <typename QuadMesh, typename VPM>
-bool io_collect_quads(const QuadMesh& quads, VPM vpm, std::vector<std::array<double, 3> >& points,
-                      std::vector<std::array<std::size_t, 4> >& q, std::string& error)
+Step_outcome io_collect_quads(const QuadMesh& quads, VPM vpm, std::vector<std::array<double, 3> >& points,
+                              std::vector<std::array<std::size_t, 4> >& q)
 {
   const auto pos = io_vertex_positions(quads);
   for(auto v : vertices(quads)) {
     points.push_back(io_point(get(vpm, v)));
     for(double x : points.back())
       if(!(std::isfinite)(x)) {
-        error = "vertex " + std::to_string(points.size() - 1) + " has a non-finite coordinate";
-        return false;
+        return step_failure(Status::INVALID_PARAMETER,
+                            "vertex " + std::to_string(points.size() - 1) + " has a non-finite coordinate");
       }
   }
   std::size_t fi = 0;
@@ -424,13 +425,13 @@ bool io_collect_quads(const QuadMesh& quads, VPM vpm, std::vector<std::array<dou
       ++k;
     }
     if(k != 4) {
-      error = "face " + std::to_string(fi) + " has " + std::to_string(k) + " sides: only quads are written";
-      return false;
+      return step_failure(Status::INVALID_PARAMETER,
+                          "face " + std::to_string(fi) + " has " + std::to_string(k) + " sides: only quads are written");
     }
     q.push_back(a);
     ++fi;
   }
-  return true;
+  return Step_outcome();
 }
 
 inline void io_bbox(const std::vector<std::array<double, 3> >& pts, const std::vector<std::size_t>& nodes, std::ostream& os)
@@ -653,9 +654,9 @@ Quad_mesh_write_report write_gmsh(std::ostream& os, const QuadMesh& quads, const
     const auto vpm_q = choose_parameter(get_parameter(np_quads, internal_np::vertex_point), get_const_property_map(vertex_point, quads));
     std::vector<std::array<double, 3> > pts;
     std::vector<std::array<std::size_t, 4> > q;
-    std::string error;
-    if(!internal::io_collect_quads(quads, vpm_q, pts, q, error)) {
-      r.message = "write_gmsh: " + error;
+    const internal::Step_outcome collected = internal::io_collect_quads(quads, vpm_q, pts, q);
+    if(!collected.ok()) {
+      r.message = "write_gmsh: " + collected.message;
       return r;
     }
     const Quad_mesh_boundary_tagging t = tag_quad_mesh_boundary(quads, tm, method, np_quads, np_tm);
@@ -751,9 +752,9 @@ Quad_mesh_write_report write_vtu(std::ostream& os, const QuadMesh& quads, const 
     const auto vpm_q = choose_parameter(get_parameter(np_quads, internal_np::vertex_point), get_const_property_map(vertex_point, quads));
     std::vector<std::array<double, 3> > pts;
     std::vector<std::array<std::size_t, 4> > q;
-    std::string error;
-    if(!internal::io_collect_quads(quads, vpm_q, pts, q, error)) {
-      r.message = "write_vtu: " + error;
+    const internal::Step_outcome collected = internal::io_collect_quads(quads, vpm_q, pts, q);
+    if(!collected.ok()) {
+      r.message = "write_vtu: " + collected.message;
       return r;
     }
     if(faces(tm).size() == 0) {

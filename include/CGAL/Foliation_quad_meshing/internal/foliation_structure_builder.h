@@ -14,6 +14,7 @@
 
 #include <CGAL/Foliation_quad_meshing/metric_star_graph.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
+#include <CGAL/Foliation_quad_meshing/internal/elapsed_seconds.h>
 #include <CGAL/Foliation_quad_meshing/internal/indexed_union_find.h>
 #include <CGAL/Foliation_quad_meshing/internal/quadratic_differential_cylinders.h>
 #include <CGAL/Foliation_quad_meshing/internal/quadratic_differential_refinement.h>
@@ -39,11 +40,6 @@
 namespace CGAL {
 namespace Foliation_quad_meshing {
 namespace internal {
-
-inline double qd_seconds(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // The stages of build_foliation_structure() (quadratic_differential.h, which describes
 // `pinned` and `pinned_levels`) on W, already holding R = T with the map's values.
@@ -73,7 +69,7 @@ public:
   void build()
   {
     if(!check_map() || !insert_level_sets()) return;
-    m_out.time_refinement = qd_seconds(m_t0);
+    m_out.time_refinement = seconds_since(m_t0);
     m_t1 = std::chrono::steady_clock::now();
     mark_critical_graph();
     collect_cylinders();
@@ -89,7 +85,7 @@ private:
   {
     m_out.status = s;
     m_out.message = m;
-    m_out.time_total = qd_seconds(m_t0);
+    m_out.time_total = seconds_since(m_t0);
     if(m_verbose) std::cerr << "[quadratic differential] " << m << std::endl;
     return false;
   }
@@ -290,12 +286,12 @@ private:
     if(!make_local_cylinder(C, lc)) return step_failure(Status::INVALID_FOLIATION, "a cylinder is not a manifold surface");
     const auto tc = std::chrono::steady_clock::now();
     Cylinder_conjugate<Point_3> cc;
-    const bool ok = cc.compute(lc.L, lc.f);
-    m_time_conjugate += qd_seconds(tc);
-    if(!ok) {
+    const Step_outcome conjugate = cc.compute(lc.L, lc.f);
+    m_time_conjugate += seconds_since(tc);
+    if(!conjugate.ok()) {
       std::ostringstream e;
-      e << cc.error << " (cylinder " << c << ", " << C.faces.size() << " faces, leg " << C.leg << ")";
-      return step_failure(Status::INVALID_FOLIATION, e.str());
+      e << conjugate.message << " (cylinder " << c << ", " << C.faces.size() << " faces, leg " << C.leg << ")";
+      return step_failure(conjugate.status, e.str());
     }
     C.period = cc.period;
     C.circumference = std::abs(cc.period);
@@ -511,8 +507,8 @@ private:
     m_out.number_of_center_faces = W.center_faces;
     m_out.refined_mesh = R;
     m_out.time_conjugate = m_time_conjugate;
-    m_out.time_cylinders = qd_seconds(m_t1) - m_time_conjugate;
-    m_out.time_total = qd_seconds(m_t0);
+    m_out.time_cylinders = seconds_since(m_t1) - m_time_conjugate;
+    m_out.time_total = seconds_since(m_t0);
     m_out.status = Status::OK;
     m_msg << m_out.zeros.size() << " zeros (total order " << m_out.total_order() << "), " << m_out.critical_edges.size()
           << " critical edges, " << m_out.cylinders.size() << " cylinders, " << m_levels.size() << " saddle levels; refined mesh "

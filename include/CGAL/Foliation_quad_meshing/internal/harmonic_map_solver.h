@@ -16,6 +16,7 @@
 #ifndef CGAL_FOLIATION_QUAD_MESHING_INTERNAL_HARMONIC_MAP_SOLVER_H
 #define CGAL_FOLIATION_QUAD_MESHING_INTERNAL_HARMONIC_MAP_SOLVER_H
 
+#include <CGAL/Foliation_quad_meshing/internal/elapsed_seconds.h>
 #include <CGAL/Foliation_quad_meshing/internal/intrinsic_delaunay_laplacian.h>
 
 #include <Eigen/Sparse>
@@ -231,7 +232,7 @@ public:
     }
     st.energy_history.push_back(energy(s));
     st.converged = st.residual <= tol;
-    st.time_sweeps += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    st.time_sweeps += seconds_since(t0);
   }
 };
 
@@ -447,11 +448,6 @@ public:
     : S(s), P(s.P), own_laplacian(new Signed_laplacian<EigenSolver>(s.P, solver)), L(*own_laplacian) {}
   Production_solver(const Star_map_solver& s, Signed_laplacian<EigenSolver>& laplacian)
     : S(s), P(s.P), L(laplacian) {}
-
-  static double seconds_since(std::chrono::steady_clock::time_point t0)
-  {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }
 
   // Harmonic-measure start: h_k harmonic, 1 on boundary k, 0 on the others (free vertices
   // have natural conditions); label = argmax_k w_k h_k over allowed legs, t = max(0, 2 w_k h_k

@@ -9,6 +9,7 @@
 
 #include <CGAL/Foliation_quad_meshing/quadratic_differential.h>
 #include <CGAL/Foliation_quad_meshing/status.h>
+#include <CGAL/Foliation_quad_meshing/internal/elapsed_seconds.h>
 #include <CGAL/Foliation_quad_meshing/internal/indexed_union_find.h>
 #include <CGAL/Foliation_quad_meshing/internal/quad_extraction_locator.h>
 
@@ -80,11 +81,6 @@ struct Quad_extraction_numbers
   double time_quantization = 0, time_construction = 0, time_placement = 0;
 };
 
-inline double qx_seconds(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // The extraction proper. `face_sheet` (empty for the plain method) gives the sheet of each
 // face of the base mesh T; with it, the quantisation respects the sheet swap and every quad is
 // labelled with the sheet of its centre.
@@ -112,7 +108,7 @@ public:
     Step_outcome e = prepare();
     if(e.ok()) e = measure_sizes();
     if(e.ok()) e = quantize();
-    num.time_quantization = qx_seconds(t0);
+    num.time_quantization = seconds_since(t0);
     if(!e.ok()) return e;
     t0 = std::chrono::steady_clock::now();
     e = build();
@@ -124,7 +120,7 @@ public:
       num.merged_layers = 0;
       e = build();
     }
-    num.time_construction = qx_seconds(t0) - num.time_placement;
+    num.time_construction = seconds_since(t0) - num.time_placement;
     return e;
   }
 
@@ -1223,7 +1219,7 @@ private:
             return failure("a point of a merged layer could not be located in its cylinder");
           layer_merges.push_back(Layer_merge{low.nodes[j], upnodes[j], p});
         }
-        nums->time_placement += qx_seconds(tp);
+        nums->time_placement += seconds_since(tp);
         continue;
       }
       // grid[r][j]: node ids; rows 0 and n from the sides
@@ -1270,7 +1266,7 @@ private:
           out->quad_sheet.push_back(sheet);
           out->quad_cylinder.push_back(c);
         }
-      nums->time_placement += qx_seconds(tp);
+      nums->time_placement += seconds_since(tp);
     }
     if(!layer_merges.empty() && !merge_layers()) {
       layers_not_merged = true;

@@ -14,6 +14,7 @@
 #ifndef CGAL_FOLIATION_QUAD_MESHING_INTERNAL_QUADRATIC_DIFFERENTIAL_CYLINDERS_H
 #define CGAL_FOLIATION_QUAD_MESHING_INTERNAL_QUADRATIC_DIFFERENTIAL_CYLINDERS_H
 
+#include <CGAL/Foliation_quad_meshing/status.h>
 #include <CGAL/Foliation_quad_meshing/internal/quadratic_differential_refinement.h>
 
 #include <CGAL/Surface_mesh.h>
@@ -100,9 +101,8 @@ struct Cylinder_conjugate
   std::vector<Halfedge> seam;                   // halfedges of C along the seam
   double period = 0;
   double residual = 0; // sum A |grad g - grad f x n|^2 / sum A |grad f|^2
-  std::string error;
 
-  bool compute(Mesh& C, const std::vector<double>& f)
+  Step_outcome compute(Mesh& C, const std::vector<double>& f)
   {
     const std::size_t nv = C.number_of_vertices();
     std::vector<Halfedge> cycles;
@@ -111,8 +111,7 @@ struct Cylinder_conjugate
     if(cycles.size() != 2 || chi != 0) {
       std::ostringstream m;
       m << "a cylinder is not an annulus (Euler characteristic " << chi << ", " << cycles.size() << " boundary cycles)";
-      error = m.str();
-      return false;
+      return step_failure(Status::INVALID_FOLIATION, m.str());
     }
     // the seam: a shortest path (in edges) from cycle 0 to cycle 1 through interior vertices
     std::vector<int> side(nv, -1);
@@ -137,8 +136,7 @@ struct Cylinder_conjugate
       }
     }
     if(end < 0) {
-      error = "no seam path across a cylinder";
-      return false;
+      return step_failure(Status::INVALID_FOLIATION, "no seam path across a cylinder");
     }
     std::vector<std::size_t> path;
     for(long v = end; v >= 0; v = pred[std::size_t(v)]) path.push_back(std::size_t(v));
@@ -161,8 +159,7 @@ struct Cylinder_conjugate
     if(!seam_ok) {
       C.remove_property_map(sem);
       C.remove_property_map(svm);
-      error = "the seam could not be added";
-      return false;
+      return step_failure(Status::INVALID_FOLIATION, "the seam could not be added");
     }
     typedef typename boost::graph_traits<Seam>::halfedge_descriptor Seam_halfedge;
     for(Halfedge h : seam) {
@@ -231,13 +228,11 @@ struct Cylinder_conjugate
       solver.compute(A);
     }
     if(solver.info() != Eigen::Success) {
-      error = "the conjugate's factorisation failed";
-      return false;
+      return step_failure(Status::INVALID_FOLIATION, "the conjugate's factorisation failed");
     }
     const Eigen::VectorXd x = solver.solve(rhs);
     if(solver.info() != Eigen::Success || !x.allFinite()) {
-      error = "the conjugate's solve failed";
-      return false;
+      return step_failure(Status::INVALID_FOLIATION, "the conjugate's solve failed");
     }
     g.assign(nv, 0.);
     for(std::size_t v = 1; v < nv; ++v) g[v] = x[var(v)];
@@ -255,7 +250,7 @@ struct Cylinder_conjugate
       res += fg[fi].area * dot3(d, d);
     }
     residual = norm_f > 0 ? res / norm_f : 0.;
-    return true;
+    return Step_outcome();
   }
 };
 
