@@ -1098,6 +1098,356 @@ Tree_harmonic_map_report compute_cover_tree_harmonic_map(const Partial_double_co
 }
 
 
+namespace internal {
+
+// compute_reflex_corner_foliation_with_holes(), one member per step of its documentation. Each
+// step returns false with the report's status and message set when the input is outside the
+// class or a solve fails; the steps run in order, each on what the previous ones computed.
+template <typename TriangleMesh, typename GeomTraits, typename NamedParameters>
+class Reflex_holes_foliation
+{
+  typedef Partial_double_cover<TriangleMesh, GeomTraits> Cover;
+  typedef typename Cover::Vertex Vertex;
+
+public:
+  Reflex_holes_foliation(const Feasibility_report<TriangleMesh>& report, const Cover& cover, const NamedParameters& np,
+                         std::chrono::steady_clock::time_point t0, Tree_harmonic_map_report& r)
+    : report_(report), cover_(cover), np_(np), t0_(t0), r_(r)
+  {}
+
+  // The cover, `hole_leg_length`, and which boundaries are the holes' copies.
+  bool check_input()
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    if(cover_.status() != Status::OK) { r_.message = "the partial double cover is not usable: " + cover_.message(); return false; }
+    leg_factor_ = choose_parameter(get_parameter(np_, fqm_np::hole_leg_length), 0.5);
+    if(!(leg_factor_ > 0) || !(leg_factor_ < 1e3)) { r_.message = "hole_leg_length must be in (0, 1000)"; return false; }
+    N_ = cover_.number_of_boundaries();
+    hole_.assign(N_, 0);
+    if(!has_corner_free_loops(cover_)) { r_.message = "the cover has no corner-free loop"; return false; }
+    for(std::size_t b = 0; b < N_; ++b) hole_[b] = cover_.boundaries()[b].kind == Cover::Boundary_kind::CORNER_FREE_LOOP;
+    return true;
+  }
+
+  // (1) The cornered loop's heights, the holes free, and the first height on the sheet.
+  bool first_heights()
+  {
+    if(!reflex_corner_heights(report_, cover_, np_, hole_, t0_, H0_, corners_, charts_, h_, r_)) return false;
+    R_ = corners_.size();
+    if(R_ == 0) { r_.message = "no reflex corner"; return false; }
+    // the first height, whose mean on the holes places the junction
+    if(!H0_.solve(h_, u0_) || !std::all_of(h_.begin(), h_.end(), [](double x) { return (std::isfinite)(x); })) {
+      r_.status = Status::SOLVER_FAILED;
+      r_.message = "the first heights are not finite (numerically degenerate triangles)";
+      return false;
+    }
+    pinned_.assign(N_, 0);
+    for(const auto& c : corners_) pinned_[c[2]] = 1;
+    hmin_ = std::numeric_limits<double>::infinity();
+    hmax_ = -hmin_;
+    for(std::size_t b = 0; b < N_; ++b)
+      if(!hole_[b]) { hmin_ = (std::min)(hmin_, h_[b]); hmax_ = (std::max)(hmax_, h_[b]); }
+    range_ = hmax_ - hmin_;
+    if(!(range_ > 0)) { r_.message = "every boundary has the same height"; return false; }
+    return true;
+  }
+
+  // (2) The junction's height and the holes' legs.
+  bool junction_and_legs()
+  {
+    const auto& S = cover_.sheet();
+    const auto& D = cover_.mesh();
+    double sum = 0, count = 0;
+    for(Vertex v : vertices(S)) {
+      const int b = cover_.sheet_boundary_of(v);
+      if(b >= 0 && hole_[std::size_t(b)]) { sum += u0_[std::size_t(v)]; count += 1; }
+    }
+    if(!(count > 0)) {
+      r_.status = Status::INVALID_PARAMETER;
+      r_.message = "no vertex of the sheet lies on a corner-free loop";
+      return false;
+    }
+    hJ_ = sum / count;
+    for(std::size_t b = 0; b < N_; ++b)
+      if(pinned_[b] && std::abs(hJ_ - h_[b]) < 0.02 * range_) hJ_ = h_[b] + (hJ_ >= h_[b] ? 0.02 : -0.02) * range_;
+    hJ_ = (std::max)(hmin_ + 0.02 * range_, (std::min)(hmax_ - 0.02 * range_, hJ_));
+    leg_of_hole_.assign(N_, 0.);
+    for(std::size_t b = 0; b < N_; ++b) {
+      if(!hole_[b]) continue;
+      double perimeter = 0;
+      for(auto hd : cover_.boundaries()[b].halfedges)
+        perimeter += std::sqrt(CGAL::to_double(CGAL::squared_distance(D.point(source(hd, D)), D.point(target(hd, D)))));
+      leg_of_hole_[b] = leg_factor_ * perimeter / (2 * 3.14159265358979323846);
+    }
+    for(std::size_t b = 0; b < N_; ++b) // the two copies of a loop have the same length
+      if(hole_[b])
+        leg_of_hole_[b] = leg_of_hole_[cover_.boundaries()[b].partner] =
+          (std::max)(leg_of_hole_[b], leg_of_hole_[cover_.boundaries()[b].partner]);
+    return true;
+  }
+
+  // (3) The star centred at J: leg 0 up, leg 1 down, then one leg per hole copy; the pinned
+  // groups of equal height, whose heights are the unknowns; and the one-sheet problem with every
+  // boundary at its leg and distance from J.
+  bool star_at_junction()
+  {
+    leg_.assign(N_, 0);
+    std::vector<std::size_t> hole_leg(N_, 0);
+    partner_legs_ = {0, 1};
+    lengths_ = {hmax_ - hJ_, hJ_ - hmin_};
+    for(std::size_t b = 0; b < N_; ++b)
+      if(hole_[b]) { hole_leg[b] = lengths_.size(); lengths_.push_back(leg_of_hole_[b]); partner_legs_.push_back(0); }
+    for(std::size_t b = 0; b < N_; ++b) {
+      leg_[b] = hole_[b] ? hole_leg[b] : (h_[b] > hJ_ ? 0 : 1);
+      if(hole_[b]) partner_legs_[hole_leg[b]] = hole_leg[cover_.boundaries()[b].partner];
+    }
+    // every boundary short of its leg's end must be pinned, and every pinned one short of it
+    for(std::size_t b = 0; b < N_; ++b) {
+      if(hole_[b]) continue;
+      const bool at_end = std::abs(std::abs(h_[b] - hJ_) - lengths_[leg_[b]]) <= 1e-9 * range_;
+      if(at_end == bool(pinned_[b])) {
+        std::ostringstream m;
+        m << "the tree forks beyond the junction of the holes' legs (boundary " << b << " at height " << h_[b]
+          << (pinned_[b] ? " is pinned at the end of its leg" : " ends short of its leg") << "): not supported yet";
+        r_.status = Status::INVALID_PARAMETER;
+        r_.message = m.str();
+        return false;
+      }
+    }
+    star_ = make_metric_star_graph(partner_legs_, parameters::boundary_weights(lengths_));
+    if(star_.status != Status::OK) { r_.status = Status::INVALID_PARAMETER; r_.message = "the star: " + star_.message; return false; }
+    group_.assign(N_, std::size_t(-1));
+    for(std::size_t b = 0; b < N_; ++b) {
+      if(!pinned_[b]) continue;
+      for(std::size_t a = 0; a < b && group_[b] == std::size_t(-1); ++a)
+        if(pinned_[a] && h_[a] == h_[b]) group_[b] = group_[a];
+      if(group_[b] == std::size_t(-1)) { group_[b] = x_.size(); x_.push_back(h_[b]); }
+    }
+    // (the pinned boundaries' vertices, sheet vertex and boundary, are moved by each evaluation)
+    build_one_sheet_problem(cover_, np_, P_);
+    P_.P.fixed_t.assign(P_.P.fixed.size(), 0.);
+    for(Vertex v : vertices(cover_.sheet())) {
+      const int b = cover_.sheet_boundary_of(v);
+      if(b < 0) continue;
+      const std::size_t i = std::size_t(v), bb = std::size_t(b);
+      P_.P.fixed[i] = int(leg_[bb]);
+      P_.P.fixed_t[i] = hole_[bb] ? leg_of_hole_[bb] : std::abs(boundary_height(bb, x_) - hJ_);
+      if(pinned_[bb]) pinned_vertices_.emplace_back(i, bb);
+    }
+    u_.assign(cover_.sheet().number_of_vertices(), 0.);
+    return true;
+  }
+
+  // (4) Gauss-Newton on the pinned heights, then the map for the heights kept (`u` and the
+  // solver's report are those of the last evaluation).
+  bool solve_pinned_heights()
+  {
+    Eigen::VectorXd c;
+    if(!evaluate(x_, state_, c)) return map_failed();
+    if(!c.allFinite()) return fits_not_finite();
+    has_state_ = true;
+    r_.initial_max_abs_c1 = c.cwiseAbs().maxCoeff();
+    const double step = 1e-4 * range_;
+    for(int it = 0; it < 8 && c.cwiseAbs().maxCoeff() > 1e-12; ++it) {
+      Eigen::MatrixXd J(Eigen::Index(R_), Eigen::Index(x_.size()));
+      for(std::size_t g = 0; g < x_.size(); ++g) {
+        std::vector<double> xg = x_;
+        xg[g] += step;
+        Star_map_state sg = state_;
+        Eigen::VectorXd cg;
+        if(!evaluate(xg, sg, cg)) return map_failed();
+        J.col(Eigen::Index(g)) = (cg - c) / step;
+      }
+      const Eigen::VectorXd dx = J.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(-c);
+      bool improved = false;
+      for(double lambda = 1; lambda > 0.05 && !improved; lambda *= 0.5) {
+        std::vector<double> xn = x_;
+        for(std::size_t g = 0; g < x_.size(); ++g) {
+          xn[g] += lambda * dx[Eigen::Index(g)];
+          // a pinned boundary stays strictly inside its leg
+          const bool up = x_[g] > hJ_;
+          const double lo = up ? hJ_ + 1e-3 * range_ : hmin_ + 1e-3 * range_, hi = up ? hmax_ - 1e-3 * range_ : hJ_ - 1e-3 * range_;
+          xn[g] = (std::max)(lo, (std::min)(hi, xn[g]));
+        }
+        Star_map_state sn = state_;
+        Eigen::VectorXd cn;
+        if(!evaluate(xn, sn, cn)) return map_failed();
+        if(cn.cwiseAbs().maxCoeff() < c.cwiseAbs().maxCoeff()) { x_ = xn; state_ = sn; c = cn; improved = true; }
+      }
+      if(!improved) break;
+    }
+    Star_map_state s = state_;
+    Eigen::VectorXd cf;
+    if(!evaluate(x_, s, cf)) return map_failed();
+    if(!cf.allFinite()) return fits_not_finite();
+    state_ = s;
+    return true;
+  }
+
+  // (5) The tree: J, the two legs subdivided at the boundaries' heights, the holes' legs; and
+  // the map on the cover as points of it, the holes' legs swapped on sheet 1.
+  void make_tree(Metric_tree& tree, std::vector<Tree_point>& cover_map)
+  {
+    tree = Metric_tree();
+    const std::size_t J = tree.add_node(hJ_);
+    tree.boundary_node.assign(N_, 0);
+    tree.partner = cover_.boundary_partners();
+    std::array<std::vector<double>, 2> dist; // distances from J of the nodes along legs 0 and 1
+    std::array<std::vector<std::size_t>, 2> node, edge;
+    for(int l = 0; l < 2; ++l) {
+      dist[std::size_t(l)].push_back(0);
+      node[std::size_t(l)].push_back(J);
+    }
+    hb_.assign(N_, 0.);
+    for(std::size_t b = 0; b < N_; ++b) hb_[b] = boundary_height(b, x_);
+    for(int l = 0; l < 2; ++l) {
+      std::vector<double> d;
+      for(std::size_t b = 0; b < N_; ++b)
+        if(!hole_[b] && leg_[b] == std::size_t(l)) d.push_back(std::abs(hb_[b] - hJ_));
+      std::sort(d.begin(), d.end());
+      d.erase(std::unique(d.begin(), d.end()), d.end());
+      for(double dd : d) {
+        const std::size_t a = tree.add_node(l == 0 ? hJ_ + dd : hJ_ - dd);
+        edge[std::size_t(l)].push_back(tree.add_edge(node[std::size_t(l)].back(), a));
+        node[std::size_t(l)].push_back(a);
+        dist[std::size_t(l)].push_back(dd);
+      }
+    }
+    std::vector<std::size_t> tree_edge_of_leg(lengths_.size(), 0); // for the holes' legs
+    for(std::size_t b = 0; b < N_; ++b) {
+      if(hole_[b]) {
+        tree.boundary_node[b] = tree.add_node(hb_[b]);
+        tree_edge_of_leg[leg_[b]] = tree.add_edge(J, tree.boundary_node[b]);
+        continue;
+      }
+      const std::vector<double>& d = dist[leg_[b]];
+      const std::size_t k = std::size_t(std::find(d.begin(), d.end(), std::abs(hb_[b] - hJ_)) - d.begin());
+      tree.boundary_node[b] = node[leg_[b]][k];
+    }
+    auto to_tree = [&](int label, double t) {
+      Tree_point q;
+      if(label < 0) { // the centre J: the lower end of leg 0's first edge
+        q.edge = edge[0][0];
+        q.t = 0;
+      } else if(label >= 2) {
+        q.edge = tree_edge_of_leg[std::size_t(label)];
+        q.t = (std::min)(t, tree.edge_length(q.edge));
+      } else {
+        const std::vector<double>& d = dist[std::size_t(label)];
+        std::size_t k = 0;
+        while(k + 2 < d.size() && t > d[k + 1]) ++k;
+        q.edge = edge[std::size_t(label)][k];
+        const double tc = (std::max)(d[k], (std::min)(d[k + 1], t));
+        q.t = label == 0 ? tc - d[k] : d[k + 1] - tc;
+      }
+      return q;
+    };
+    const auto& D = cover_.mesh();
+    cover_map.assign(D.number_of_vertices(), Tree_point());
+    for(Vertex d : vertices(D)) {
+      const std::size_t i = std::size_t(cover_.sheet_vertex(d));
+      int label = state_.label[i];
+      if(label >= 2 && cover_.sheet_of(d) == 1) label = int(partner_legs_[std::size_t(label)]);
+      cover_map[std::size_t(d)] = to_tree(label, state_.t[i]);
+    }
+  }
+
+  // (6) The report, and the tree's message.
+  void finish_report(Metric_tree& tree)
+  {
+    r_.status = last_.status;
+    r_.energy = 2 * last_.energy;
+    r_.boundary_heights = hb_;
+    r_.hole_leg_lengths = leg_of_hole_;
+    r_.max_abs_c1 = 0;
+    for(std::size_t p = 0; p < R_; ++p) {
+      r_.corners.push_back(charts_[p].evaluate(u_));
+      r_.max_abs_c1 = (std::max)(r_.max_abs_c1, std::abs(r_.corners.back().coefficients[0]));
+    }
+    std::ostringstream msg;
+    msg << "reflex-corner tree with holes' legs at a junction: " << tree.describe() << "; max |c1| " << r_.max_abs_c1
+        << " (first heights: " << r_.initial_max_abs_c1 << "); energy " << r_.energy << "; " << last_.message;
+    r_.message = msg.str();
+    tree.message = r_.message;
+    r_.time_total = seconds_since(t0_);
+  }
+
+private:
+  // the height of boundary `b` for the pinned groups' heights `xs`
+  double boundary_height(std::size_t b, const std::vector<double>& xs) const
+  {
+    return hole_[b] ? hJ_ + leg_of_hole_[b] : pinned_[b] ? xs[group_[b]] : h_[b];
+  }
+
+  // The conditions `c` for the pinned heights `xs`, the map solved from `s` (which receives it).
+  bool evaluate(const std::vector<double>& xs, Star_map_state& s, Eigen::VectorXd& c)
+  {
+    for(const auto& vb : pinned_vertices_) P_.P.fixed_t[vb.first] = std::abs(boundary_height(vb.second, xs) - hJ_);
+    const Star_map_state start = s;
+    last_ = P_.solve(star_, has_state_, [&](std::size_t i) {
+      Star_point q;
+      if(start.label[i] >= 0) { q.edge = std::size_t(start.label[i]); q.t = start.t[i]; }
+      return q;
+    }, s, np_);
+    r_.factorizations += last_.factorizations;
+    r_.solves += last_.solves;
+    if(last_.status != Status::OK) return false;
+    for(std::size_t i = 0; i < u_.size(); ++i)
+      u_[i] = s.label[i] < 0 ? hJ_ : s.label[i] == 1 ? hJ_ - s.t[i] : hJ_ + s.t[i];
+    c.resize(Eigen::Index(R_));
+    for(std::size_t p = 0; p < R_; ++p) c[Eigen::Index(p)] = charts_[p].coefficients(u_)[0];
+    return true;
+  }
+
+  bool map_failed()
+  {
+    r_.status = last_.status;
+    r_.message = "the star map: " + last_.message;
+    return false;
+  }
+
+  bool fits_not_finite()
+  {
+    r_.status = Status::SOLVER_FAILED;
+    r_.message = "the fits at the reflex corners are not finite";
+    return false;
+  }
+
+  const Feasibility_report<TriangleMesh>& report_;
+  const Cover& cover_;
+  const NamedParameters& np_;
+  const std::chrono::steady_clock::time_point t0_;
+  Tree_harmonic_map_report& r_;
+  double leg_factor_ = 0;
+  std::size_t N_ = 0, R_ = 0;
+  std::vector<char> hole_, pinned_;
+  // (1)
+  Sheet_height_problem H0_;
+  std::vector<std::array<std::size_t, 3> > corners_;
+  std::vector<Reflex_corner_chart> charts_;
+  std::vector<double> h_, u0_;
+  double hmin_ = 0, hmax_ = 0, range_ = 0;
+  // (2)
+  double hJ_ = 0;
+  std::vector<double> leg_of_hole_;
+  // (3)
+  std::vector<std::size_t> leg_, partner_legs_, group_;
+  std::vector<double> lengths_, x_;
+  Metric_star_graph star_;
+  Reusable_star_map_problem<Harmonic_map_solver_traits<NamedParameters> > P_;
+  std::vector<std::pair<std::size_t, std::size_t> > pinned_vertices_;
+  // (4)
+  Star_map_state state_;
+  bool has_state_ = false;
+  Harmonic_map_report last_;
+  std::vector<double> u_;
+  // (5)
+  std::vector<double> hb_;
+};
+
+} // namespace internal
+
 /*!
   \ingroup PkgFoliationQuadMeshingRef
   \brief chooses the target tree of a surface with reflex corners and corner-free loops (round
@@ -1148,264 +1498,14 @@ Tree_harmonic_map_report compute_reflex_corner_foliation_with_holes(const Feasib
                                                                     Metric_tree& tree, std::vector<Tree_point>& cover_map,
                                                                     const NamedParameters& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  typedef Partial_double_cover<TriangleMesh, GeomTraits> Cover;
-  typedef typename Cover::Vertex Vertex;
   const auto t0 = std::chrono::steady_clock::now();
   Tree_harmonic_map_report r;
-  if(cover.status() != Status::OK) { r.message = "the partial double cover is not usable: " + cover.message(); return r; }
-  const double leg_factor = choose_parameter(get_parameter(np, fqm_np::hole_leg_length), 0.5);
-  if(!(leg_factor > 0) || !(leg_factor < 1e3)) { r.message = "hole_leg_length must be in (0, 1000)"; return r; }
-  const std::size_t N = cover.number_of_boundaries();
-  std::vector<char> hole(N, 0);
-  if(!internal::has_corner_free_loops(cover)) { r.message = "the cover has no corner-free loop"; return r; }
-  for(std::size_t b = 0; b < N; ++b) hole[b] = cover.boundaries()[b].kind == Cover::Boundary_kind::CORNER_FREE_LOOP;
-
-  // (1) the cornered loop's heights, the holes free
-  internal::Sheet_height_problem H0;
-  std::vector<std::array<std::size_t, 3> > corners;
-  std::vector<internal::Reflex_corner_chart> charts;
-  std::vector<double> h, u0;
-  if(!internal::reflex_corner_heights(report, cover, np, hole, t0, H0, corners, charts, h, r)) return r;
-  const std::size_t R = corners.size();
-  if(R == 0) { r.message = "no reflex corner"; return r; }
-  // the first height, whose mean on the holes places the junction
-  if(!H0.solve(h, u0) || !std::all_of(h.begin(), h.end(), [](double x) { return (std::isfinite)(x); })) {
-    r.status = Status::SOLVER_FAILED;
-    r.message = "the first heights are not finite (numerically degenerate triangles)";
+  internal::Reflex_holes_foliation<TriangleMesh, GeomTraits, NamedParameters> F(report, cover, np, t0, r);
+  if(!F.check_input() || !F.first_heights() || !F.junction_and_legs() || !F.star_at_junction() ||
+     !F.solve_pinned_heights())
     return r;
-  }
-  std::vector<char> pinned(N, 0);
-  for(const auto& c : corners) pinned[c[2]] = 1;
-  double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
-  for(std::size_t b = 0; b < N; ++b)
-    if(!hole[b]) { hmin = (std::min)(hmin, h[b]); hmax = (std::max)(hmax, h[b]); }
-  const double range = hmax - hmin;
-  if(!(range > 0)) { r.message = "every boundary has the same height"; return r; }
-
-  // (2) the junction and the holes' legs
-  const auto& S = cover.sheet();
-  const auto& D = cover.mesh();
-  double sum = 0, count = 0;
-  for(Vertex v : vertices(S)) {
-    const int b = cover.sheet_boundary_of(v);
-    if(b >= 0 && hole[std::size_t(b)]) { sum += u0[std::size_t(v)]; count += 1; }
-  }
-  if(!(count > 0)) { r.status = Status::INVALID_PARAMETER; r.message = "no vertex of the sheet lies on a corner-free loop"; return r; }
-  double hJ = sum / count;
-  for(std::size_t b = 0; b < N; ++b)
-    if(pinned[b] && std::abs(hJ - h[b]) < 0.02 * range) hJ = h[b] + (hJ >= h[b] ? 0.02 : -0.02) * range;
-  hJ = (std::max)(hmin + 0.02 * range, (std::min)(hmax - 0.02 * range, hJ));
-  std::vector<double> leg_of_hole(N, 0.);
-  for(std::size_t b = 0; b < N; ++b) {
-    if(!hole[b]) continue;
-    double perimeter = 0;
-    for(auto hd : cover.boundaries()[b].halfedges)
-      perimeter += std::sqrt(CGAL::to_double(CGAL::squared_distance(D.point(source(hd, D)), D.point(target(hd, D)))));
-    leg_of_hole[b] = leg_factor * perimeter / (2 * 3.14159265358979323846);
-  }
-  for(std::size_t b = 0; b < N; ++b) // the two copies of a loop have the same length
-    if(hole[b]) leg_of_hole[b] = leg_of_hole[cover.boundaries()[b].partner] = (std::max)(leg_of_hole[b], leg_of_hole[cover.boundaries()[b].partner]);
-
-  // (3) the star centred at J: leg 0 up, leg 1 down, then one leg per hole copy
-  std::vector<std::size_t> leg(N);
-  std::vector<std::size_t> hole_leg(N, 0), partner_legs{0, 1};
-  std::vector<double> lengths{hmax - hJ, hJ - hmin};
-  for(std::size_t b = 0; b < N; ++b)
-    if(hole[b]) { hole_leg[b] = lengths.size(); lengths.push_back(leg_of_hole[b]); partner_legs.push_back(0); }
-  for(std::size_t b = 0; b < N; ++b) {
-    leg[b] = hole[b] ? hole_leg[b] : (h[b] > hJ ? 0 : 1);
-    if(hole[b]) partner_legs[hole_leg[b]] = hole_leg[cover.boundaries()[b].partner];
-  }
-  // every boundary short of its leg's end must be pinned, and every pinned one short of it
-  for(std::size_t b = 0; b < N; ++b) {
-    if(hole[b]) continue;
-    const bool at_end = std::abs(std::abs(h[b] - hJ) - lengths[leg[b]]) <= 1e-9 * range;
-    if(at_end == bool(pinned[b])) {
-      std::ostringstream m;
-      m << "the tree forks beyond the junction of the holes' legs (boundary " << b << " at height " << h[b]
-        << (pinned[b] ? " is pinned at the end of its leg" : " ends short of its leg") << "): not supported yet";
-      r.status = Status::INVALID_PARAMETER;
-      r.message = m.str();
-      return r;
-    }
-  }
-  const Metric_star_graph star = make_metric_star_graph(partner_legs, parameters::boundary_weights(lengths));
-  if(star.status != Status::OK) { r.status = Status::INVALID_PARAMETER; r.message = "the star: " + star.message; return r; }
-  // the pinned groups (equal heights): their heights `x` are the unknowns
-  std::vector<std::size_t> group(N, std::size_t(-1));
-  std::vector<double> x;
-  for(std::size_t b = 0; b < N; ++b) {
-    if(!pinned[b]) continue;
-    for(std::size_t a = 0; a < b && group[b] == std::size_t(-1); ++a)
-      if(pinned[a] && h[a] == h[b]) group[b] = group[a];
-    if(group[b] == std::size_t(-1)) { group[b] = x.size(); x.push_back(h[b]); }
-  }
-  auto boundary_height = [&](std::size_t b, const std::vector<double>& xs) {
-    return hole[b] ? hJ + leg_of_hole[b] : pinned[b] ? xs[group[b]] : h[b];
-  };
-  // the one-sheet problem with every boundary at its leg and distance from J; the pinned
-  // boundaries' vertices (sheet vertex, boundary) are moved by each evaluation
-  internal::Reusable_star_map_problem<internal::Harmonic_map_solver_traits<NamedParameters> > P;
-  internal::build_one_sheet_problem(cover, np, P);
-  P.P.fixed_t.assign(P.P.fixed.size(), 0.);
-  std::vector<std::pair<std::size_t, std::size_t> > pinned_vertices;
-  for(Vertex v : vertices(S)) {
-    const int b = cover.sheet_boundary_of(v);
-    if(b < 0) continue;
-    const std::size_t i = std::size_t(v), bb = std::size_t(b);
-    P.P.fixed[i] = int(leg[bb]);
-    P.P.fixed_t[i] = hole[bb] ? leg_of_hole[bb] : std::abs(boundary_height(bb, x) - hJ);
-    if(pinned[bb]) pinned_vertices.emplace_back(i, bb);
-  }
-
-  // the conditions for the pinned heights `xs`, the map solved from `s`
-  internal::Star_map_state state;
-  bool has_state = false;
-  Harmonic_map_report last;
-  std::vector<double> u(S.number_of_vertices(), 0.);
-  auto evaluate = [&](const std::vector<double>& xs, internal::Star_map_state& s, Eigen::VectorXd& c) {
-    for(const auto& vb : pinned_vertices) P.P.fixed_t[vb.first] = std::abs(boundary_height(vb.second, xs) - hJ);
-    const internal::Star_map_state start = s;
-    last = P.solve(star, has_state, [&](std::size_t i) {
-      Star_point q;
-      if(start.label[i] >= 0) { q.edge = std::size_t(start.label[i]); q.t = start.t[i]; }
-      return q;
-    }, s, np);
-    r.factorizations += last.factorizations;
-    r.solves += last.solves;
-    if(last.status != Status::OK) return false;
-    for(std::size_t i = 0; i < u.size(); ++i)
-      u[i] = s.label[i] < 0 ? hJ : s.label[i] == 1 ? hJ - s.t[i] : hJ + s.t[i];
-    c.resize(Eigen::Index(R));
-    for(std::size_t p = 0; p < R; ++p) c[Eigen::Index(p)] = charts[p].coefficients(u)[0];
-    return true;
-  };
-
-  // (4) Gauss-Newton on the pinned heights
-  Eigen::VectorXd c;
-  if(!evaluate(x, state, c)) { r.status = last.status; r.message = "the star map: " + last.message; return r; }
-  if(!c.allFinite()) { r.status = Status::SOLVER_FAILED; r.message = "the fits at the reflex corners are not finite"; return r; }
-  has_state = true;
-  r.initial_max_abs_c1 = c.cwiseAbs().maxCoeff();
-  const double step = 1e-4 * range;
-  for(int it = 0; it < 8 && c.cwiseAbs().maxCoeff() > 1e-12; ++it) {
-    Eigen::MatrixXd J(Eigen::Index(R), Eigen::Index(x.size()));
-    for(std::size_t g = 0; g < x.size(); ++g) {
-      std::vector<double> xg = x;
-      xg[g] += step;
-      internal::Star_map_state sg = state;
-      Eigen::VectorXd cg;
-      if(!evaluate(xg, sg, cg)) { r.status = last.status; r.message = "the star map: " + last.message; return r; }
-      J.col(Eigen::Index(g)) = (cg - c) / step;
-    }
-    const Eigen::VectorXd dx = J.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(-c);
-    bool improved = false;
-    for(double lambda = 1; lambda > 0.05 && !improved; lambda *= 0.5) {
-      std::vector<double> xn = x;
-      for(std::size_t g = 0; g < x.size(); ++g) {
-        xn[g] += lambda * dx[Eigen::Index(g)];
-        // a pinned boundary stays strictly inside its leg
-        const bool up = x[g] > hJ;
-        const double lo = up ? hJ + 1e-3 * range : hmin + 1e-3 * range, hi = up ? hmax - 1e-3 * range : hJ - 1e-3 * range;
-        xn[g] = (std::max)(lo, (std::min)(hi, xn[g]));
-      }
-      internal::Star_map_state sn = state;
-      Eigen::VectorXd cn;
-      if(!evaluate(xn, sn, cn)) { r.status = last.status; r.message = "the star map: " + last.message; return r; }
-      if(cn.cwiseAbs().maxCoeff() < c.cwiseAbs().maxCoeff()) { x = xn; state = sn; c = cn; improved = true; }
-    }
-    if(!improved) break;
-  }
-  // the map for the heights kept (`u` and the solver's report are those of the last evaluation)
-  {
-    internal::Star_map_state s = state;
-    Eigen::VectorXd cf;
-    if(!evaluate(x, s, cf)) { r.status = last.status; r.message = "the star map: " + last.message; return r; }
-    if(!cf.allFinite()) { r.status = Status::SOLVER_FAILED; r.message = "the fits at the reflex corners are not finite"; return r; }
-    state = s;
-  }
-
-  // (5) the tree: J, the two legs subdivided at the boundaries' heights, the holes' legs
-  tree = Metric_tree();
-  const std::size_t J = tree.add_node(hJ);
-  tree.boundary_node.assign(N, 0);
-  tree.partner = cover.boundary_partners();
-  std::array<std::vector<double>, 2> dist;  // distances from J of the nodes along legs 0 and 1
-  std::array<std::vector<std::size_t>, 2> node, edge;
-  for(int l = 0; l < 2; ++l) {
-    dist[std::size_t(l)].push_back(0);
-    node[std::size_t(l)].push_back(J);
-  }
-  std::vector<double> hb(N);
-  for(std::size_t b = 0; b < N; ++b) hb[b] = boundary_height(b, x);
-  for(int l = 0; l < 2; ++l) {
-    std::vector<double> d;
-    for(std::size_t b = 0; b < N; ++b)
-      if(!hole[b] && leg[b] == std::size_t(l)) d.push_back(std::abs(hb[b] - hJ));
-    std::sort(d.begin(), d.end());
-    d.erase(std::unique(d.begin(), d.end()), d.end());
-    for(double dd : d) {
-      const std::size_t a = tree.add_node(l == 0 ? hJ + dd : hJ - dd);
-      edge[std::size_t(l)].push_back(tree.add_edge(node[std::size_t(l)].back(), a));
-      node[std::size_t(l)].push_back(a);
-      dist[std::size_t(l)].push_back(dd);
-    }
-  }
-  std::vector<std::size_t> tree_edge_of_leg(lengths.size(), 0); // for the holes' legs
-  for(std::size_t b = 0; b < N; ++b) {
-    if(hole[b]) {
-      tree.boundary_node[b] = tree.add_node(hb[b]);
-      tree_edge_of_leg[leg[b]] = tree.add_edge(J, tree.boundary_node[b]);
-      continue;
-    }
-    const std::vector<double>& d = dist[leg[b]];
-    const std::size_t k = std::size_t(std::find(d.begin(), d.end(), std::abs(hb[b] - hJ)) - d.begin());
-    tree.boundary_node[b] = node[leg[b]][k];
-  }
-  auto to_tree = [&](int label, double t) {
-    Tree_point q;
-    if(label < 0) { // the centre J: the lower end of leg 0's first edge
-      q.edge = edge[0][0];
-      q.t = 0;
-    } else if(label >= 2) {
-      q.edge = tree_edge_of_leg[std::size_t(label)];
-      q.t = (std::min)(t, tree.edge_length(q.edge));
-    } else {
-      const std::vector<double>& d = dist[std::size_t(label)];
-      std::size_t k = 0;
-      while(k + 2 < d.size() && t > d[k + 1]) ++k;
-      q.edge = edge[std::size_t(label)][k];
-      const double tc = (std::max)(d[k], (std::min)(d[k + 1], t));
-      q.t = label == 0 ? tc - d[k] : d[k + 1] - tc;
-    }
-    return q;
-  };
-  cover_map.assign(D.number_of_vertices(), Tree_point());
-  for(Vertex d : vertices(D)) {
-    const std::size_t i = std::size_t(cover.sheet_vertex(d));
-    int label = state.label[i];
-    if(label >= 2 && cover.sheet_of(d) == 1) label = int(partner_legs[std::size_t(label)]);
-    cover_map[std::size_t(d)] = to_tree(label, state.t[i]);
-  }
-
-  // (6) the report
-  r.status = last.status;
-  r.energy = 2 * last.energy;
-  r.boundary_heights = hb;
-  r.hole_leg_lengths = leg_of_hole;
-  r.max_abs_c1 = 0;
-  for(std::size_t p = 0; p < R; ++p) {
-    r.corners.push_back(charts[p].evaluate(u));
-    r.max_abs_c1 = (std::max)(r.max_abs_c1, std::abs(r.corners.back().coefficients[0]));
-  }
-  std::ostringstream msg;
-  msg << "reflex-corner tree with holes' legs at a junction: " << tree.describe() << "; max |c1| " << r.max_abs_c1
-      << " (first heights: " << r.initial_max_abs_c1 << "); energy " << r.energy << "; " << last.message;
-  r.message = msg.str();
-  tree.message = r.message;
-  r.time_total = internal::seconds_since(t0);
+  F.make_tree(tree, cover_map);
+  F.finish_report(tree);
   return r;
 }
 
