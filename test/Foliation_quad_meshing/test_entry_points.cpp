@@ -17,6 +17,7 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include "fqm_test_compare.h"
 #include "fqm_test_meshes.h"
 
 #include <chrono>
@@ -1144,21 +1145,6 @@ void check_visits(const std::string& name, const Recording_visitor& v, const FQM
   else BOOST_CHECK(taggings == std::set<int>{-1});
 }
 
-bool same_mesh(const Surface_mesh& a, const Surface_mesh& b)
-{
-  if(a.number_of_vertices() != b.number_of_vertices() || a.number_of_faces() != b.number_of_faces()) return false;
-  for(auto v : vertices(a))
-    if(a.point(v) != b.point(Surface_mesh::Vertex_index{Surface_mesh::size_type(v)})) return false;
-  for(auto f : faces(a)) {
-    std::vector<std::size_t> fa, fb;
-    for(auto v : vertices_around_face(halfedge(f, a), a)) fa.push_back(std::size_t(v));
-    const Surface_mesh::Face_index g{Surface_mesh::size_type(f)};
-    for(auto v : vertices_around_face(halfedge(g, b), b)) fb.push_back(std::size_t(v));
-    if(fa != fb) return false;
-  }
-  return true;
-}
-
 } // namespace
 
 // The named parameter visitor on both entry points: the calls match the result, and the output
@@ -1179,7 +1165,7 @@ BOOST_AUTO_TEST_CASE(visitor_sees_every_stage)
       check_visits(name, v, r, corner == 1, !parallel || corner == 0); // one plain candidate with two loops
       BOOST_CHECK_EQUAL(r.tagging, r0.tagging);
       BOOST_CHECK_EQUAL(r.tagging_candidates.size(), r0.tagging_candidates.size());
-      BOOST_CHECK_MESSAGE(same_mesh(with, without), name << ": the visitor changed the output");
+      BOOST_CHECK_MESSAGE(fqm_test::same_mesh(with, without), name << ": the visitor changed the output");
       BOOST_TEST_MESSAGE(name << ": " << v.events.size() / 2 << " stages, " << v.candidates.size() << " candidates");
     }
   // the plain method with three loops: its two candidates at once, but the calls in the

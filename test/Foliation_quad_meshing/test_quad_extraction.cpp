@@ -13,6 +13,7 @@
 #include <CGAL/Foliation_quad_meshing/quad_mesh_quality.h>
 #include <CGAL/Foliation_quad_meshing/star_weights.h>
 
+#include "fqm_test_compare.h"
 #include "fqm_test_meshes.h"
 
 #include <algorithm>
@@ -527,19 +528,6 @@ std::size_t map_differences(const Mesh& m, MapA a, MapB b)
   return d;
 }
 
-// Two quad meshes with the same points in the same order and the same number of faces.
-template <typename QuadMesh>
-bool same_quads(const QuadMesh& a, const QuadMesh& b)
-{
-  if(num_vertices(a) != num_vertices(b) || num_faces(a) != num_faces(b)) return false;
-  auto pa = vertices(a).begin();
-  for(auto v : vertices(b)) {
-    if(get(CGAL::vertex_point, a, *pa) != get(CGAL::vertex_point, b, v)) return false;
-    ++pa;
-  }
-  return true;
-}
-
 // The steps on a FoliationDomain: the plain method's domain and the partial double cover give,
 // step by step, exactly what the method-specific functions give, and a quad mesh that passes the
 // independent checker (Gauss-Bonnet: the zero orders sum to -2 chi of the foliated surface).
@@ -586,7 +574,7 @@ void check_domain_steps(const Mesh& m, const std::string& name)
     const auto x = FQM::extract_quad_mesh(domain, fs, quads, FQMP::target_edge_length(0.2));
     const auto x0 = FQM::extract_quad_mesh(fs0, quads0, FQMP::target_edge_length(0.2));
     BOOST_REQUIRE_MESSAGE(x.ok(), name << ", plain: " << x.message);
-    BOOST_CHECK(same_quads(quads, quads0));
+    BOOST_CHECK(fqm_test::same_mesh(quads, quads0));
     const auto q = FQM::evaluate_quad_mesh_quality(quads, m, FQM::Method::PLAIN);
     print(name + ", plain domain", x, q);
     check_quality(name + ", plain domain", q, 4.);
@@ -626,7 +614,7 @@ void check_domain_steps(const Mesh& m, const std::string& name)
     const auto x = FQM::extract_quad_mesh(cover, fs, quads, FQMP::target_edge_length(0.2));
     const auto x0 = FQM::extract_corner_preserving_quad_mesh(cover, fs0, quads0, FQMP::target_edge_length(0.2));
     BOOST_REQUIRE_MESSAGE(x.ok(), name << ", cover: " << x.message);
-    BOOST_CHECK(same_quads(quads, quads0));
+    BOOST_CHECK(fqm_test::same_mesh(quads, quads0));
     const auto q = FQM::evaluate_quad_mesh_quality(quads, m);
     print(name + ", cover domain", x, q);
     check_quality(name + ", cover domain", q, 4.);
