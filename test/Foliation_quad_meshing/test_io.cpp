@@ -83,6 +83,9 @@ struct Msh
   }
 };
 
+// The test's own reader of the files the writer makes (2.2 and 4.1), independent of the package's:
+// one pass over the sections in file order (about 100 lines on purpose: it reads as the format
+// description it checks against).
 Msh parse_msh(const std::string& file)
 {
   std::istringstream is(read_file(file));

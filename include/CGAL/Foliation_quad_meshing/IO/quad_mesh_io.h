@@ -223,6 +223,116 @@ inline std::string io_write_double(double x)
   return o.str();
 }
 
+// The loop and the corner-to-corner segment of every border halfedge of the input (0 on the
+// other halfedges): segment `s` of a loop starts at its corner `s`.
+template <typename TriangleMesh, typename Loops>
+auto io_border_segments(const TriangleMesh& tm, const Loops& loops)
+{
+  auto h_loop = get(CGAL::dynamic_halfedge_property_t<std::size_t>(), tm);
+  auto h_segment = get(CGAL::dynamic_halfedge_property_t<std::size_t>(), tm);
+  for(auto h : halfedges(tm)) { put(h_loop, h, 0); put(h_segment, h, 0); }
+  for(std::size_t l = 0; l < loops.size(); ++l) {
+    const auto& loop = loops[l];
+    const std::size_t k = loop.corners.size();
+    for(std::size_t i = 0; i < loop.halfedges.size(); ++i) {
+      std::size_t s = 0;
+      if(k > 0) {
+        const auto it = std::upper_bound(loop.corners.begin(), loop.corners.end(), i);
+        s = it == loop.corners.begin() ? k - 1 : std::size_t(it - loop.corners.begin()) - 1;
+      }
+      put(h_loop, loop.halfedges[i], l);
+      put(h_segment, loop.halfedges[i], s);
+    }
+  }
+  return std::make_pair(h_loop, h_segment);
+}
+
+// The unit of the tagging's distances: the input's bounding box diagonal (1 if it is 0).
+template <typename Point_3, typename TriangleMesh, typename VPM>
+double io_length_unit(const TriangleMesh& tm, const VPM& vpm)
+{
+  CGAL::Bbox_3 box;
+  for(auto v : vertices(tm)) {
+    const Point_3 p = get(vpm, v);
+    box += p.bbox();
+  }
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  return diagonal > 0 ? diagonal : 1.;
+}
+
+// The input corners of `loops`, each matched to the nearest boundary vertex of the quad mesh if
+// that vertex is within `1e-6 * unit` and not already at another corner.
+template <typename Point_3, typename QuadMesh, typename TriangleMesh, typename Loops, typename VPM_T, typename PointQ,
+          typename QPos>
+void io_match_corners(const QuadMesh& quads, const TriangleMesh& tm, const Loops& loops, const VPM_T& vpm_t,
+                      const PointQ& point_q, const QPos& qpos, double unit, Quad_mesh_boundary_tagging& t)
+{
+  typedef typename boost::graph_traits<QuadMesh>::vertex_descriptor q_vertex;
+  t.vertex_corner.assign(vertices(quads).size(), -1);
+  const auto tpos = io_vertex_positions(tm);
+  for(std::size_t l = 0; l < loops.size(); ++l) {
+    const auto& loop = loops[l];
+    for(std::size_t r = 0; r < loop.corners.size(); ++r) {
+      Quad_mesh_corner c;
+      c.loop = l;
+      c.rank = r;
+      c.input_vertex = get(tpos, loop.vertices[loop.corners[r]]);
+      c.target = loop.targets[loop.corners[r]];
+      const Point_3 p = get(vpm_t, loop.vertices[loop.corners[r]]);
+      double best = std::numeric_limits<double>::infinity();
+      q_vertex best_v = boost::graph_traits<QuadMesh>::null_vertex();
+      for(auto v : vertices(quads)) {
+        if(!is_border(v, quads)) continue;
+        const double d = CGAL::to_double(CGAL::squared_distance(point_q(v), p));
+        if(d < best) { best = d; best_v = v; }
+      }
+      if(best_v != boost::graph_traits<QuadMesh>::null_vertex() && std::sqrt(best) <= 1e-6 * unit &&
+         t.vertex_corner[get(qpos, best_v)] < 0) {
+        c.found = true;
+        c.quad_vertex = get(qpos, best_v);
+        t.vertex_corner[c.quad_vertex] = long(t.corners.size());
+      }
+      t.corners.push_back(c);
+    }
+  }
+}
+
+// The boundary edges of the quad mesh, each with the loop and segment of the input border edge
+// nearest to its midpoint (in `edge_tree`); taken loop by loop of the quad mesh, each loop
+// started at a corner if it has one, so that the stable sort by (loop, segment) keeps every
+// segment in the order of the boundary.
+template <typename QuadMesh, typename TriangleMesh, typename PointQ, typename QPos, typename EdgeTree, typename HalfedgeMap>
+void io_tag_boundary_edges(const QuadMesh& quads, const TriangleMesh& tm, const PointQ& point_q, const QPos& qpos,
+                           const EdgeTree& edge_tree, const HalfedgeMap& h_loop, const HalfedgeMap& h_segment, double unit,
+                           Quad_mesh_boundary_tagging& t)
+{
+  const auto loops = ordered_boundary_loops(quads, qpos);
+  for(auto loop : loops) {
+    const auto first = std::find_if(loop.begin(), loop.end(), [&](auto h) { return t.vertex_corner[get(qpos, source(h, quads))] >= 0; });
+    if(first != loop.end()) std::rotate(loop.begin(), first, loop.end());
+    for(auto h : loop) {
+      const auto fh = opposite(h, quads); // the quad's halfedge
+      Quad_mesh_boundary_edge e;
+      e.source = get(qpos, source(fh, quads));
+      e.target = get(qpos, target(fh, quads));
+      const auto a = point_q(source(fh, quads)), b = point_q(target(fh, quads));
+      const auto m = CGAL::midpoint(a, b);
+      const auto closest = edge_tree.closest_point_and_primitive(m);
+      auto th = halfedge(closest.second, tm);
+      if(!is_border(th, tm)) th = opposite(th, tm);
+      e.loop = get(h_loop, th);
+      e.segment = get(h_segment, th);
+      e.distance = std::sqrt(CGAL::to_double(CGAL::squared_distance(m, closest.first))) / unit;
+      t.max_distance = (std::max)(t.max_distance, e.distance);
+      t.edges.push_back(e);
+    }
+  }
+  std::stable_sort(t.edges.begin(), t.edges.end(), [](const Quad_mesh_boundary_edge& a, const Quad_mesh_boundary_edge& b) {
+    return a.loop != b.loop ? a.loop < b.loop : a.segment < b.segment;
+  });
+}
+
 } // namespace internal
 
 /*!
@@ -262,7 +372,6 @@ Quad_mesh_boundary_tagging tag_quad_mesh_boundary(const QuadMesh& quads, const T
   typedef typename internal::Get_traits<TriangleMesh, NamedParametersT>::type GT;
   typedef typename GT::Point_3 Point_3;
   typedef typename GetVertexPointMap<TriangleMesh, NamedParametersT>::const_type VPM_T;
-  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor t_halfedge;
   typedef typename boost::graph_traits<QuadMesh>::vertex_descriptor q_vertex;
   const VPM_T vpm_t = choose_parameter(get_parameter(np_tm, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
   const auto vpm_q = choose_parameter(get_parameter(np_quads, internal_np::vertex_point), get_const_property_map(vertex_point, quads));
@@ -290,31 +399,8 @@ Quad_mesh_boundary_tagging tag_quad_mesh_boundary(const QuadMesh& quads, const T
   t.number_of_loops = report.boundary_loops.size();
   for(const auto& loop : report.boundary_loops) t.segments_per_loop.push_back((std::max)(std::size_t(1), loop.corners.size()));
 
-  // Loop and segment of every input border halfedge.
-  auto h_loop = get(CGAL::dynamic_halfedge_property_t<std::size_t>(), tm);
-  auto h_segment = get(CGAL::dynamic_halfedge_property_t<std::size_t>(), tm);
-  for(auto h : halfedges(tm)) { put(h_loop, h, 0); put(h_segment, h, 0); }
-  for(std::size_t l = 0; l < report.boundary_loops.size(); ++l) {
-    const auto& loop = report.boundary_loops[l];
-    const std::size_t k = loop.corners.size();
-    for(std::size_t i = 0; i < loop.halfedges.size(); ++i) {
-      std::size_t s = 0;
-      if(k > 0) {
-        const auto it = std::upper_bound(loop.corners.begin(), loop.corners.end(), i);
-        s = it == loop.corners.begin() ? k - 1 : std::size_t(it - loop.corners.begin()) - 1;
-      }
-      put(h_loop, loop.halfedges[i], l);
-      put(h_segment, loop.halfedges[i], s);
-    }
-  }
-
-  std::vector<Point_3> input_points;
-  for(auto v : vertices(tm)) input_points.push_back(get(vpm_t, v));
-  CGAL::Bbox_3 box;
-  for(const auto& p : input_points) box += p.bbox();
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
-  const double unit = diagonal > 0 ? diagonal : 1.;
+  const auto [h_loop, h_segment] = internal::io_border_segments(tm, report.boundary_loops);
+  const double unit = internal::io_length_unit<Point_3>(tm, vpm_t);
 
   std::vector<typename boost::graph_traits<TriangleMesh>::edge_descriptor> border_edges;
   for(auto e : edges(tm))
@@ -324,61 +410,9 @@ Quad_mesh_boundary_tagging tag_quad_mesh_boundary(const QuadMesh& quads, const T
   Edge_tree edge_tree(border_edges.begin(), border_edges.end(), tm, vpm_t);
   edge_tree.accelerate_distance_queries();
 
-  // Corners: the nearest boundary vertex of the quad mesh.
   const auto qpos = internal::io_vertex_positions(quads);
-  t.vertex_corner.assign(vertices(quads).size(), -1);
-  const auto tpos = internal::io_vertex_positions(tm);
-  for(std::size_t l = 0; l < report.boundary_loops.size(); ++l) {
-    const auto& loop = report.boundary_loops[l];
-    for(std::size_t r = 0; r < loop.corners.size(); ++r) {
-      Quad_mesh_corner c;
-      c.loop = l;
-      c.rank = r;
-      c.input_vertex = get(tpos, loop.vertices[loop.corners[r]]);
-      c.target = loop.targets[loop.corners[r]];
-      const Point_3 p = get(vpm_t, loop.vertices[loop.corners[r]]);
-      double best = std::numeric_limits<double>::infinity();
-      q_vertex best_v = boost::graph_traits<QuadMesh>::null_vertex();
-      for(auto v : vertices(quads)) {
-        if(!is_border(v, quads)) continue;
-        const double d = CGAL::to_double(CGAL::squared_distance(point_q(v), p));
-        if(d < best) { best = d; best_v = v; }
-      }
-      if(best_v != boost::graph_traits<QuadMesh>::null_vertex() && std::sqrt(best) <= 1e-6 * unit &&
-         t.vertex_corner[get(qpos, best_v)] < 0) {
-        c.found = true;
-        c.quad_vertex = get(qpos, best_v);
-        t.vertex_corner[c.quad_vertex] = long(t.corners.size());
-      }
-      t.corners.push_back(c);
-    }
-  }
-
-  // Boundary edges, loop by loop of the quad mesh, each loop started at a corner if it has one.
-  const auto loops = internal::ordered_boundary_loops(quads, qpos);
-  for(auto loop : loops) {
-    const auto first = std::find_if(loop.begin(), loop.end(), [&](auto h) { return t.vertex_corner[get(qpos, source(h, quads))] >= 0; });
-    if(first != loop.end()) std::rotate(loop.begin(), first, loop.end());
-    for(auto h : loop) {
-      const auto fh = opposite(h, quads); // the quad's halfedge
-      Quad_mesh_boundary_edge e;
-      e.source = get(qpos, source(fh, quads));
-      e.target = get(qpos, target(fh, quads));
-      const Point_3 a = point_q(source(fh, quads)), b = point_q(target(fh, quads));
-      const Point_3 m = CGAL::midpoint(a, b);
-      const auto closest = edge_tree.closest_point_and_primitive(m);
-      t_halfedge th = halfedge(closest.second, tm);
-      if(!is_border(th, tm)) th = opposite(th, tm);
-      e.loop = get(h_loop, th);
-      e.segment = get(h_segment, th);
-      e.distance = std::sqrt(CGAL::to_double(CGAL::squared_distance(m, closest.first))) / unit;
-      t.max_distance = (std::max)(t.max_distance, e.distance);
-      t.edges.push_back(e);
-    }
-  }
-  std::stable_sort(t.edges.begin(), t.edges.end(), [](const Quad_mesh_boundary_edge& a, const Quad_mesh_boundary_edge& b) {
-    return a.loop != b.loop ? a.loop < b.loop : a.segment < b.segment;
-  });
+  internal::io_match_corners<Point_3>(quads, tm, report.boundary_loops, vpm_t, point_q, qpos, unit, t);
+  internal::io_tag_boundary_edges(quads, tm, point_q, qpos, edge_tree, h_loop, h_segment, unit, t);
   t.ok = true;
   std::ostringstream msg;
   msg << t.edges.size() << " boundary edges on " << t.number_of_loops << " loop(s), " << t.number_of_segments()
@@ -389,11 +423,17 @@ Quad_mesh_boundary_tagging tag_quad_mesh_boundary(const QuadMesh& quads, const T
 
 namespace internal {
 
-// Everything the Gmsh writer needs, in the positions of `vertices(quads)`.
+// A physical group of the Gmsh file.
+struct Io_gmsh_group
+{
+  int dim;
+  std::size_t tag;
+  std::string name;
+};
+
+// The entities of the Gmsh file, from the tagging, in the positions of `vertices(quads)`.
 struct Io_gmsh_layout
 {
-  std::vector<std::array<double, 3> > points;
-  std::vector<std::array<std::size_t, 4> > quads;
   // curve entities: one per non-empty segment
   struct Curve { std::size_t loop, segment, global; std::vector<std::size_t> edges; long first_point = -1, last_point = -1; };
   std::vector<Curve> curves;
@@ -448,159 +488,294 @@ inline void io_bbox(const std::vector<std::array<double, 3> >& pts, const std::v
      << io_write_double(hi[0]) << ' ' << io_write_double(hi[1]) << ' ' << io_write_double(hi[2]);
 }
 
-inline void io_write_gmsh(std::ostream& os, const std::vector<std::array<double, 3> >& pts,
-                          const std::vector<std::array<std::size_t, 4> >& quads, const Quad_mesh_boundary_tagging& t,
-                          Gmsh_format format, Quad_mesh_write_report& r)
+// The entities of the tagging of a mesh with `number_of_nodes` nodes.
+inline Io_gmsh_layout io_gmsh_entities(std::size_t number_of_nodes, const Quad_mesh_boundary_tagging& t)
 {
   typedef Io_gmsh_layout::Curve Curve;
-  const std::size_t L = t.number_of_loops;
+  Io_gmsh_layout g;
   // Curve entities (non-empty segments), tags 1.. in the order of (loop, segment).
-  std::vector<Curve> curves;
   for(std::size_t i = 0; i < t.edges.size(); ++i) {
     const auto& e = t.edges[i];
-    if(curves.empty() || curves.back().loop != e.loop || curves.back().segment != e.segment)
-      curves.push_back(Curve{e.loop, e.segment, t.global_segment(e.loop, e.segment), {}, -1, -1});
-    curves.back().edges.push_back(i);
+    if(g.curves.empty() || g.curves.back().loop != e.loop || g.curves.back().segment != e.segment)
+      g.curves.push_back(Curve{e.loop, e.segment, t.global_segment(e.loop, e.segment), {}, -1, -1});
+    g.curves.back().edges.push_back(i);
   }
   // Point entities: the found corners, tags 1..; the curve ends.
-  std::vector<std::size_t> point_corners;
   std::vector<long> corner_point(t.corners.size(), -1);
   for(std::size_t c = 0; c < t.corners.size(); ++c)
     if(t.corners[c].found) {
-      point_corners.push_back(c);
-      corner_point[c] = long(point_corners.size());
+      g.point_corners.push_back(c);
+      corner_point[c] = long(g.point_corners.size());
     }
   auto corner_of = [&](std::size_t loop, std::size_t rank) -> long {
     for(std::size_t c = 0; c < t.corners.size(); ++c)
       if(t.corners[c].loop == loop && t.corners[c].rank == rank) return corner_point[c];
     return -1;
   };
-  for(Curve& c : curves) {
+  for(Curve& c : g.curves) {
     const std::size_t k = t.segments_per_loop[c.loop];
     c.first_point = corner_of(c.loop, c.segment);
     c.last_point = corner_of(c.loop, (c.segment + 1) % k);
   }
   // Entity of each node: a corner's point, else the curve of a boundary edge, else the surface.
-  std::vector<std::pair<int, std::size_t> > node_entity(pts.size(), std::make_pair(2, std::size_t(1)));
-  for(std::size_t ci = 0; ci < curves.size(); ++ci)
-    for(std::size_t ei : curves[ci].edges)
+  g.node_entity.assign(number_of_nodes, std::make_pair(2, std::size_t(1)));
+  for(std::size_t ci = 0; ci < g.curves.size(); ++ci)
+    for(std::size_t ei : g.curves[ci].edges)
       for(std::size_t n : {t.edges[ei].source, t.edges[ei].target})
-        if(node_entity[n].first == 2) node_entity[n] = std::make_pair(1, ci + 1);
-  for(std::size_t p = 0; p < point_corners.size(); ++p) node_entity[t.corners[point_corners[p]].quad_vertex] = std::make_pair(0, p + 1);
+        if(g.node_entity[n].first == 2) g.node_entity[n] = std::make_pair(1, ci + 1);
+  for(std::size_t p = 0; p < g.point_corners.size(); ++p)
+    g.node_entity[t.corners[g.point_corners[p]].quad_vertex] = std::make_pair(0, p + 1);
+  return g;
+}
 
-  // Physical groups: dimension 2 "surface" (1); dimension 1 "loop_l" (l + 1) and
-  // "loop_l_segment_s" (L + 1 + global segment); dimension 0 "corners" (1).
-  struct Group { int dim; std::size_t tag; std::string name; };
-  std::vector<Group> groups;
-  if(!point_corners.empty()) groups.push_back({0, 1, "corners"});
+// Physical groups: dimension 2 "surface" (1); dimension 1 "loop_l" (l + 1) and
+// "loop_l_segment_s" (L + 1 + global segment); dimension 0 "corners" (1); only those with elements.
+inline std::vector<Io_gmsh_group> io_gmsh_physical_groups(const Quad_mesh_boundary_tagging& t, const Io_gmsh_layout& g)
+{
+  const std::size_t L = t.number_of_loops;
+  std::vector<Io_gmsh_group> groups;
+  if(!g.point_corners.empty()) groups.push_back({0, 1, "corners"});
   std::vector<bool> loop_used(L, false);
-  for(const Curve& c : curves) loop_used[c.loop] = true;
+  for(const auto& c : g.curves) loop_used[c.loop] = true;
   for(std::size_t l = 0; l < L; ++l)
     if(loop_used[l]) groups.push_back({1, l + 1, "loop_" + std::to_string(l)});
-  for(const Curve& c : curves)
+  for(const auto& c : g.curves)
     groups.push_back({1, L + 1 + c.global, "loop_" + std::to_string(c.loop) + "_segment_" + std::to_string(c.segment)});
   groups.push_back({2, 1, "surface"});
-  for(const Group& g : groups) r.physical_groups.push_back(g.name);
+  return groups;
+}
 
-  const bool v4 = format == Gmsh_format::ASCII_4_1;
+inline std::string io_gmsh_coords(const std::vector<std::array<double, 3> >& pts, std::size_t n)
+{
+  return io_write_double(pts[n][0]) + ' ' + io_write_double(pts[n][1]) + ' ' + io_write_double(pts[n][2]);
+}
+
+// `$MeshFormat` and `$PhysicalNames`, common to both versions.
+inline void io_write_gmsh_header(std::ostream& os, const std::vector<Io_gmsh_group>& groups, bool v4)
+{
   os << "$MeshFormat\n" << (v4 ? "4.1" : "2.2") << " 0 8\n$EndMeshFormat\n";
   os << "$PhysicalNames\n" << groups.size() << "\n";
-  for(const Group& g : groups) os << g.dim << ' ' << g.tag << " \"" << g.name << "\"\n";
+  for(const Io_gmsh_group& g : groups) os << g.dim << ' ' << g.tag << " \"" << g.name << "\"\n";
   os << "$EndPhysicalNames\n";
-  auto coords = [&](std::size_t n) {
-    return io_write_double(pts[n][0]) + ' ' + io_write_double(pts[n][1]) + ' ' + io_write_double(pts[n][2]);
+}
+
+// 4.1 `$Entities`: the corner points, the curves (bounded by their corners' points, with the
+// physical tags of their loop and segment), the surface (bounded by every curve).
+inline void io_write_gmsh_entities_4_1(std::ostream& os, const std::vector<std::array<double, 3> >& pts,
+                                       const Quad_mesh_boundary_tagging& t, const Io_gmsh_layout& g)
+{
+  const std::size_t L = t.number_of_loops;
+  os << "$Entities\n" << g.point_corners.size() << ' ' << g.curves.size() << " 1 0\n";
+  for(std::size_t p = 0; p < g.point_corners.size(); ++p)
+    os << p + 1 << ' ' << io_gmsh_coords(pts, t.corners[g.point_corners[p]].quad_vertex) << " 1 1\n";
+  for(std::size_t ci = 0; ci < g.curves.size(); ++ci) {
+    const auto& c = g.curves[ci];
+    std::vector<std::size_t> nodes;
+    for(std::size_t ei : c.edges) { nodes.push_back(t.edges[ei].source); nodes.push_back(t.edges[ei].target); }
+    os << ci + 1 << ' ';
+    io_bbox(pts, nodes, os);
+    os << " 2 " << c.loop + 1 << ' ' << L + 1 + c.global;
+    std::vector<long> ends;
+    if(c.first_point > 0) ends.push_back(c.first_point);
+    if(c.last_point > 0 && c.last_point != c.first_point) ends.push_back(-c.last_point);
+    os << ' ' << ends.size();
+    for(long e : ends) os << ' ' << e;
+    os << "\n";
+  }
+  std::vector<std::size_t> all(pts.size());
+  for(std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  os << "1 ";
+  io_bbox(pts, all, os);
+  os << " 1 1 " << g.curves.size();
+  for(std::size_t ci = 0; ci < g.curves.size(); ++ci) os << ' ' << ci + 1;
+  os << "\n$EndEntities\n";
+}
+
+// 4.1 `$Nodes`, by entity: points, curves, the surface.
+inline void io_write_gmsh_nodes_4_1(std::ostream& os, const std::vector<std::array<double, 3> >& pts, const Io_gmsh_layout& g)
+{
+  std::vector<std::vector<std::size_t> > by_point(g.point_corners.size()), by_curve(g.curves.size());
+  std::vector<std::size_t> inner;
+  for(std::size_t n = 0; n < pts.size(); ++n) {
+    const auto& ent = g.node_entity[n];
+    if(ent.first == 0) by_point[ent.second - 1].push_back(n);
+    else if(ent.first == 1) by_curve[ent.second - 1].push_back(n);
+    else inner.push_back(n);
+  }
+  std::size_t blocks = (inner.empty() ? 0 : 1);
+  for(const auto& b : by_point) blocks += b.empty() ? 0 : 1;
+  for(const auto& b : by_curve) blocks += b.empty() ? 0 : 1;
+  os << "$Nodes\n" << blocks << ' ' << pts.size() << ' ' << (pts.empty() ? 0 : 1) << ' ' << pts.size() << "\n";
+  auto block = [&](int dim, std::size_t tag, const std::vector<std::size_t>& nodes) {
+    if(nodes.empty()) return;
+    os << dim << ' ' << tag << " 0 " << nodes.size() << "\n";
+    for(std::size_t n : nodes) os << n + 1 << "\n";
+    for(std::size_t n : nodes) os << io_gmsh_coords(pts, n) << "\n";
   };
-  const std::size_t n_lines = t.edges.size(), n_quads = quads.size(), n_points = point_corners.size();
+  for(std::size_t p = 0; p < by_point.size(); ++p) block(0, p + 1, by_point[p]);
+  for(std::size_t c = 0; c < by_curve.size(); ++c) block(1, c + 1, by_curve[c]);
+  block(2, 1, inner);
+  os << "$EndNodes\n";
+}
+
+// 4.1 `$Elements`: one block of quads, one of lines per curve, one point per corner.
+inline void io_write_gmsh_elements_4_1(std::ostream& os, const std::vector<std::array<std::size_t, 4> >& quads,
+                                       const Quad_mesh_boundary_tagging& t, const Io_gmsh_layout& g)
+{
+  const std::size_t n_quads = quads.size(), total = n_quads + t.edges.size() + g.point_corners.size();
+  os << "$Elements\n" << (n_quads > 0 ? 1 : 0) + g.curves.size() + g.point_corners.size() << ' ' << total << ' '
+     << (total > 0 ? 1 : 0) << ' ' << total << "\n";
+  std::size_t id = 1;
+  if(n_quads > 0) {
+    os << "2 1 3 " << n_quads << "\n";
+    for(const auto& q : quads) os << id++ << ' ' << q[0] + 1 << ' ' << q[1] + 1 << ' ' << q[2] + 1 << ' ' << q[3] + 1 << "\n";
+  }
+  for(std::size_t ci = 0; ci < g.curves.size(); ++ci) {
+    os << "1 " << ci + 1 << " 1 " << g.curves[ci].edges.size() << "\n";
+    for(std::size_t ei : g.curves[ci].edges) os << id++ << ' ' << t.edges[ei].source + 1 << ' ' << t.edges[ei].target + 1 << "\n";
+  }
+  for(std::size_t p = 0; p < g.point_corners.size(); ++p)
+    os << "0 " << p + 1 << " 15 1\n" << id++ << ' ' << t.corners[g.point_corners[p]].quad_vertex + 1 << "\n";
+  os << "$EndElements\n";
+}
+
+// 2.2 `$Nodes` and `$Elements`.
+inline void io_write_gmsh_nodes_and_elements_2_2(std::ostream& os, const std::vector<std::array<double, 3> >& pts,
+                                                 const std::vector<std::array<std::size_t, 4> >& quads,
+                                                 const Quad_mesh_boundary_tagging& t, const Io_gmsh_layout& g)
+{
+  const std::size_t L = t.number_of_loops;
+  os << "$Nodes\n" << pts.size() << "\n";
+  for(std::size_t n = 0; n < pts.size(); ++n) os << n + 1 << ' ' << io_gmsh_coords(pts, n) << "\n";
+  os << "$EndNodes\n";
+  // MSH 2.2 gives an element one physical tag: a boundary line is written twice with the same
+  // element number, once with its loop's group and once with its segment's group; Gmsh reads
+  // the two records as one element in both groups (with distinct numbers it would see
+  // duplicate elements).
+  os << "$Elements\n" << quads.size() + 2 * t.edges.size() + g.point_corners.size() << "\n";
+  std::size_t id = 1;
+  for(const auto& q : quads) os << id++ << " 3 2 1 1 " << q[0] + 1 << ' ' << q[1] + 1 << ' ' << q[2] + 1 << ' ' << q[3] + 1 << "\n";
+  for(std::size_t ci = 0; ci < g.curves.size(); ++ci)
+    for(std::size_t ei : g.curves[ci].edges) {
+      const std::size_t a = t.edges[ei].source + 1, b = t.edges[ei].target + 1;
+      os << id << " 1 2 " << g.curves[ci].loop + 1 << ' ' << ci + 1 << ' ' << a << ' ' << b << "\n";
+      os << id++ << " 1 2 " << L + 1 + g.curves[ci].global << ' ' << ci + 1 << ' ' << a << ' ' << b << "\n";
+    }
+  for(std::size_t p = 0; p < g.point_corners.size(); ++p)
+    os << id++ << " 15 2 1 " << p + 1 << ' ' << t.corners[g.point_corners[p]].quad_vertex + 1 << "\n";
+  os << "$EndElements\n";
+}
+
+inline void io_write_gmsh(std::ostream& os, const std::vector<std::array<double, 3> >& pts,
+                          const std::vector<std::array<std::size_t, 4> >& quads, const Quad_mesh_boundary_tagging& t,
+                          Gmsh_format format, Quad_mesh_write_report& r)
+{
+  const Io_gmsh_layout g = io_gmsh_entities(pts.size(), t);
+  const std::vector<Io_gmsh_group> groups = io_gmsh_physical_groups(t, g);
+  for(const Io_gmsh_group& group : groups) r.physical_groups.push_back(group.name);
+  const bool v4 = format == Gmsh_format::ASCII_4_1;
+  io_write_gmsh_header(os, groups, v4);
   if(v4) {
-    os << "$Entities\n" << point_corners.size() << ' ' << curves.size() << " 1 0\n";
-    for(std::size_t p = 0; p < point_corners.size(); ++p)
-      os << p + 1 << ' ' << coords(t.corners[point_corners[p]].quad_vertex) << " 1 1\n";
-    for(std::size_t ci = 0; ci < curves.size(); ++ci) {
-      const Curve& c = curves[ci];
-      std::vector<std::size_t> nodes;
-      for(std::size_t ei : c.edges) { nodes.push_back(t.edges[ei].source); nodes.push_back(t.edges[ei].target); }
-      os << ci + 1 << ' ';
-      io_bbox(pts, nodes, os);
-      os << " 2 " << c.loop + 1 << ' ' << L + 1 + c.global;
-      std::vector<long> ends;
-      if(c.first_point > 0) ends.push_back(c.first_point);
-      if(c.last_point > 0 && c.last_point != c.first_point) ends.push_back(-c.last_point);
-      os << ' ' << ends.size();
-      for(long e : ends) os << ' ' << e;
-      os << "\n";
-    }
-    std::vector<std::size_t> all(pts.size());
-    for(std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-    os << "1 ";
-    io_bbox(pts, all, os);
-    os << " 1 1 " << curves.size();
-    for(std::size_t ci = 0; ci < curves.size(); ++ci) os << ' ' << ci + 1;
-    os << "\n$EndEntities\n";
-
-    // Nodes, by entity: points, curves, the surface.
-    std::vector<std::vector<std::size_t> > by_point(point_corners.size()), by_curve(curves.size());
-    std::vector<std::size_t> inner;
-    for(std::size_t n = 0; n < pts.size(); ++n) {
-      const auto& ent = node_entity[n];
-      if(ent.first == 0) by_point[ent.second - 1].push_back(n);
-      else if(ent.first == 1) by_curve[ent.second - 1].push_back(n);
-      else inner.push_back(n);
-    }
-    std::size_t blocks = (inner.empty() ? 0 : 1);
-    for(const auto& b : by_point) blocks += b.empty() ? 0 : 1;
-    for(const auto& b : by_curve) blocks += b.empty() ? 0 : 1;
-    os << "$Nodes\n" << blocks << ' ' << pts.size() << ' ' << (pts.empty() ? 0 : 1) << ' ' << pts.size() << "\n";
-    auto block = [&](int dim, std::size_t tag, const std::vector<std::size_t>& nodes) {
-      if(nodes.empty()) return;
-      os << dim << ' ' << tag << " 0 " << nodes.size() << "\n";
-      for(std::size_t n : nodes) os << n + 1 << "\n";
-      for(std::size_t n : nodes) os << coords(n) << "\n";
-    };
-    for(std::size_t p = 0; p < by_point.size(); ++p) block(0, p + 1, by_point[p]);
-    for(std::size_t c = 0; c < by_curve.size(); ++c) block(1, c + 1, by_curve[c]);
-    block(2, 1, inner);
-    os << "$EndNodes\n";
-
-    const std::size_t total = n_quads + n_lines + n_points;
-    os << "$Elements\n" << (n_quads > 0 ? 1 : 0) + curves.size() + point_corners.size() << ' ' << total << ' '
-       << (total > 0 ? 1 : 0) << ' ' << total << "\n";
-    std::size_t id = 1;
-    if(n_quads > 0) {
-      os << "2 1 3 " << n_quads << "\n";
-      for(const auto& q : quads) os << id++ << ' ' << q[0] + 1 << ' ' << q[1] + 1 << ' ' << q[2] + 1 << ' ' << q[3] + 1 << "\n";
-    }
-    for(std::size_t ci = 0; ci < curves.size(); ++ci) {
-      os << "1 " << ci + 1 << " 1 " << curves[ci].edges.size() << "\n";
-      for(std::size_t ei : curves[ci].edges) os << id++ << ' ' << t.edges[ei].source + 1 << ' ' << t.edges[ei].target + 1 << "\n";
-    }
-    for(std::size_t p = 0; p < point_corners.size(); ++p)
-      os << "0 " << p + 1 << " 15 1\n" << id++ << ' ' << t.corners[point_corners[p]].quad_vertex + 1 << "\n";
-    os << "$EndElements\n";
+    io_write_gmsh_entities_4_1(os, pts, t, g);
+    io_write_gmsh_nodes_4_1(os, pts, g);
+    io_write_gmsh_elements_4_1(os, quads, t, g);
   } else {
-    os << "$Nodes\n" << pts.size() << "\n";
-    for(std::size_t n = 0; n < pts.size(); ++n) os << n + 1 << ' ' << coords(n) << "\n";
-    os << "$EndNodes\n";
-    // MSH 2.2 gives an element one physical tag: a boundary line is written twice with the same
-    // element number, once with its loop's group and once with its segment's group; Gmsh reads
-    // the two records as one element in both groups (with distinct numbers it would see
-    // duplicate elements).
-    os << "$Elements\n" << n_quads + 2 * n_lines + n_points << "\n";
-    std::size_t id = 1;
-    for(const auto& q : quads) os << id++ << " 3 2 1 1 " << q[0] + 1 << ' ' << q[1] + 1 << ' ' << q[2] + 1 << ' ' << q[3] + 1 << "\n";
-    for(std::size_t ci = 0; ci < curves.size(); ++ci)
-      for(std::size_t ei : curves[ci].edges) {
-        const std::size_t a = t.edges[ei].source + 1, b = t.edges[ei].target + 1;
-        os << id << " 1 2 " << curves[ci].loop + 1 << ' ' << ci + 1 << ' ' << a << ' ' << b << "\n";
-        os << id++ << " 1 2 " << L + 1 + curves[ci].global << ' ' << ci + 1 << ' ' << a << ' ' << b << "\n";
-      }
-    for(std::size_t p = 0; p < point_corners.size(); ++p)
-      os << id++ << " 15 2 1 " << p + 1 << ' ' << t.corners[point_corners[p]].quad_vertex + 1 << "\n";
-    os << "$EndElements\n";
+    io_write_gmsh_nodes_and_elements_2_2(os, pts, quads, t, g);
   }
   r.number_of_nodes = pts.size();
-  r.number_of_quads = n_quads;
-  r.number_of_boundary_edges = n_lines;
-  r.number_of_corners = n_points;
+  r.number_of_quads = quads.size();
+  r.number_of_boundary_edges = t.edges.size();
+  r.number_of_corners = g.point_corners.size();
+}
+
+// Per quad: the minimum over its corners of the scaled Jacobian against the unit normal of the
+// input face nearest to its centroid, and the longest over the shortest edge.
+template <typename GT, typename TriangleMesh, typename VPM_T>
+void io_quad_quality(const TriangleMesh& tm, const VPM_T& vpm_t, const std::vector<std::array<double, 3> >& pts,
+                     const std::vector<std::array<std::size_t, 4> >& q, std::vector<double>& sj, std::vector<double>& aspect)
+{
+  typedef typename GT::Point_3 Point_3;
+  typedef typename GT::Vector_3 Vector_3;
+  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM_T> Face_primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<typename GT::Kernel, Face_primitive> > Face_tree;
+  Face_tree face_tree(faces(tm).first, faces(tm).second, tm, vpm_t);
+  face_tree.accelerate_distance_queries();
+  sj.resize(q.size());
+  aspect.resize(q.size());
+  for(std::size_t f = 0; f < q.size(); ++f) {
+    Point_3 p[4];
+    double cx = 0, cy = 0, cz = 0;
+    for(int i = 0; i < 4; ++i) {
+      const auto& x = pts[q[f][i]];
+      p[i] = Point_3(x[0], x[1], x[2]);
+      cx += x[0]; cy += x[1]; cz += x[2];
+    }
+    const auto closest = face_tree.closest_point_and_primitive(Point_3(cx / 4, cy / 4, cz / 4));
+    const auto th = halfedge(closest.second, tm);
+    const Point_3 a = get(vpm_t, source(th, tm)), b = get(vpm_t, target(th, tm)), c = get(vpm_t, target(next(th, tm), tm));
+    Vector_3 normal = CGAL::cross_product(b - a, c - a);
+    const double nl = std::sqrt(CGAL::to_double(normal.squared_length()));
+    if(nl > 0) normal = normal / nl;
+    double min_sj = std::numeric_limits<double>::infinity(), shortest = std::numeric_limits<double>::infinity(), longest = 0;
+    for(int i = 0; i < 4; ++i) {
+      const Vector_3 e1 = p[(i + 1) % 4] - p[i], e2 = p[(i + 3) % 4] - p[i];
+      const double l1 = std::sqrt(CGAL::to_double(e1.squared_length())), l2 = std::sqrt(CGAL::to_double(e2.squared_length()));
+      const double s = (l1 > 0 && l2 > 0) ? CGAL::to_double(CGAL::cross_product(e1, e2) * normal) / (l1 * l2) : 0.;
+      min_sj = (std::min)(min_sj, s);
+      shortest = (std::min)(shortest, l1);
+      longest = (std::max)(longest, l1);
+    }
+    sj[f] = min_sj;
+    // VTK's ASCII reader accepts no "inf": a degenerate quad gets the largest double
+    aspect[f] = shortest > 0 ? longest / shortest : std::numeric_limits<double>::max();
+  }
+}
+
+// The `<PointData>` and `<CellData>` of the VTU file: the maps given in `np_quads`, the quality.
+template <typename QuadMesh, typename NamedParametersQ>
+void io_write_vtu_data(std::ostream& os, const QuadMesh& quads, const NamedParametersQ& np_quads,
+                       const std::vector<double>& sj, const std::vector<double>& aspect)
+{
+  using parameters::get_parameter;
+  constexpr bool has_kind = !parameters::is_default_parameter<NamedParametersQ, fqm_np::quad_vertex_kind_map_t>::value;
+  constexpr bool has_cylinder = !parameters::is_default_parameter<NamedParametersQ, fqm_np::quad_cylinder_map_t>::value;
+  if constexpr(has_kind) {
+    const auto kind = get_parameter(np_quads, fqm_np::quad_vertex_kind_map);
+    os << "      <PointData>\n        <DataArray type=\"Int32\" Name=\"vertex_kind\" format=\"ascii\">\n";
+    for(auto v : vertices(quads)) os << "          " << int(get(kind, v)) << "\n";
+    os << "        </DataArray>\n      </PointData>\n";
+  } else {
+    os << "      <PointData>\n      </PointData>\n";
+  }
+  os << "      <CellData>\n";
+  if constexpr(has_cylinder) {
+    const auto cylinder = get_parameter(np_quads, fqm_np::quad_cylinder_map);
+    os << "        <DataArray type=\"Int64\" Name=\"cylinder\" format=\"ascii\">\n";
+    for(auto f : faces(quads)) os << "          " << static_cast<long long>(get(cylinder, f)) << "\n";
+    os << "        </DataArray>\n";
+  }
+  os << "        <DataArray type=\"Float64\" Name=\"scaled_jacobian\" format=\"ascii\">\n";
+  for(double x : sj) os << "          " << io_write_double(x) << "\n";
+  os << "        </DataArray>\n        <DataArray type=\"Float64\" Name=\"aspect_ratio\" format=\"ascii\">\n";
+  for(double x : aspect) os << "          " << io_write_double(x) << "\n";
+  os << "        </DataArray>\n      </CellData>\n";
+}
+
+// The `<Points>` and `<Cells>` of the VTU file.
+inline void io_write_vtu_geometry(std::ostream& os, const std::vector<std::array<double, 3> >& pts,
+                                  const std::vector<std::array<std::size_t, 4> >& q)
+{
+  os << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for(const auto& p : pts)
+    os << "          " << io_write_double(p[0]) << ' ' << io_write_double(p[1]) << ' ' << io_write_double(p[2]) << "\n";
+  os << "        </DataArray>\n      </Points>\n      <Cells>\n"
+     << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for(const auto& c : q) os << "          " << c[0] << ' ' << c[1] << ' ' << c[2] << ' ' << c[3] << "\n";
+  os << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for(std::size_t f = 0; f < q.size(); ++f) os << "          " << 4 * (f + 1) << "\n";
+  os << "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for(std::size_t f = 0; f < q.size(); ++f) os << "          9\n";
+  os << "        </DataArray>\n      </Cells>\n";
 }
 
 } // namespace internal
@@ -743,8 +918,6 @@ Quad_mesh_write_report write_vtu(std::ostream& os, const QuadMesh& quads, const 
   using parameters::choose_parameter;
   using parameters::get_parameter;
   typedef typename internal::Get_traits<TriangleMesh, NamedParametersT>::type GT;
-  typedef typename GT::Point_3 Point_3;
-  typedef typename GT::Vector_3 Vector_3;
   typedef typename GetVertexPointMap<TriangleMesh, NamedParametersT>::const_type VPM_T;
   Quad_mesh_write_report r;
   try {
@@ -761,78 +934,16 @@ Quad_mesh_write_report write_vtu(std::ostream& os, const QuadMesh& quads, const 
       r.message = "write_vtu: the input has no face (its normals define the scaled Jacobian)";
       return r;
     }
-    typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM_T> Face_primitive;
-    typedef CGAL::AABB_tree<CGAL::AABB_traits<typename GT::Kernel, Face_primitive> > Face_tree;
-    Face_tree face_tree(faces(tm).first, faces(tm).second, tm, vpm_t);
-    face_tree.accelerate_distance_queries();
-
-    std::vector<double> sj(q.size()), aspect(q.size());
-    for(std::size_t f = 0; f < q.size(); ++f) {
-      Point_3 p[4];
-      double cx = 0, cy = 0, cz = 0;
-      for(int i = 0; i < 4; ++i) {
-        const auto& x = pts[q[f][i]];
-        p[i] = Point_3(x[0], x[1], x[2]);
-        cx += x[0]; cy += x[1]; cz += x[2];
-      }
-      const auto closest = face_tree.closest_point_and_primitive(Point_3(cx / 4, cy / 4, cz / 4));
-      const auto th = halfedge(closest.second, tm);
-      const Point_3 a = get(vpm_t, source(th, tm)), b = get(vpm_t, target(th, tm)), c = get(vpm_t, target(next(th, tm), tm));
-      Vector_3 normal = CGAL::cross_product(b - a, c - a);
-      const double nl = std::sqrt(CGAL::to_double(normal.squared_length()));
-      if(nl > 0) normal = normal / nl;
-      double min_sj = std::numeric_limits<double>::infinity(), shortest = std::numeric_limits<double>::infinity(), longest = 0;
-      for(int i = 0; i < 4; ++i) {
-        const Vector_3 e1 = p[(i + 1) % 4] - p[i], e2 = p[(i + 3) % 4] - p[i];
-        const double l1 = std::sqrt(CGAL::to_double(e1.squared_length())), l2 = std::sqrt(CGAL::to_double(e2.squared_length()));
-        const double s = (l1 > 0 && l2 > 0) ? CGAL::to_double(CGAL::cross_product(e1, e2) * normal) / (l1 * l2) : 0.;
-        min_sj = (std::min)(min_sj, s);
-        shortest = (std::min)(shortest, l1);
-        longest = (std::max)(longest, l1);
-      }
-      sj[f] = min_sj;
-      // VTK's ASCII reader accepts no "inf": a degenerate quad gets the largest double
-      aspect[f] = shortest > 0 ? longest / shortest : std::numeric_limits<double>::max();
-    }
+    std::vector<double> sj, aspect;
+    internal::io_quad_quality<GT>(tm, vpm_t, pts, q, sj, aspect);
 
     os << "<?xml version=\"1.0\"?>\n"
        << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
        << "  <UnstructuredGrid>\n"
        << "    <Piece NumberOfPoints=\"" << pts.size() << "\" NumberOfCells=\"" << q.size() << "\">\n";
-    constexpr bool has_kind = !parameters::is_default_parameter<NamedParametersQ, fqm_np::quad_vertex_kind_map_t>::value;
-    constexpr bool has_cylinder = !parameters::is_default_parameter<NamedParametersQ, fqm_np::quad_cylinder_map_t>::value;
-    if constexpr(has_kind) {
-      const auto kind = get_parameter(np_quads, fqm_np::quad_vertex_kind_map);
-      os << "      <PointData>\n        <DataArray type=\"Int32\" Name=\"vertex_kind\" format=\"ascii\">\n";
-      for(auto v : vertices(quads)) os << "          " << int(get(kind, v)) << "\n";
-      os << "        </DataArray>\n      </PointData>\n";
-    } else {
-      os << "      <PointData>\n      </PointData>\n";
-    }
-    os << "      <CellData>\n";
-    if constexpr(has_cylinder) {
-      const auto cylinder = get_parameter(np_quads, fqm_np::quad_cylinder_map);
-      os << "        <DataArray type=\"Int64\" Name=\"cylinder\" format=\"ascii\">\n";
-      for(auto f : faces(quads)) os << "          " << static_cast<long long>(get(cylinder, f)) << "\n";
-      os << "        </DataArray>\n";
-    }
-    os << "        <DataArray type=\"Float64\" Name=\"scaled_jacobian\" format=\"ascii\">\n";
-    for(double x : sj) os << "          " << internal::io_write_double(x) << "\n";
-    os << "        </DataArray>\n        <DataArray type=\"Float64\" Name=\"aspect_ratio\" format=\"ascii\">\n";
-    for(double x : aspect) os << "          " << internal::io_write_double(x) << "\n";
-    os << "        </DataArray>\n      </CellData>\n";
-    os << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    for(const auto& p : pts)
-      os << "          " << internal::io_write_double(p[0]) << ' ' << internal::io_write_double(p[1]) << ' '
-         << internal::io_write_double(p[2]) << "\n";
-    os << "        </DataArray>\n      </Points>\n      <Cells>\n"
-       << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-    for(const auto& c : q) os << "          " << c[0] << ' ' << c[1] << ' ' << c[2] << ' ' << c[3] << "\n";
-    os << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-    for(std::size_t f = 0; f < q.size(); ++f) os << "          " << 4 * (f + 1) << "\n";
-    os << "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-    for(std::size_t f = 0; f < q.size(); ++f) os << "          9\n";
-    os << "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+    internal::io_write_vtu_data(os, quads, np_quads, sj, aspect);
+    internal::io_write_vtu_geometry(os, pts, q);
+    os << "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
     os.flush();
     if(!os) {
       r.message = "write_vtu: the stream failed while writing";
@@ -979,6 +1090,245 @@ inline std::size_t msh_nodes_of_type(long long type)
   return type >= 0 && type < 32 ? table[type] : 0;
 }
 
+// What the `$Nodes` and `$Elements` sections hold.
+struct Msh_contents
+{
+  explicit Msh_contents(std::size_t& ignored) : ignored_elements(ignored) {}
+  std::vector<std::array<double, 3> > nodes;
+  std::unordered_map<unsigned long long, std::size_t> node_of_tag;
+  // the triangles by node tag, and their lines: their nodes are checked once every node is read
+  std::vector<std::array<unsigned long long, 3> > triangles_by_tag;
+  std::vector<std::size_t> triangle_lines;
+  // the report's count, kept current so that a report on error has the count so far
+  std::size_t& ignored_elements;
+
+  void reserve_nodes(std::size_t n)
+  {
+    nodes.reserve(n);
+    node_of_tag.reserve(n);
+  }
+};
+
+// The first line of a 4.1 `$Nodes` or `$Elements` section, and the items of its blocks counted
+// against the total it declares.
+struct Msh_blocks
+{
+  std::string item; // "node" or "element"
+  std::size_t blocks = 0, total = 0, held = 0;
+
+  Msh_blocks(Msh_parser& p, const std::string& what, std::size_t item_bytes) : item(what)
+  {
+    blocks = p.count((item + " blocks").c_str(), 8);
+    total = p.count((item + "s").c_str(), item_bytes);
+    p.size(("the minimum " + item + " tag").c_str());
+    p.size(("the maximum " + item + " tag").c_str());
+  }
+  // a block of `n` items follows
+  void add(const Msh_parser& p, std::size_t n)
+  {
+    held += n;
+    if(held > total) p.fail("the " + item + " blocks hold more " + item + "s than the " + std::to_string(total) + " declared");
+  }
+  void check_total(const Msh_parser& p) const
+  {
+    if(held != total)
+      p.fail("the " + item + " blocks hold " + std::to_string(held) + " " + item + "s, not the " + std::to_string(total) + " declared");
+  }
+};
+
+// `$MeshFormat`: returns whether the version is 4.1 (else 2.x); `format` is set before the
+// version is checked, for the error messages.
+inline bool msh_read_format(Msh_parser& p, std::string& format)
+{
+  bool v4 = false;
+  const std::string_view version = p.token("the format version");
+  format = std::string(version.substr(0, 10));
+  p.format = format;
+  if(version == "4.1") v4 = true;
+  else if(version == "2" || version == "2.0" || version == "2.1" || version == "2.2") v4 = false;
+  else p.fail("format version " + format + " is not supported (only 2.2 and 4.1 ASCII)");
+  const long long file_type = p.integer("the file type");
+  if(file_type != 0) p.fail("binary .msh files are not supported (write ASCII: Mesh.Binary = 0)");
+  const std::size_t data_size = p.size("the data size");
+  (void)data_size;
+  p.expect("$EndMeshFormat");
+  return v4;
+}
+
+inline std::array<double, 3> msh_read_xyz(Msh_parser& p)
+{
+  std::array<double, 3> x;
+  x[0] = p.real("an x coordinate");
+  x[1] = p.real("a y coordinate");
+  x[2] = p.real("a z coordinate");
+  return x;
+}
+
+inline void msh_add_node(const Msh_parser& p, Msh_contents& c, unsigned long long tag, const std::array<double, 3>& x)
+{
+  if(tag == 0) p.fail("node tag 0 (tags start at 1)");
+  if(!c.node_of_tag.emplace(tag, c.nodes.size()).second) p.fail("node tag " + std::to_string(tag) + " is defined twice");
+  c.nodes.push_back(x);
+}
+
+inline void msh_read_nodes_2_2(Msh_parser& p, Msh_contents& c)
+{
+  const std::size_t n = p.count("nodes", 8);
+  c.reserve_nodes(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    const std::size_t tag = p.size("a node number");
+    msh_add_node(p, c, tag, msh_read_xyz(p));
+  }
+}
+
+inline void msh_read_nodes_4_1(Msh_parser& p, Msh_contents& c)
+{
+  Msh_blocks blocks(p, "node", 8);
+  c.reserve_nodes(blocks.total);
+  for(std::size_t b = 0; b < blocks.blocks; ++b) {
+    const long long dim = p.integer("the entity dimension of a node block");
+    if(dim < 0 || dim > 3) p.fail("entity dimension " + std::to_string(dim) + " of a node block is not 0 to 3");
+    p.integer("the entity tag of a node block");
+    const long long parametric = p.integer("the parametric flag of a node block");
+    if(parametric != 0 && parametric != 1) p.fail("the parametric flag of a node block is not 0 or 1");
+    const std::size_t n = p.count("nodes in a block", 8);
+    blocks.add(p, n);
+    std::vector<unsigned long long> tags(n);
+    for(std::size_t i = 0; i < n; ++i) tags[i] = p.size("a node tag");
+    for(std::size_t i = 0; i < n; ++i) {
+      const auto x = msh_read_xyz(p);
+      for(long long k = 0; k < (parametric ? dim : 0); ++k) p.real("a parametric coordinate");
+      msh_add_node(p, c, tags[i], x);
+    }
+  }
+  blocks.check_total(p);
+}
+
+// The node tags of one element of `type` (its tag already read): a triangle is kept, any other
+// element counted as ignored.
+inline void msh_read_element(Msh_parser& p, Msh_contents& c, long long type)
+{
+  const std::size_t n = msh_nodes_of_type(type);
+  if(n == 0) {
+    p.tok.skip_line(); // unknown type: one element per line
+    ++c.ignored_elements;
+    return;
+  }
+  std::array<unsigned long long, 3> tri{};
+  for(std::size_t i = 0; i < n; ++i) {
+    const std::size_t t = p.size("a node tag of an element");
+    if(type == 2) tri[i] = t;
+  }
+  if(type == 2) {
+    c.triangles_by_tag.push_back(tri);
+    c.triangle_lines.push_back(p.tok.line());
+  } else {
+    ++c.ignored_elements;
+  }
+}
+
+inline void msh_read_elements_2_2(Msh_parser& p, Msh_contents& c)
+{
+  const std::size_t n = p.count("elements", 8);
+  for(std::size_t i = 0; i < n; ++i) {
+    p.size("an element number");
+    const long long type = p.integer("an element type");
+    const std::size_t ntags = p.count("element tags", 2);
+    for(std::size_t k = 0; k < ntags; ++k) p.integer("an element tag");
+    msh_read_element(p, c, type);
+  }
+}
+
+inline void msh_read_elements_4_1(Msh_parser& p, Msh_contents& c)
+{
+  Msh_blocks blocks(p, "element", 4);
+  for(std::size_t b = 0; b < blocks.blocks; ++b) {
+    p.integer("the entity dimension of an element block");
+    p.integer("the entity tag of an element block");
+    const long long type = p.integer("the element type of a block");
+    const std::size_t n = p.count("elements in a block", 4);
+    blocks.add(p, n);
+    for(std::size_t i = 0; i < n; ++i) {
+      p.size("an element tag");
+      msh_read_element(p, c, type);
+    }
+  }
+  blocks.check_total(p);
+}
+
+// Skips a section the reader does not use, up to its end marker.
+inline void msh_skip_section(Msh_parser& p, const std::string& section)
+{
+  const std::string end = "$End" + section;
+  std::string_view u;
+  while(p.tok.next(u))
+    if(u == end) return;
+  p.fail("section $" + section + " is not closed by " + end + " (truncated file?)");
+}
+
+// Reads every section of the file into `c`; `format` as in `msh_read_format()`.
+inline void msh_read_sections(Msh_parser& p, Msh_contents& c, std::string& format)
+{
+  bool have_format = false, have_nodes = false, have_elements = false;
+  bool v4 = false;
+  std::string_view t;
+  while(p.tok.next(t)) {
+    if(t.empty() || t[0] != '$') p.fail("expected a section ($MeshFormat, $Nodes, ...), found \"" + std::string(t.substr(0, 40)) + "\"");
+    const std::string section(t.substr(1));
+    if(section == "MeshFormat") {
+      v4 = msh_read_format(p, format);
+      have_format = true;
+    } else if(section == "Nodes" || section == "Elements") {
+      if(!have_format) p.fail("$" + section + " before $MeshFormat");
+      if(section == "Nodes") {
+        if(have_nodes) p.fail("a second $Nodes section");
+        have_nodes = true;
+        if(v4) msh_read_nodes_4_1(p, c);
+        else msh_read_nodes_2_2(p, c);
+        p.expect("$EndNodes");
+      } else {
+        if(have_elements) p.fail("a second $Elements section");
+        have_elements = true;
+        if(v4) msh_read_elements_4_1(p, c);
+        else msh_read_elements_2_2(p, c);
+        p.expect("$EndElements");
+      }
+    } else {
+      msh_skip_section(p, section);
+    }
+  }
+  if(!have_format) throw Msh_error{0, "no $MeshFormat section: not a Gmsh .msh file"};
+  if(!have_nodes) throw Msh_error{0, "no $Nodes section"};
+  if(!have_elements) throw Msh_error{0, "no $Elements section"};
+  if(c.triangles_by_tag.empty()) throw Msh_error{0, "no triangle (element type 2) in the file"};
+}
+
+// The triangles as a polygon soup on the nodes they use, numbered in the order of first use.
+template <typename Point>
+void msh_triangle_soup(const Msh_contents& c, std::vector<Point>& points, std::vector<std::vector<std::size_t> >& polygons)
+{
+  std::vector<std::size_t> used(c.nodes.size(), std::size_t(-1));
+  polygons.reserve(c.triangles_by_tag.size());
+  for(std::size_t i = 0; i < c.triangles_by_tag.size(); ++i) {
+    std::vector<std::size_t> poly(3);
+    for(int k = 0; k < 3; ++k) {
+      const auto it = c.node_of_tag.find(c.triangles_by_tag[i][k]);
+      if(it == c.node_of_tag.end())
+        throw Msh_error{c.triangle_lines[i], "a triangle references node " + std::to_string(c.triangles_by_tag[i][k]) +
+                                               ", which is not defined in $Nodes"};
+      if(used[it->second] == std::size_t(-1)) {
+        used[it->second] = points.size();
+        const auto& x = c.nodes[it->second];
+        points.push_back(Point(x[0], x[1], x[2]));
+      }
+      poly[k] = used[it->second];
+    }
+    if(poly[0] == poly[1] || poly[1] == poly[2] || poly[0] == poly[2])
+      throw Msh_error{c.triangle_lines[i], "a triangle repeats a node"};
+    polygons.push_back(std::move(poly));
+  }
+}
+
 } // namespace internal
 
 /*!
@@ -1017,179 +1367,14 @@ Gmsh_read_report read_gmsh_triangle_mesh(std::istream& is, TriangleMesh& tm,
   try {
     std::string content((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
     internal::Msh_parser p(content);
-    bool have_format = false, have_nodes = false, have_elements = false;
-    bool v4 = false;
-    std::vector<std::array<double, 3> > nodes;
-    std::unordered_map<unsigned long long, std::size_t> node_of_tag;
-    std::vector<std::array<unsigned long long, 3> > triangles_by_tag;
-    std::vector<std::size_t> triangle_lines;
-
-    auto add_node = [&](unsigned long long tag, const std::array<double, 3>& x) {
-      if(tag == 0) p.fail("node tag 0 (tags start at 1)");
-      if(!node_of_tag.emplace(tag, nodes.size()).second) p.fail("node tag " + std::to_string(tag) + " is defined twice");
-      nodes.push_back(x);
-    };
-    auto read_xyz = [&]() {
-      std::array<double, 3> x;
-      x[0] = p.real("an x coordinate");
-      x[1] = p.real("a y coordinate");
-      x[2] = p.real("a z coordinate");
-      return x;
-    };
-    auto element = [&](long long type) {
-      // reads the node tags of one element of `type` (its tag already read)
-      const std::size_t n = internal::msh_nodes_of_type(type);
-      if(n == 0) {
-        p.tok.skip_line(); // unknown type: one element per line
-        ++r.number_of_ignored_elements;
-        return;
-      }
-      std::array<unsigned long long, 3> tri{};
-      for(std::size_t i = 0; i < n; ++i) {
-        const std::size_t t = p.size("a node tag of an element");
-        if(type == 2) tri[i] = t;
-      }
-      if(type == 2) {
-        triangles_by_tag.push_back(tri);
-        triangle_lines.push_back(p.tok.line());
-      } else {
-        ++r.number_of_ignored_elements;
-      }
-    };
-
-    std::string_view t;
-    while(p.tok.next(t)) {
-      if(t.empty() || t[0] != '$') p.fail("expected a section ($MeshFormat, $Nodes, ...), found \"" + std::string(t.substr(0, 40)) + "\"");
-      const std::string section(t.substr(1));
-      if(section == "MeshFormat") {
-        const std::string_view version = p.token("the format version");
-        format = std::string(version.substr(0, 10));
-        p.format = format;
-        if(version == "4.1") v4 = true;
-        else if(version == "2" || version == "2.0" || version == "2.1" || version == "2.2") v4 = false;
-        else p.fail("format version " + format + " is not supported (only 2.2 and 4.1 ASCII)");
-        const long long file_type = p.integer("the file type");
-        if(file_type != 0) p.fail("binary .msh files are not supported (write ASCII: Mesh.Binary = 0)");
-        const std::size_t data_size = p.size("the data size");
-        (void)data_size;
-        p.expect("$EndMeshFormat");
-        have_format = true;
-      } else if(section == "Nodes" || section == "Elements") {
-        if(!have_format) p.fail("$" + section + " before $MeshFormat");
-        if(section == "Nodes") {
-          if(have_nodes) p.fail("a second $Nodes section");
-          have_nodes = true;
-          if(v4) {
-            const std::size_t blocks = p.count("node blocks", 8);
-            const std::size_t total = p.count("nodes", 8);
-            p.size("the minimum node tag");
-            p.size("the maximum node tag");
-            nodes.reserve(total);
-            node_of_tag.reserve(total);
-            for(std::size_t b = 0; b < blocks; ++b) {
-              const long long dim = p.integer("the entity dimension of a node block");
-              if(dim < 0 || dim > 3) p.fail("entity dimension " + std::to_string(dim) + " of a node block is not 0 to 3");
-              p.integer("the entity tag of a node block");
-              const long long parametric = p.integer("the parametric flag of a node block");
-              if(parametric != 0 && parametric != 1) p.fail("the parametric flag of a node block is not 0 or 1");
-              const std::size_t n = p.count("nodes in a block", 8);
-              if(nodes.size() + n > total) p.fail("the node blocks hold more nodes than the " + std::to_string(total) + " declared");
-              std::vector<unsigned long long> tags(n);
-              for(std::size_t i = 0; i < n; ++i) tags[i] = p.size("a node tag");
-              for(std::size_t i = 0; i < n; ++i) {
-                const auto x = read_xyz();
-                for(long long k = 0; k < (parametric ? dim : 0); ++k) p.real("a parametric coordinate");
-                add_node(tags[i], x);
-              }
-            }
-            if(nodes.size() != total)
-              p.fail("the node blocks hold " + std::to_string(nodes.size()) + " nodes, not the " + std::to_string(total) + " declared");
-          } else {
-            const std::size_t n = p.count("nodes", 8);
-            nodes.reserve(n);
-            node_of_tag.reserve(n);
-            for(std::size_t i = 0; i < n; ++i) {
-              const std::size_t tag = p.size("a node number");
-              add_node(tag, read_xyz());
-            }
-          }
-          p.expect("$EndNodes");
-        } else {
-          if(have_elements) p.fail("a second $Elements section");
-          have_elements = true;
-          if(v4) {
-            const std::size_t blocks = p.count("element blocks", 8);
-            const std::size_t total = p.count("elements", 4);
-            p.size("the minimum element tag");
-            p.size("the maximum element tag");
-            std::size_t seen = 0;
-            for(std::size_t b = 0; b < blocks; ++b) {
-              p.integer("the entity dimension of an element block");
-              p.integer("the entity tag of an element block");
-              const long long type = p.integer("the element type of a block");
-              const std::size_t n = p.count("elements in a block", 4);
-              seen += n;
-              if(seen > total) p.fail("the element blocks hold more elements than the " + std::to_string(total) + " declared");
-              for(std::size_t i = 0; i < n; ++i) {
-                p.size("an element tag");
-                element(type);
-              }
-            }
-            if(seen != total)
-              p.fail("the element blocks hold " + std::to_string(seen) + " elements, not the " + std::to_string(total) + " declared");
-          } else {
-            const std::size_t n = p.count("elements", 8);
-            for(std::size_t i = 0; i < n; ++i) {
-              p.size("an element number");
-              const long long type = p.integer("an element type");
-              const std::size_t ntags = p.count("element tags", 2);
-              for(std::size_t k = 0; k < ntags; ++k) p.integer("an element tag");
-              element(type);
-            }
-          }
-          p.expect("$EndElements");
-        }
-      } else {
-        // skip an unknown section
-        const std::string end = "$End" + section;
-        bool closed = false;
-        std::string_view u;
-        while(p.tok.next(u))
-          if(u == end) { closed = true; break; }
-        if(!closed) p.fail("section $" + section + " is not closed by " + end + " (truncated file?)");
-      }
-    }
-    if(!have_format) throw internal::Msh_error{0, "no $MeshFormat section: not a Gmsh .msh file"};
-    if(!have_nodes) throw internal::Msh_error{0, "no $Nodes section"};
-    if(!have_elements) throw internal::Msh_error{0, "no $Elements section"};
-    if(triangles_by_tag.empty()) throw internal::Msh_error{0, "no triangle (element type 2) in the file"};
-
-    // Node tags to positions; the used nodes only.
-    std::vector<std::size_t> used(nodes.size(), std::size_t(-1));
+    internal::Msh_contents c(r.number_of_ignored_elements);
+    internal::msh_read_sections(p, c, format);
     std::vector<Point> points;
     std::vector<std::vector<std::size_t> > polygons;
-    polygons.reserve(triangles_by_tag.size());
-    for(std::size_t i = 0; i < triangles_by_tag.size(); ++i) {
-      std::vector<std::size_t> poly(3);
-      for(int k = 0; k < 3; ++k) {
-        const auto it = node_of_tag.find(triangles_by_tag[i][k]);
-        if(it == node_of_tag.end())
-          throw internal::Msh_error{triangle_lines[i], "a triangle references node " + std::to_string(triangles_by_tag[i][k]) +
-                                                         ", which is not defined in $Nodes"};
-        if(used[it->second] == std::size_t(-1)) {
-          used[it->second] = points.size();
-          const auto& x = nodes[it->second];
-          points.push_back(Point(x[0], x[1], x[2]));
-        }
-        poly[k] = used[it->second];
-      }
-      if(poly[0] == poly[1] || poly[1] == poly[2] || poly[0] == poly[2])
-        throw internal::Msh_error{triangle_lines[i], "a triangle repeats a node"};
-      polygons.push_back(std::move(poly));
-    }
-    r.number_of_nodes = nodes.size();
+    internal::msh_triangle_soup(c, points, polygons);
+    r.number_of_nodes = c.nodes.size();
     r.number_of_triangles = polygons.size();
-    r.number_of_unused_nodes = nodes.size() - points.size();
+    r.number_of_unused_nodes = c.nodes.size() - points.size();
 
     if(!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
       r.reoriented = true;

@@ -260,26 +260,46 @@ inline bool stl_text_is_plausible(const std::string& text, std::string& why)
   return true;
 }
 
-// Checks the soup and says what is wrong with it, naming the elements; orients it consistently.
-template <typename Point>
-Status check_and_orient_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t> >& polygons,
-                             std::size_t& reoriented, std::string& why)
+// The faces on each edge of a soup of triangles, the edge keyed by its sorted vertex pair.
+typedef std::unordered_map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>,
+                           boost::hash<std::pair<std::size_t, std::size_t> > >
+  Soup_edge_faces;
+
+inline std::pair<std::size_t, std::size_t> soup_edge(std::size_t a, std::size_t b)
 {
-  std::ostringstream o;
+  return std::make_pair((std::min)(a, b), (std::max)(a, b));
+}
+
+// `true` iff the triangle `p` traverses the edge from `a` to `b`.
+inline bool soup_face_has_directed_edge(const std::vector<std::size_t>& p, std::size_t a, std::size_t b)
+{
+  for(int i = 0; i < 3; ++i)
+    if(p[i] == a && p[(i + 1) % 3] == b) return true;
+  return false;
+}
+
+template <typename Point>
+bool soup_coordinates_are_finite(const std::vector<Point>& points, std::string& why)
+{
   for(std::size_t i = 0; i < points.size(); ++i)
     for(int c = 0; c < 3; ++c)
       if(!(std::isfinite)(CGAL::to_double(points[i][c]))) {
+        std::ostringstream o;
         o << "vertex " << i << " has a non-finite coordinate";
         why = o.str();
-        return Status::NON_FINITE_COORDINATES;
+        return false;
       }
-  if(polygons.empty()) {
-    why = "the file has no face";
-    return Status::INVALID_MESH;
-  }
+  return true;
+}
+
+// Each face in turn: its indices, its size, its vertices, not a repeat of an earlier face; the
+// faces of each edge are collected on the way (the checks that follow need them).
+template <typename Point>
+Status check_soup_faces(const std::vector<Point>& points, const std::vector<std::vector<std::size_t> >& polygons,
+                        Soup_edge_faces& edge_faces, std::string& why)
+{
+  std::ostringstream o;
   std::unordered_map<std::array<std::size_t, 3>, std::size_t, boost::hash<std::array<std::size_t, 3> > > seen;
-  std::unordered_map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>, boost::hash<std::pair<std::size_t, std::size_t> > >
-    edge_faces;
   for(std::size_t f = 0; f < polygons.size(); ++f) {
     const auto& p = polygons[f];
     for(std::size_t i : p)
@@ -307,28 +327,31 @@ Status check_and_orient_soup(std::vector<Point>& points, std::vector<std::vector
       why = o.str();
       return Status::INVALID_MESH;
     }
-    for(int i = 0; i < 3; ++i) {
-      const std::size_t a = p[i], b = p[(i + 1) % 3];
-      edge_faces[std::make_pair((std::min)(a, b), (std::max)(a, b))].push_back(f);
-    }
+    for(int i = 0; i < 3; ++i) edge_faces[soup_edge(p[i], p[(i + 1) % 3])].push_back(f);
   }
+  return Status::OK;
+}
+
+inline bool soup_edges_are_manifold(const Soup_edge_faces& edge_faces, std::string& why)
+{
   for(const auto& ef : edge_faces)
     if(ef.second.size() > 2) {
+      std::ostringstream o;
       o << "the edge between vertices " << ef.first.first << " and " << ef.first.second << " is in " << ef.second.size()
         << " faces (" << ef.second[0] << ", " << ef.second[1] << ", " << ef.second[2] << (ef.second.size() > 3 ? ", ..." : "")
         << "): not a manifold";
       why = o.str();
-      return Status::INVALID_MESH;
+      return false;
     }
-  // Orientability: a breadth-first walk across the manifold edges gives each face a parity
-  // relative to its component's first face; a face reached with both parities means there is
-  // no consistent orientation (a Moebius strip).
-  auto has_directed = [&](std::size_t f, std::size_t a, std::size_t b) {
-    const auto& p = polygons[f];
-    for(int i = 0; i < 3; ++i)
-      if(p[i] == a && p[(i + 1) % 3] == b) return true;
-    return false;
-  };
+  return true;
+}
+
+// Orientability: a breadth-first walk across the manifold edges gives each face a parity
+// relative to its component's first face; a face reached with both parities means there is
+// no consistent orientation (a Moebius strip).
+inline bool soup_is_orientable(const std::vector<std::vector<std::size_t> >& polygons, const Soup_edge_faces& edge_faces,
+                               std::string& why)
+{
   std::vector<int> flip(polygons.size(), -1);
   for(std::size_t start = 0; start < polygons.size(); ++start) {
     if(flip[start] >= 0) continue;
@@ -339,29 +362,36 @@ Status check_and_orient_soup(std::vector<Point>& points, std::vector<std::vector
       const auto& p = polygons[f];
       for(int i = 0; i < 3; ++i) {
         const std::size_t a = p[i], b = p[(i + 1) % 3];
-        for(std::size_t g : edge_faces[std::make_pair((std::min)(a, b), (std::max)(a, b))]) {
+        for(std::size_t g : edge_faces.at(soup_edge(a, b))) {
           if(g == f) continue;
           // consistent neighbours traverse the shared edge in opposite directions
-          const int wanted = flip[f] ^ (has_directed(g, a, b) ? 1 : 0);
+          const int wanted = flip[f] ^ (soup_face_has_directed_edge(polygons[g], a, b) ? 1 : 0);
           if(flip[g] < 0) {
             flip[g] = wanted;
             queue.push_back(g);
           } else if(flip[g] != wanted) {
+            std::ostringstream o;
             o << "the surface cannot be oriented (a Moebius strip?): faces " << f << " and " << g
               << " cannot agree across the edge between vertices " << a << " and " << b;
             why = o.str();
-            return Status::INVALID_MESH;
+            return false;
           }
         }
       }
     }
   }
-  // Non-manifold vertices: the faces around a vertex must form one fan (faces joined by the
-  // edges at the vertex).
-  std::vector<std::vector<std::size_t> > vertex_faces(points.size());
+  return true;
+}
+
+// Non-manifold vertices: the faces around a vertex must form one fan (faces joined by the
+// edges at the vertex).
+inline bool soup_vertices_are_manifold(std::size_t number_of_points, const std::vector<std::vector<std::size_t> >& polygons,
+                                       const Soup_edge_faces& edge_faces, std::string& why)
+{
+  std::vector<std::vector<std::size_t> > vertex_faces(number_of_points);
   for(std::size_t f = 0; f < polygons.size(); ++f)
     for(std::size_t i : polygons[f]) vertex_faces[i].push_back(f);
-  for(std::size_t v = 0; v < points.size(); ++v) {
+  for(std::size_t v = 0; v < number_of_points; ++v) {
     const auto& fs = vertex_faces[v];
     if(fs.empty()) continue; // an isolated vertex: the feasibility analysis says NOT_CONNECTED
     std::vector<std::size_t> fan(1, fs[0]);
@@ -371,7 +401,7 @@ Status check_and_orient_soup(std::vector<Point>& points, std::vector<std::vector
       const auto& p = polygons[fan[q]];
       for(std::size_t w : p) {
         if(w == v) continue;
-        for(std::size_t g : edge_faces[std::make_pair((std::min)(v, w), (std::max)(v, w))]) {
+        for(std::size_t g : edge_faces.at(soup_edge(v, w))) {
           const std::size_t k = std::size_t(std::find(fs.begin(), fs.end(), g) - fs.begin());
           if(k < fs.size() && !in_fan[k]) {
             in_fan[k] = 1;
@@ -381,13 +411,21 @@ Status check_and_orient_soup(std::vector<Point>& points, std::vector<std::vector
       }
     }
     if(fan.size() != fs.size()) {
+      std::ostringstream o;
       o << "vertex " << v << " is not manifold: its " << fs.size() << " faces form more than one fan";
       why = o.str();
-      return Status::INVALID_MESH;
+      return false;
     }
   }
-  // Consistent orientation by CGAL (it succeeds without duplicating a point now); a face is
-  // reoriented if its vertex cycle was reversed.
+  return true;
+}
+
+// Consistent orientation by CGAL (it succeeds without duplicating a point once the checks above
+// hold); a face is reoriented if its vertex cycle was reversed.
+template <typename Point>
+Status orient_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t> >& polygons, std::size_t& reoriented,
+                   std::string& why)
+{
   const std::vector<std::vector<std::size_t> > before = polygons;
   if(!Polygon_mesh_processing::orient_polygon_soup(points, polygons)) {
     why = "the polygon soup could not be oriented without duplicating vertices";
@@ -395,8 +433,27 @@ Status check_and_orient_soup(std::vector<Point>& points, std::vector<std::vector
   }
   reoriented = 0;
   for(std::size_t f = 0; f < polygons.size(); ++f)
-    if(!has_directed(f, before[f][0], before[f][1])) ++reoriented;
+    if(!soup_face_has_directed_edge(polygons[f], before[f][0], before[f][1])) ++reoriented;
   return Status::OK;
+}
+
+// Checks the soup and says what is wrong with it, naming the elements; orients it consistently.
+template <typename Point>
+Status check_and_orient_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t> >& polygons,
+                             std::size_t& reoriented, std::string& why)
+{
+  if(!soup_coordinates_are_finite(points, why)) return Status::NON_FINITE_COORDINATES;
+  if(polygons.empty()) {
+    why = "the file has no face";
+    return Status::INVALID_MESH;
+  }
+  Soup_edge_faces edge_faces;
+  const Status faces_status = check_soup_faces(points, polygons, edge_faces, why);
+  if(faces_status != Status::OK) return faces_status;
+  if(!soup_edges_are_manifold(edge_faces, why) || !soup_is_orientable(polygons, edge_faces, why) ||
+     !soup_vertices_are_manifold(points.size(), polygons, edge_faces, why))
+    return Status::INVALID_MESH;
+  return orient_soup(points, polygons, reoriented, why);
 }
 
 } // namespace internal
