@@ -211,15 +211,106 @@ Step_outcome sizes_at_face_centroids(const Mesh& mesh, const SizingField& size, 
   return Step_outcome();
 }
 
+// The numbers of the extraction, into the report.
+inline void copy_extraction_numbers(const Quad_extraction_numbers& num, Quad_extraction_report& r)
+{
+  r.target_edge_length = num.target_edge_length;
+  r.delta = num.delta;
+  r.flat_area = num.flat_area;
+  r.surface_area = num.surface_area;
+  r.rows_per_cylinder = num.rows;
+  r.columns_per_critical_edge = num.columns;
+  r.twists = num.twists;
+  r.number_of_merged_edges = num.merged_edges;
+  r.number_of_merged_zeros = num.merged_zeros;
+  r.number_of_merged_layers = num.merged_layers;
+  r.number_of_adjusted_edges = num.adjusted_edges;
+  r.number_of_glued_vertices = num.glued_columns;
+  r.number_of_unlocated_points = num.unlocated_points;
+  r.max_closure_error = num.max_closure_error;
+  r.time_quantization = num.time_quantization;
+  r.time_construction = num.time_construction;
+  r.time_placement = num.time_placement;
+}
+
+// Adds to `out` the quads of `soup` with `keep_sheet` (or all if -1) and the vertices they use
+// (`image`: soup point -> vertex of `out`, null until used), counted in `r`; returns the number
+// of quads that could not be added.
+template <typename Point_3, typename QuadMesh, typename NamedParameters>
+std::size_t add_kept_quads(const Quad_extraction_soup<Point_3>& soup, int keep_sheet, QuadMesh& out, const NamedParameters& np,
+                           std::vector<typename boost::graph_traits<QuadMesh>::vertex_descriptor>& image,
+                           Quad_extraction_report& r)
+{
+  typedef typename boost::graph_traits<QuadMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<QuadMesh>::face_descriptor face_descriptor;
+  typedef typename GetVertexPointMap<QuadMesh, NamedParameters>::type VPM;
+  typedef typename boost::property_traits<VPM>::value_type Out_point;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, out));
+  auto cylinder_map = quad_cylinder_map_of<QuadMesh>(np);
+  const vertex_descriptor null_v = boost::graph_traits<QuadMesh>::null_vertex();
+  std::size_t failed = 0;
+  for(std::size_t q = 0; q < soup.quads.size(); ++q) {
+    if(keep_sheet >= 0 && soup.quad_sheet[q] != keep_sheet) continue;
+    std::array<vertex_descriptor, 4> vs;
+    for(int k = 0; k < 4; ++k) {
+      const std::size_t i = soup.quads[q][std::size_t(k)];
+      if(image[i] == null_v) {
+        image[i] = add_vertex(out);
+        const Point_3& p = soup.points[i];
+        put(vpm, image[i], Out_point(p.x(), p.y(), p.z()));
+        ++r.number_of_vertices;
+      }
+      vs[std::size_t(k)] = image[i];
+    }
+    const face_descriptor f = CGAL::Euler::add_face(vs, out);
+    if(f == boost::graph_traits<QuadMesh>::null_face()) ++failed;
+    else {
+      put(cylinder_map, f, soup.quad_cylinder[q]);
+      ++r.number_of_quads;
+    }
+  }
+  return failed;
+}
+
+// Writes the kinds of the vertices of `out` (`image`) into `kind_map`, checked against the
+// output's combinatorics: a vertex on the output's border is never REGULAR, and one with other
+// than two quads there that the construction did not mark (a reflex corner: a zero of the cover
+// on its boundary, with its three quads) is a CORNER.
+template <typename QuadMesh, typename Point_3, typename KindMap>
+void put_vertex_kinds(const Quad_extraction_soup<Point_3>& soup, int keep_sheet,
+                      const std::vector<typename boost::graph_traits<QuadMesh>::vertex_descriptor>& image, KindMap kind_map)
+{
+  const typename boost::graph_traits<QuadMesh>::vertex_descriptor null_v = boost::graph_traits<QuadMesh>::null_vertex();
+  std::vector<std::size_t> quads_at(soup.points.size(), 0);
+  std::map<std::pair<std::size_t, std::size_t>, int> edge_use;
+  for(std::size_t q = 0; q < soup.quads.size(); ++q) {
+    if(keep_sheet >= 0 && soup.quad_sheet[q] != keep_sheet) continue;
+    for(int k = 0; k < 4; ++k) {
+      const std::size_t a = soup.quads[q][std::size_t(k)], b = soup.quads[q][std::size_t((k + 1) % 4)];
+      ++quads_at[a];
+      ++edge_use[std::make_pair((std::min)(a, b), (std::max)(a, b))];
+    }
+  }
+  std::vector<char> border(soup.points.size(), 0);
+  for(const auto& eu : edge_use)
+    if(eu.second == 1) border[eu.first.first] = border[eu.first.second] = 1;
+  for(std::size_t i = 0; i < image.size(); ++i) {
+    if(image[i] == null_v) continue;
+    unsigned char k = soup.point_kind[i];
+    if(border[i] && k == QX_REGULAR) k = QX_BOUNDARY;
+    if(border[i] && k == QX_BOUNDARY && quads_at[i] != 2) k = QX_CORNER;
+    put(kind_map, image[i], Quad_vertex_kind(k));
+  }
+}
+
 // Runs the extractor and writes the quads with `keep_sheet` (or all if -1) into `out`.
 template <typename Point_3, typename QuadMesh, typename NamedParameters>
 Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs, const std::vector<int>& face_sheet,
                                           int keep_sheet, QuadMesh& out, const NamedParameters& np)
 {
   typedef typename boost::graph_traits<QuadMesh>::vertex_descriptor vertex_descriptor;
-  typedef typename boost::graph_traits<QuadMesh>::face_descriptor face_descriptor;
-  typedef typename GetVertexPointMap<QuadMesh, NamedParameters>::type VPM;
-  typedef typename boost::property_traits<VPM>::value_type Out_point;
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const auto t0 = std::chrono::steady_clock::now();
@@ -255,79 +346,16 @@ Quad_extraction_report extract_quads_impl(const Foliation_structure<Point_3>& fs
   Quad_extraction_numbers num;
   Quad_extractor<Point_3> x(fs, opt, face_sheet);
   const Step_outcome extracted = x.run(soup, num);
-  r.target_edge_length = num.target_edge_length;
-  r.delta = num.delta;
-  r.flat_area = num.flat_area;
-  r.surface_area = num.surface_area;
-  r.rows_per_cylinder = num.rows;
-  r.columns_per_critical_edge = num.columns;
-  r.twists = num.twists;
-  r.number_of_merged_edges = num.merged_edges;
-  r.number_of_merged_zeros = num.merged_zeros;
-  r.number_of_merged_layers = num.merged_layers;
-  r.number_of_adjusted_edges = num.adjusted_edges;
-  r.number_of_glued_vertices = num.glued_columns;
-  r.number_of_unlocated_points = num.unlocated_points;
-  r.max_closure_error = num.max_closure_error;
-  r.time_quantization = num.time_quantization;
-  r.time_construction = num.time_construction;
-  r.time_placement = num.time_placement;
+  copy_extraction_numbers(num, r);
   if(!extracted.ok()) return finish(extracted.status, extracted.message);
   r.number_of_built_quads = soup.quads.size();
 
   // output: the kept quads and the vertices they use
   const auto t1 = std::chrono::steady_clock::now();
-  VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, out));
-  auto cylinder_map = quad_cylinder_map_of<QuadMesh>(np);
-  auto kind_map = quad_vertex_kind_map_of<QuadMesh>(np);
   const vertex_descriptor null_v = boost::graph_traits<QuadMesh>::null_vertex();
   std::vector<vertex_descriptor> image(soup.points.size(), null_v);
-  std::size_t failed = 0;
-  for(std::size_t q = 0; q < soup.quads.size(); ++q) {
-    if(keep_sheet >= 0 && soup.quad_sheet[q] != keep_sheet) continue;
-    std::array<vertex_descriptor, 4> vs;
-    for(int k = 0; k < 4; ++k) {
-      const std::size_t i = soup.quads[q][std::size_t(k)];
-      if(image[i] == null_v) {
-        image[i] = add_vertex(out);
-        const Point_3& p = soup.points[i];
-        put(vpm, image[i], Out_point(p.x(), p.y(), p.z()));
-        ++r.number_of_vertices;
-      }
-      vs[std::size_t(k)] = image[i];
-    }
-    const face_descriptor f = CGAL::Euler::add_face(vs, out);
-    if(f == boost::graph_traits<QuadMesh>::null_face()) ++failed;
-    else {
-      put(cylinder_map, f, soup.quad_cylinder[q]);
-      ++r.number_of_quads;
-    }
-  }
-  // The kinds, checked against the output's combinatorics: a vertex on the output's border is
-  // never REGULAR, and one with other than two quads there that the construction did not mark
-  // (a reflex corner: a zero of the cover on its boundary, with its three quads) is a CORNER.
-  {
-    std::vector<std::size_t> quads_at(soup.points.size(), 0);
-    std::map<std::pair<std::size_t, std::size_t>, int> edge_use;
-    for(std::size_t q = 0; q < soup.quads.size(); ++q) {
-      if(keep_sheet >= 0 && soup.quad_sheet[q] != keep_sheet) continue;
-      for(int k = 0; k < 4; ++k) {
-        const std::size_t a = soup.quads[q][std::size_t(k)], b = soup.quads[q][std::size_t((k + 1) % 4)];
-        ++quads_at[a];
-        ++edge_use[std::make_pair((std::min)(a, b), (std::max)(a, b))];
-      }
-    }
-    std::vector<char> border(soup.points.size(), 0);
-    for(const auto& eu : edge_use)
-      if(eu.second == 1) border[eu.first.first] = border[eu.first.second] = 1;
-    for(std::size_t i = 0; i < image.size(); ++i) {
-      if(image[i] == null_v) continue;
-      unsigned char k = soup.point_kind[i];
-      if(border[i] && k == QX_REGULAR) k = QX_BOUNDARY;
-      if(border[i] && k == QX_BOUNDARY && quads_at[i] != 2) k = QX_CORNER;
-      put(kind_map, image[i], Quad_vertex_kind(k));
-    }
-  }
+  const std::size_t failed = add_kept_quads(soup, keep_sheet, out, np, image, r);
+  put_vertex_kinds<QuadMesh>(soup, keep_sheet, image, quad_vertex_kind_map_of<QuadMesh>(np));
   r.time_output = seconds_since(t1);
   if(failed > 0) {
     std::ostringstream s;

@@ -156,6 +156,109 @@ struct Quad_mesh_quality
 
 namespace internal {
 
+// The number of quads around vertex v.
+template <typename QuadMesh>
+int quads_around(typename boost::graph_traits<QuadMesh>::vertex_descriptor v, const QuadMesh& quads)
+{
+  int n = 0;
+  for(auto f : faces_around_target(halfedge(v, quads), quads))
+    if(f != boost::graph_traits<QuadMesh>::null_face()) ++n;
+  return n;
+}
+
+// The connectivity of a valid polygon mesh: pure quads, components and boundary loops.
+template <typename QuadMesh, typename NamedParametersQ>
+void measure_connectivity(const QuadMesh& quads, const NamedParametersQ& np_quads, Quad_mesh_quality& q)
+{
+  q.pure_quads = true;
+  for(auto f : faces(quads)) {
+    std::size_t sides = 0;
+    for(auto h : halfedges_around_face(halfedge(f, quads), quads)) { (void)h; ++sides; }
+    if(sides != 4) q.pure_quads = false;
+  }
+  const auto vim = get_initialized_vertex_index_map(quads, np_quads);
+  q.number_of_components = internal::number_of_vertex_components(quads, vim);
+  q.number_of_boundary_loops = internal::ordered_boundary_loops(quads, vim).size();
+}
+
+// The largest distances of the quad mesh vertices to the input surface, and of its boundary
+// vertices to the input boundary.
+template <typename QuadMesh, typename QuadPoint, typename Surface>
+void measure_distances(const QuadMesh& quads, const QuadPoint& point_q, const Surface& surface, Quad_mesh_quality& q)
+{
+  const double diagonal = surface.diagonal;
+  for(auto v : vertices(quads)) {
+    const auto p = point_q(v);
+    q.max_distance_to_surface = (std::max)(q.max_distance_to_surface,
+      std::sqrt(surface.squared_distance(p)) / diagonal);
+    if(is_border(v, quads))
+      q.max_boundary_distance = (std::max)(q.max_boundary_distance,
+        std::sqrt(surface.squared_border_distance(p)) / diagonal);
+  }
+}
+
+// Corners: the quad mesh vertex nearest to each input corner, which takes the corner's target in
+// `corner_target`. A linear scan per corner: corners x quad vertices (at 1M input triangles, 8
+// corners and about 10^5 quad vertices, under 1 ms), cheaper than building a tree per evaluation.
+template <typename Point_3, typename QuadMesh, typename TriangleMesh, typename InputPointMap, typename QuadPoint,
+          typename CornerTargetMap>
+void match_input_corners(const QuadMesh& quads, const Feasibility_report<TriangleMesh>& report, const InputPointMap& vpm_t,
+                         const QuadPoint& point_q, double diagonal, CornerTargetMap& corner_target, Quad_mesh_quality& q)
+{
+  std::vector<std::pair<Point_3, typename boost::graph_traits<QuadMesh>::vertex_descriptor> > quad_points;
+  for(auto v : vertices(quads)) quad_points.emplace_back(point_q(v), v);
+  for(const auto& loop : report.boundary_loops)
+    for(std::size_t i : loop.corners) {
+      ++q.number_of_corners;
+      const Point_3 c = get(vpm_t, loop.vertices[i]);
+      auto best = quad_points.end();
+      double best_d = std::numeric_limits<double>::infinity();
+      for(auto it = quad_points.begin(); it != quad_points.end(); ++it) {
+        const double d = CGAL::to_double(CGAL::squared_distance(it->first, c));
+        if(d < best_d) { best_d = d; best = it; }
+      }
+      if(best == quad_points.end() || std::sqrt(best_d) > 1e-6 * diagonal || !is_border(best->second, quads)) {
+        ++q.missing_corners;
+        continue;
+      }
+      put(corner_target, best->second, loop.targets[i]);
+      if(quads_around(best->second, quads) == 2 - loop.targets[i]) ++q.preserved_corners;
+    }
+}
+
+// Valences and boundary quad counts of the vertices that are not input corners.
+template <typename QuadMesh, typename CornerTargetMap>
+void count_valences(const QuadMesh& quads, const CornerTargetMap& corner_target, int not_a_corner, Quad_mesh_quality& q)
+{
+  for(auto v : vertices(quads)) {
+    if(is_border(v, quads)) {
+      if(get(corner_target, v) != not_a_corner) continue;
+      const int n = quads_around(v, quads);
+      ++q.boundary_quad_counts[n];
+      q.boundary_defect += n - 2;
+    } else {
+      const int valence = int(degree(v, quads));
+      ++q.interior_valences[valence];
+      q.interior_defect += valence - 4;
+      if(valence % 2 != 0) ++q.odd_interior_vertices;
+    }
+  }
+}
+
+// Scaled Jacobians and aspect ratios.
+template <typename QuadMesh, typename QuadPoint, typename Surface>
+void measure_shapes(const QuadMesh& quads, const QuadPoint& point_q, const Surface& surface, Quad_mesh_quality& q)
+{
+  internal::Polygon_shape shape;
+  for(auto f : faces(quads)) shape.add_face(f, quads, point_q, surface);
+  q.min_scaled_jacobian = shape.min_scaled_jacobian;
+  q.inverted_corners = shape.inverted_corners;
+  q.max_aspect_ratio = shape.max_aspect_ratio;
+  if(shape.corners > 0) q.mean_scaled_jacobian = shape.mean_scaled_jacobian();
+  else q.min_scaled_jacobian = -std::numeric_limits<double>::infinity(); // no quad: nothing to rank it by
+  q.mean_aspect_ratio = shape.mean_aspect_ratio();
+}
+
 // evaluate_quad_mesh_quality() against the feasibility report of `tm` the caller already has
 // (the entry points evaluate every candidate against the report of their own analysis).
 template <typename QuadMesh, typename TriangleMesh, typename NamedParametersQ, typename NamedParametersT>
@@ -199,84 +302,20 @@ Quad_mesh_quality evaluate_quad_mesh_quality_against(const QuadMesh& quads, cons
     q.max_distance_to_surface = q.max_boundary_distance = std::numeric_limits<double>::infinity();
     return q;
   }
-  q.pure_quads = true;
-  for(auto f : faces(quads)) {
-    std::size_t sides = 0;
-    for(auto h : halfedges_around_face(halfedge(f, quads), quads)) { (void)h; ++sides; }
-    if(sides != 4) q.pure_quads = false;
-  }
-  const auto vim = get_initialized_vertex_index_map(quads, np_quads);
-  q.number_of_components = internal::number_of_vertex_components(quads, vim);
-  q.number_of_boundary_loops = internal::ordered_boundary_loops(quads, vim).size();
+  measure_connectivity(quads, np_quads, q);
 
   // Geometry of the input: the diagonal, the surface and the boundary as AABB trees.
   std::unique_ptr<const typename Input_of::type> own_surface;
   const auto& surface = internal::input_surface_from(tm, vpm_t, np_tm, own_surface);
-  const double diagonal = surface.diagonal;
+  measure_distances(quads, point_q, surface, q);
 
-  for(auto v : vertices(quads)) {
-    const Point_3 p = point_q(v);
-    q.max_distance_to_surface = (std::max)(q.max_distance_to_surface,
-      std::sqrt(surface.squared_distance(p)) / diagonal);
-    if(is_border(v, quads))
-      q.max_boundary_distance = (std::max)(q.max_boundary_distance,
-        std::sqrt(surface.squared_border_distance(p)) / diagonal);
-  }
-
-  // Corners: the quad mesh vertex nearest to each input corner (vertices sorted for lookup).
+  // Corners: the target of each input corner at the quad mesh vertex matching it.
   const int not_a_corner = std::numeric_limits<int>::min();
   auto corner_target = get(CGAL::dynamic_vertex_property_t<int>(), quads);
   for(auto v : vertices(quads)) put(corner_target, v, not_a_corner);
-  std::vector<std::pair<Point_3, typename boost::graph_traits<QuadMesh>::vertex_descriptor> > quad_points;
-  for(auto v : vertices(quads)) quad_points.emplace_back(point_q(v), v);
-  auto quad_count = [&](typename boost::graph_traits<QuadMesh>::vertex_descriptor v) {
-    int n = 0;
-    for(auto f : faces_around_target(halfedge(v, quads), quads))
-      if(f != boost::graph_traits<QuadMesh>::null_face()) ++n;
-    return n;
-  };
-  for(const auto& loop : report.boundary_loops)
-    for(std::size_t i : loop.corners) {
-      ++q.number_of_corners;
-      const Point_3 c = get(vpm_t, loop.vertices[i]);
-      auto best = quad_points.end();
-      double best_d = std::numeric_limits<double>::infinity();
-      for(auto it = quad_points.begin(); it != quad_points.end(); ++it) {
-        const double d = CGAL::to_double(CGAL::squared_distance(it->first, c));
-        if(d < best_d) { best_d = d; best = it; }
-      }
-      if(best == quad_points.end() || std::sqrt(best_d) > 1e-6 * diagonal || !is_border(best->second, quads)) {
-        ++q.missing_corners;
-        continue;
-      }
-      put(corner_target, best->second, loop.targets[i]);
-      if(quad_count(best->second) == 2 - loop.targets[i]) ++q.preserved_corners;
-    }
-
-  // Valences and boundary quad counts.
-  for(auto v : vertices(quads)) {
-    if(is_border(v, quads)) {
-      if(get(corner_target, v) != not_a_corner) continue;
-      const int n = quad_count(v);
-      ++q.boundary_quad_counts[n];
-      q.boundary_defect += n - 2;
-    } else {
-      const int valence = int(degree(v, quads));
-      ++q.interior_valences[valence];
-      q.interior_defect += valence - 4;
-      if(valence % 2 != 0) ++q.odd_interior_vertices;
-    }
-  }
-
-  // Scaled Jacobians and aspect ratios.
-  internal::Polygon_shape shape;
-  for(auto f : faces(quads)) shape.add_face(f, quads, point_q, surface);
-  q.min_scaled_jacobian = shape.min_scaled_jacobian;
-  q.inverted_corners = shape.inverted_corners;
-  q.max_aspect_ratio = shape.max_aspect_ratio;
-  if(shape.corners > 0) q.mean_scaled_jacobian = shape.mean_scaled_jacobian();
-  else q.min_scaled_jacobian = -std::numeric_limits<double>::infinity(); // no quad: nothing to rank it by
-  q.mean_aspect_ratio = shape.mean_aspect_ratio();
+  match_input_corners<Point_3>(quads, report, vpm_t, point_q, surface.diagonal, corner_target, q);
+  count_valences(quads, corner_target, not_a_corner, q);
+  measure_shapes(quads, point_q, surface, q);
   return q;
 }
 

@@ -224,6 +224,24 @@ private:
   Step_outcome prepare()
   {
     if(!fs.ok()) return failure("the foliation structure is not valid: " + fs.message);
+    Step_outcome err = index_faces();
+    if(err.ok()) err = choose_delta();
+    if(err.ok()) err = mark_fixed_set();
+    if(!err.ok()) return err;
+    zero_of_vertex.assign(R.number_of_vertices(), -1);
+    for(std::size_t z = 0; z < fs.zeros.size(); ++z) zero_of_vertex[std::size_t(fs.zeros[z].vertex)] = long(z);
+    prof.resize(fs.critical_edges.size());
+    for(std::size_t e = 0; e < fs.critical_edges.size(); ++e) {
+      err = profile_edge(e);
+      if(!err.ok()) return err;
+    }
+    if(corner) return match_swapped_edges();
+    return Step_outcome();
+  }
+
+  // Checks the cylinders; the index of each face in its cylinder and zeta at each halfedge.
+  Step_outcome index_faces()
+  {
     const std::size_t nf = R.number_of_faces(), nv = R.number_of_vertices();
     if(R.has_garbage() || fs.face_cylinder.size() != nf || fs.vertex_origins.size() != nv)
       return failure("the foliation structure is inconsistent (refined mesh and its maps differ in size)");
@@ -244,7 +262,12 @@ private:
       int k = 0;
       for(Halfedge h : halfedges_around_face(halfedge(f, R), R)) hz[std::size_t(h)] = cz[std::size_t(k++)];
     }
-    // bounding box diagonal, surface and flat areas
+    return Step_outcome();
+  }
+
+  // The bounding box diagonal, the surface and flat areas, the target edge length and delta.
+  Step_outcome choose_delta()
+  {
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     for(Vertex v : vertices(R)) {
       const Point_3& p = R.point(v);
@@ -278,8 +301,13 @@ private:
     nums->target_edge_length = h;
     delta = h * std::sqrt(flat / area);
     nums->delta = delta;
+    return Step_outcome();
+  }
 
-    // sheets and the fixed-point set (corner method)
+  // The sheets and the fixed-point set (corner method).
+  Step_outcome mark_fixed_set()
+  {
+    const std::size_t nf = R.number_of_faces(), nv = R.number_of_vertices();
     vfixed.assign(nv, 0);
     if(corner) {
       rface_sheet.assign(nf, 0);
@@ -297,61 +325,60 @@ private:
         vfixed[std::size_t(v)] = s0 && s1;
       }
     }
-    zero_of_vertex.assign(nv, -1);
-    for(std::size_t z = 0; z < fs.zeros.size(); ++z) zero_of_vertex[std::size_t(fs.zeros[z].vertex)] = long(z);
+    return Step_outcome();
+  }
 
-    // edge profiles
-    prof.resize(fs.critical_edges.size());
-    for(std::size_t e = 0; e < fs.critical_edges.size(); ++e) {
-      const auto& E = fs.critical_edges[e];
-      Edge_profile& P = prof[e];
-      if(E.halfedges.empty()) return failure("a critical edge has no halfedge");
-      // a critical edge on the boundary of T (a pinned boundary, at a reflex corner) has one
-      // side: its halfedges are interior, the cylinder on their left, read for both sides
-      const bool one_sided = is_border(opposite(E.halfedges.front(), R), R);
-      if(E.cylinders[0] == E.cylinders[1] && !one_sided) return failure("a critical edge has the same cylinder on both sides");
-      if(one_sided && is_border(E.halfedges.front(), R)) return failure("a boundary critical edge is not oriented with its cylinder on the left");
-      P.nh = E.halfedges.size();
-      for(Halfedge g : E.halfedges) P.vs.push_back(source(g, R));
-      P.vs.push_back(target(E.halfedges.back(), R));
-      for(Vertex v : P.vs) P.pts.push_back(R.point(v));
-      for(int s = 0; s < 2; ++s) {
-        std::vector<double>& G = P.G[std::size_t(s)];
-        G.assign(P.nh + 1, 0.);
-        for(std::size_t i = 0; i < P.nh; ++i) {
-          const Halfedge g = E.halfedges[i];
-          double gs, gt; // g at source(g) and target(g), in the side's face
-          if(s == 0 || one_sided) { gs = zeta_at(prev(g, R)).real(); gt = zeta_at(g).real(); }
-          else { const Halfedge o = opposite(g, R); gs = zeta_at(o).real(); gt = zeta_at(prev(o, R)).real(); }
-          if(i == 0) G[0] = gs;
-          G[i + 1] = G[i] + (gt - gs);
-        }
+  // The profile of critical edge e: its polyline, g on both sides, the normalised flat arc
+  // length and its end zeros.
+  Step_outcome profile_edge(std::size_t e)
+  {
+    const auto& E = fs.critical_edges[e];
+    Edge_profile& P = prof[e];
+    if(E.halfedges.empty()) return failure("a critical edge has no halfedge");
+    // a critical edge on the boundary of T (a pinned boundary, at a reflex corner) has one
+    // side: its halfedges are interior, the cylinder on their left, read for both sides
+    const bool one_sided = is_border(opposite(E.halfedges.front(), R), R);
+    if(E.cylinders[0] == E.cylinders[1] && !one_sided) return failure("a critical edge has the same cylinder on both sides");
+    if(one_sided && is_border(E.halfedges.front(), R)) return failure("a boundary critical edge is not oriented with its cylinder on the left");
+    P.nh = E.halfedges.size();
+    for(Halfedge g : E.halfedges) P.vs.push_back(source(g, R));
+    P.vs.push_back(target(E.halfedges.back(), R));
+    for(Vertex v : P.vs) P.pts.push_back(R.point(v));
+    for(int s = 0; s < 2; ++s) {
+      std::vector<double>& G = P.G[std::size_t(s)];
+      G.assign(P.nh + 1, 0.);
+      for(std::size_t i = 0; i < P.nh; ++i) {
+        const Halfedge g = E.halfedges[i];
+        double gs, gt; // g at source(g) and target(g), in the side's face
+        if(s == 0 || one_sided) { gs = zeta_at(prev(g, R)).real(); gt = zeta_at(g).real(); }
+        else { const Halfedge o = opposite(g, R); gs = zeta_at(o).real(); gt = zeta_at(prev(o, R)).real(); }
+        if(i == 0) G[0] = gs;
+        G[i + 1] = G[i] + (gt - gs);
       }
-      std::vector<double> u(P.nh + 1, 0.);
-      double tot[2] = {0, 0};
-      std::array<std::vector<double>, 2> U;
-      for(int s = 0; s < 2; ++s) {
-        U[std::size_t(s)].assign(P.nh + 1, 0.);
-        for(std::size_t i = 0; i < P.nh; ++i)
-          U[std::size_t(s)][i + 1] = U[std::size_t(s)][i] + std::abs(P.G[std::size_t(s)][i + 1] - P.G[std::size_t(s)][i]);
-        tot[s] = U[std::size_t(s)][P.nh];
-      }
-      for(std::size_t i = 0; i <= P.nh; ++i) {
-        double a = 0, n = 0;
-        for(int s = 0; s < 2; ++s)
-          if(tot[s] > 0) { a += U[std::size_t(s)][i] / tot[s]; n += 1; }
-        u[i] = n > 0 ? a / n : double(i) / double(P.nh);
-      }
-      P.u = u;
-      P.length = 0.5 * (E.lengths[0] + E.lengths[1]);
-      if(!E.closed) {
-        P.start_zero = zero_of_vertex[std::size_t(P.vs.front())];
-        P.end_zero = zero_of_vertex[std::size_t(P.vs.back())];
-        if(P.start_zero < 0 || P.end_zero < 0) return failure("a critical edge does not end at zeros");
-      }
-      P.partner = e;
     }
-    if(corner) return match_swapped_edges();
+    std::vector<double> u(P.nh + 1, 0.);
+    double tot[2] = {0, 0};
+    std::array<std::vector<double>, 2> U;
+    for(int s = 0; s < 2; ++s) {
+      U[std::size_t(s)].assign(P.nh + 1, 0.);
+      for(std::size_t i = 0; i < P.nh; ++i)
+        U[std::size_t(s)][i + 1] = U[std::size_t(s)][i] + std::abs(P.G[std::size_t(s)][i + 1] - P.G[std::size_t(s)][i]);
+      tot[s] = U[std::size_t(s)][P.nh];
+    }
+    for(std::size_t i = 0; i <= P.nh; ++i) {
+      double a = 0, n = 0;
+      for(int s = 0; s < 2; ++s)
+        if(tot[s] > 0) { a += U[std::size_t(s)][i] / tot[s]; n += 1; }
+      u[i] = n > 0 ? a / n : double(i) / double(P.nh);
+    }
+    P.u = u;
+    P.length = 0.5 * (E.lengths[0] + E.lengths[1]);
+    if(!E.closed) {
+      P.start_zero = zero_of_vertex[std::size_t(P.vs.front())];
+      P.end_zero = zero_of_vertex[std::size_t(P.vs.back())];
+      if(P.start_zero < 0 || P.end_zero < 0) return failure("a critical edge does not end at zeros");
+    }
+    P.partner = e;
     return Step_outcome();
   }
 
@@ -762,9 +789,16 @@ private:
     pos = double(i) + s;
   }
 
+  // The nodes of the critical graph: the clusters of zeros first, as the edges end at them.
   void build_critical_nodes()
   {
-    // clusters of zeros: one node each
+    build_zero_nodes();
+    build_edge_nodes();
+  }
+
+  // Clusters of zeros: one node each.
+  void build_zero_nodes()
+  {
     const std::size_t nz = fs.zeros.size();
     cluster_node.assign(nz, std::size_t(-1));
     std::vector<std::vector<std::size_t> > members(nz);
@@ -806,7 +840,11 @@ private:
       const std::size_t id = add_node(p, fixed, corner_zero ? QX_CORNER : QX_ZERO);
       for(std::size_t z : members[r]) cluster_node[z] = id;
     }
-    // the points on the edges, in polyline order
+  }
+
+  // The points on the critical edges, in polyline order.
+  void build_edge_nodes()
+  {
     edge_nodes.assign(prof.size(), std::vector<std::size_t>());
     for(int s = 0; s < 2; ++s) edge_node_g[std::size_t(s)].assign(prof.size(), std::vector<double>());
     struct Entry { double pos; std::size_t node; double g0, g1; };
@@ -1119,6 +1157,213 @@ private:
     return CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(out->quads);
   }
 
+  // The columns of a cylinder: its lower row, the upper end of each column (g, and on a bridge
+  // the node of the upper row) and whether the column runs along a glued polyline.
+  struct Columns
+  {
+    Row low;
+    std::vector<double> gup;
+    std::vector<std::size_t> upnodes;
+    std::vector<char> glued;
+    bool bridge = false;
+  };
+
+  // The upper row of a bridge cylinder c, shifted by the twist onto the lower row.
+  Step_outcome match_upper_row(std::size_t c, bool invariant, Columns& col)
+  {
+    const double P = circumference(c);
+    const Row& low = col.low;
+    const std::size_t M = low.nodes.size();
+    Row up;
+    Step_outcome err = make_row(c, false, up);
+    if(!err.ok()) return err;
+    if(up.nodes.size() != M) {
+      std::ostringstream s;
+      s << "cylinder " << c << " has " << M << " columns below and " << up.nodes.size() << " above";
+      return failure(s.str());
+    }
+    // the twist: shift k minimising the shear, fixed columns onto fixed columns if invariant
+    long twist = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for(std::size_t k = 0; k < M; ++k) {
+      double cost = 0;
+      bool admissible = true;
+      for(std::size_t j = 0; j < M; ++j) {
+        const std::size_t i = (j + k) % M;
+        const double d = wrap(up.g[i] - low.g[j], P);
+        cost += d * d;
+        if(invariant && nodes[low.nodes[j]].fixed != nodes[up.nodes[i]].fixed) admissible = false;
+      }
+      if(!admissible) cost += 1e6 * P * P;
+      if(cost < best) { best = cost; twist = long(k); }
+    }
+    for(std::size_t j = 0; j < M; ++j) {
+      const std::size_t i = (j + std::size_t(twist)) % M;
+      col.upnodes[j] = up.nodes[i];
+      col.gup[j] = low.g[j] + wrap(up.g[i] - low.g[j], P);
+    }
+    nums->twists[c] = twist;
+    return Step_outcome();
+  }
+
+  // Cylinder c has no upper row: its columns end on the boundary, where they are spread evenly
+  // (in g) between the glued columns, or all around with the phase closest to the lower side.
+  void spread_boundary_columns(std::size_t c, Columns& col) const
+  {
+    const double P = circumference(c);
+    const Row& low = col.low;
+    const std::size_t M = low.nodes.size();
+    std::vector<double>& gup = col.gup;
+    std::vector<std::size_t> anchors;
+    for(std::size_t j = 0; j < M; ++j)
+      if(col.glued[j]) anchors.push_back(j);
+    if(anchors.empty()) {
+      double phase = 0;
+      for(std::size_t j = 0; j < M; ++j) phase += low.g[j] - double(j) * P / double(M);
+      phase /= double(M);
+      for(std::size_t j = 0; j < M; ++j) gup[j] = phase + double(j) * P / double(M);
+    }
+    else
+      for(std::size_t a = 0; a < anchors.size(); ++a) {
+        const std::size_t ja = anchors[a], jb = a + 1 < anchors.size() ? anchors[a + 1] : anchors[0] + M;
+        const double ga = low.g[ja], gb = jb < M ? low.g[jb] : low.g[jb - M] + P;
+        for(std::size_t i = ja; i < jb; ++i) {
+          const double g = ga + (gb - ga) * double(i - ja) / double(jb - ja);
+          gup[i % M] = i < M ? g : g - P;
+        }
+      }
+  }
+
+  // The columns of cylinder c, from its lower row to its upper row or its boundary.
+  Step_outcome make_columns(std::size_t c, Columns& col)
+  {
+    const bool invariant = corner && cyl_swap[c] == c;
+    nums->invariant_cylinders += invariant;
+    Step_outcome err = make_row(c, true, col.low);
+    if(!err.ok()) return err;
+    const Row& low = col.low;
+    const std::size_t M = low.nodes.size();
+    if(M < 3) {
+      std::ostringstream s;
+      s << "cylinder " << c << " has " << M << " columns (at least 3 needed)";
+      return failure(s.str());
+    }
+    col.bridge = !fs.cylinders[c].upper_edges.empty();
+    col.gup.assign(M, 0.);
+    col.upnodes.assign(M, 0);
+    if(col.bridge) {
+      err = match_upper_row(c, invariant, col);
+      if(!err.ok()) return err;
+    }
+    col.glued.assign(M, 0);
+    if(invariant)
+      for(std::size_t j = 0; j < M; ++j)
+        col.glued[j] = nodes[low.nodes[j]].fixed && (!col.bridge || nodes[col.upnodes[j]].fixed) &&
+                       (nodes[low.nodes[j]].kind != QX_CORNER || touches_glued(c, nodes[low.nodes[j]].p));
+    if(!col.bridge) spread_boundary_columns(c, col);
+    return Step_outcome();
+  }
+
+  // A merged layer: lower column j is upper column j + twist, placed at mid-height.
+  Step_outcome place_merged_layer(std::size_t c, const Cylinder_locator& L, const Columns& col)
+  {
+    const auto& C = fs.cylinders[c];
+    const double f = C.t_min + 0.5 * C.height();
+    for(std::size_t j = 0; j < col.low.nodes.size(); ++j) {
+      const double g = 0.5 * (col.low.g[j] + col.gup[j]);
+      Point_3 p;
+      if(!(col.glued[j] && glued_point(c, g, f, p)) && !locate(L, c, g, f, p))
+        return failure("a point of a merged layer could not be located in its cylinder");
+      layer_merges.push_back(Layer_merge{col.low.nodes[j], col.upnodes[j], p});
+    }
+    return Step_outcome();
+  }
+
+  // The grid of cylinder c: grid[r][j] the node ids, gg[r][j] their g; rows 0 and n from the sides.
+  Step_outcome place_grid(std::size_t c, const Cylinder_locator& L, const Columns& col,
+                          std::vector<std::vector<std::size_t> >& grid, std::vector<std::vector<double> >& gg)
+  {
+    const auto& C = fs.cylinders[c];
+    const Row& low = col.low;
+    const std::vector<double>& gup = col.gup;
+    const std::size_t M = low.nodes.size(), n = rows[c];
+    grid.assign(n + 1, std::vector<std::size_t>(M));
+    gg.assign(n + 1, std::vector<double>(M));
+    for(std::size_t j = 0; j < M; ++j) { grid[0][j] = low.nodes[j]; gg[0][j] = low.g[j]; }
+    const std::size_t last = col.bridge ? n : n + 1;
+    for(std::size_t r = 1; r < last; ++r) {
+      const double s = double(r) / double(n);
+      const double f = r == n ? C.t_max : C.t_min + s * C.height();
+      for(std::size_t j = 0; j < M; ++j) {
+        const double g = (1 - s) * low.g[j] + s * gup[j];
+        gg[r][j] = g;
+        Point_3 p;
+        bool fixed = false;
+        if(col.glued[j] && glued_point(c, g, f, p)) { fixed = true; ++nums->glued_columns; }
+        else if(r == n) {
+          if(!boundary_point(c, g, p)) return failure("a boundary point could not be located on its cylinder's boundary");
+        }
+        else if(!locate(L, c, g, f, p)) return failure("a grid point could not be located in its cylinder");
+        // on the input: a glued segment is boundary, its end on D's boundary a corner
+        const unsigned char kind = fixed ? (r == n ? QX_CORNER : QX_BOUNDARY) : (r == n ? QX_BOUNDARY : QX_REGULAR);
+        grid[r][j] = add_node(p, fixed, kind);
+      }
+    }
+    if(col.bridge)
+      for(std::size_t j = 0; j < M; ++j) { grid[n][j] = col.upnodes[j]; gg[n][j] = gup[j]; }
+    return Step_outcome();
+  }
+
+  // The quads of cylinder c, counter-clockwise in (g, f), each with the sheet of its centre.
+  Step_outcome add_quads(std::size_t c, const Cylinder_locator& L, const std::vector<std::vector<std::size_t> >& grid,
+                         const std::vector<std::vector<double> >& gg)
+  {
+    const auto& C = fs.cylinders[c];
+    const double P = circumference(c);
+    const std::size_t M = grid[0].size(), n = rows[c];
+    for(std::size_t r = 0; r < n; ++r)
+      for(std::size_t j = 0; j < M; ++j) {
+        const std::size_t j1 = (j + 1) % M;
+        std::array<std::size_t, 4> q{{grid[r][j], grid[r][j1], grid[r + 1][j1], grid[r + 1][j]}};
+        // the sheet of the quad's centre
+        double g1a = gg[r][j1], g1b = gg[r + 1][j1];
+        if(j1 == 0) { g1a += P; g1b += P; }
+        const double gc = 0.25 * (gg[r][j] + g1a + g1b + gg[r + 1][j]);
+        const double fc = C.t_min + (double(r) + 0.5) / double(n) * C.height();
+        int sheet = -1;
+        if(corner) {
+          Point_3 dummy;
+          if(!locate(L, c, gc, fc, dummy, &sheet)) return failure("a quad centre could not be located in its cylinder");
+        }
+        out->quads.push_back(q);
+        out->quad_sheet.push_back(sheet);
+        out->quad_cylinder.push_back(c);
+      }
+    return Step_outcome();
+  }
+
+  // The nodes and quads of cylinder c, or the identified nodes of a merged layer.
+  Step_outcome build_cylinder(std::size_t c)
+  {
+    Columns col;
+    Step_outcome err = make_columns(c, col);
+    if(!err.ok()) return err;
+    // the locator of the cylinder
+    Cylinder_locator L;
+    L.build(fs.cylinders[c].corner_zeta, circumference(c));
+    const auto tp = std::chrono::steady_clock::now();
+    if(rows[c] == 0) err = place_merged_layer(c, L, col);
+    else {
+      std::vector<std::vector<std::size_t> > grid;
+      std::vector<std::vector<double> > gg;
+      err = place_grid(c, L, col, grid, gg);
+      if(err.ok()) err = add_quads(c, L, grid, gg);
+    }
+    if(!err.ok()) return err;
+    nums->time_placement += seconds_since(tp);
+    return Step_outcome();
+  }
+
   Step_outcome build()
   {
     nodes.clear();
@@ -1131,142 +1376,8 @@ private:
     const std::size_t nc = fs.cylinders.size();
     nums->twists.assign(nc, 0);
     for(std::size_t c = 0; c < nc; ++c) {
-      const auto& C = fs.cylinders[c];
-      const double P = circumference(c);
-      const bool invariant = corner && cyl_swap[c] == c;
-      nums->invariant_cylinders += invariant;
-      Row low, up;
-      Step_outcome err = make_row(c, true, low);
+      const Step_outcome err = build_cylinder(c);
       if(!err.ok()) return err;
-      const std::size_t M = low.nodes.size();
-      if(M < 3) {
-        std::ostringstream s;
-        s << "cylinder " << c << " has " << M << " columns (at least 3 needed)";
-        return failure(s.str());
-      }
-      const bool bridge = !C.upper_edges.empty();
-      std::vector<double> gup(M);
-      std::vector<std::size_t> upnodes(M);
-      long twist = 0;
-      if(bridge) {
-        err = make_row(c, false, up);
-        if(!err.ok()) return err;
-        if(up.nodes.size() != M) {
-          std::ostringstream s;
-          s << "cylinder " << c << " has " << M << " columns below and " << up.nodes.size() << " above";
-          return failure(s.str());
-        }
-        // the twist: shift k minimising the shear, fixed columns onto fixed columns if invariant
-        double best = std::numeric_limits<double>::infinity();
-        for(std::size_t k = 0; k < M; ++k) {
-          double cost = 0;
-          bool admissible = true;
-          for(std::size_t j = 0; j < M; ++j) {
-            const std::size_t i = (j + k) % M;
-            const double d = wrap(up.g[i] - low.g[j], P);
-            cost += d * d;
-            if(invariant && nodes[low.nodes[j]].fixed != nodes[up.nodes[i]].fixed) admissible = false;
-          }
-          if(!admissible) cost += 1e6 * P * P;
-          if(cost < best) { best = cost; twist = long(k); }
-        }
-        for(std::size_t j = 0; j < M; ++j) {
-          const std::size_t i = (j + std::size_t(twist)) % M;
-          upnodes[j] = up.nodes[i];
-          gup[j] = low.g[j] + wrap(up.g[i] - low.g[j], P);
-        }
-        nums->twists[c] = twist;
-      }
-      std::vector<char> glued_column(M, 0);
-      if(invariant)
-        for(std::size_t j = 0; j < M; ++j)
-          glued_column[j] = nodes[low.nodes[j]].fixed && (!bridge || nodes[upnodes[j]].fixed) &&
-                            (nodes[low.nodes[j]].kind != QX_CORNER || touches_glued(c, nodes[low.nodes[j]].p));
-      if(!bridge) {
-        // the columns end on the boundary, where they are spread evenly (in g) between the glued
-        // columns, or all around with the phase closest to the lower side
-        std::vector<std::size_t> anchors;
-        for(std::size_t j = 0; j < M; ++j)
-          if(glued_column[j]) anchors.push_back(j);
-        if(anchors.empty()) {
-          double phase = 0;
-          for(std::size_t j = 0; j < M; ++j) phase += low.g[j] - double(j) * P / double(M);
-          phase /= double(M);
-          for(std::size_t j = 0; j < M; ++j) gup[j] = phase + double(j) * P / double(M);
-        }
-        else
-          for(std::size_t a = 0; a < anchors.size(); ++a) {
-            const std::size_t ja = anchors[a], jb = a + 1 < anchors.size() ? anchors[a + 1] : anchors[0] + M;
-            const double ga = low.g[ja], gb = jb < M ? low.g[jb] : low.g[jb - M] + P;
-            for(std::size_t i = ja; i < jb; ++i) {
-              const double g = ga + (gb - ga) * double(i - ja) / double(jb - ja);
-              gup[i % M] = i < M ? g : g - P;
-            }
-          }
-      }
-      const std::size_t n = rows[c];
-      // the locator of the cylinder
-      Cylinder_locator L;
-      L.build(C.corner_zeta, P);
-      const auto tp = std::chrono::steady_clock::now();
-      if(n == 0) {
-        // a merged layer: lower column j is upper column j + twist, placed at mid-height
-        const double f = C.t_min + 0.5 * C.height();
-        for(std::size_t j = 0; j < M; ++j) {
-          const double g = 0.5 * (low.g[j] + gup[j]);
-          Point_3 p;
-          if(!(glued_column[j] && glued_point(c, g, f, p)) && !locate(L, c, g, f, p))
-            return failure("a point of a merged layer could not be located in its cylinder");
-          layer_merges.push_back(Layer_merge{low.nodes[j], upnodes[j], p});
-        }
-        nums->time_placement += seconds_since(tp);
-        continue;
-      }
-      // grid[r][j]: node ids; rows 0 and n from the sides
-      std::vector<std::vector<std::size_t> > grid(n + 1, std::vector<std::size_t>(M));
-      std::vector<std::vector<double> > gg(n + 1, std::vector<double>(M));
-      for(std::size_t j = 0; j < M; ++j) { grid[0][j] = low.nodes[j]; gg[0][j] = low.g[j]; }
-      const std::size_t last = bridge ? n : n + 1;
-      for(std::size_t r = 1; r < last; ++r) {
-        const double s = double(r) / double(n);
-        const double f = r == n ? C.t_max : C.t_min + s * C.height();
-        for(std::size_t j = 0; j < M; ++j) {
-          const double g = (1 - s) * low.g[j] + s * gup[j];
-          gg[r][j] = g;
-          Point_3 p;
-          bool fixed = false;
-          if(glued_column[j] && glued_point(c, g, f, p)) { fixed = true; ++nums->glued_columns; }
-          else if(r == n) {
-            if(!boundary_point(c, g, p)) return failure("a boundary point could not be located on its cylinder's boundary");
-          }
-          else if(!locate(L, c, g, f, p)) return failure("a grid point could not be located in its cylinder");
-          // on the input: a glued segment is boundary, its end on D's boundary a corner
-          const unsigned char kind = fixed ? (r == n ? QX_CORNER : QX_BOUNDARY) : (r == n ? QX_BOUNDARY : QX_REGULAR);
-          grid[r][j] = add_node(p, fixed, kind);
-        }
-      }
-      if(bridge)
-        for(std::size_t j = 0; j < M; ++j) { grid[n][j] = upnodes[j]; gg[n][j] = gup[j]; }
-      // quads, counter-clockwise in (g, f)
-      for(std::size_t r = 0; r < n; ++r)
-        for(std::size_t j = 0; j < M; ++j) {
-          const std::size_t j1 = (j + 1) % M;
-          std::array<std::size_t, 4> q{{grid[r][j], grid[r][j1], grid[r + 1][j1], grid[r + 1][j]}};
-          // the sheet of the quad's centre
-          double g1a = gg[r][j1], g1b = gg[r + 1][j1];
-          if(j1 == 0) { g1a += P; g1b += P; }
-          const double gc = 0.25 * (gg[r][j] + g1a + g1b + gg[r + 1][j]);
-          const double fc = C.t_min + (double(r) + 0.5) / double(n) * C.height();
-          int sheet = -1;
-          if(corner) {
-            Point_3 dummy;
-            if(!locate(L, c, gc, fc, dummy, &sheet)) return failure("a quad centre could not be located in its cylinder");
-          }
-          out->quads.push_back(q);
-          out->quad_sheet.push_back(sheet);
-          out->quad_cylinder.push_back(c);
-        }
-      nums->time_placement += seconds_since(tp);
     }
     if(!layer_merges.empty() && !merge_layers()) {
       layers_not_merged = true;
