@@ -14,12 +14,24 @@
 #include <CGAL/Foliation_quad_meshing/status.h>
 
 #include <cstddef>
+#include <numeric>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 namespace CGAL {
 namespace Foliation_quad_meshing {
+
+namespace internal {
+// The sheet-swap pairing of a surface without a swap (the plain method's input): every one of
+// its `n` boundaries is its own partner.
+inline std::vector<std::size_t> identity_partners(std::size_t n)
+{
+  std::vector<std::size_t> p(n);
+  std::iota(p.begin(), p.end(), std::size_t(0));
+  return p;
+}
+} // namespace internal
 
 /*!
   \ingroup PkgFoliationQuadMeshingRef
@@ -56,12 +68,7 @@ public:
   /// the number of boundaries: the report's boundary loops
   std::size_t number_of_boundaries() const { return m_report->boundary_loops.size(); }
   /// the partner of each boundary: itself
-  std::vector<std::size_t> boundary_partners() const
-  {
-    std::vector<std::size_t> p(number_of_boundaries());
-    for(std::size_t i = 0; i < p.size(); ++i) p[i] = i;
-    return p;
-  }
+  std::vector<std::size_t> boundary_partners() const { return internal::identity_partners(number_of_boundaries()); }
 
 private:
   const TriangleMesh* m_tm;

@@ -175,9 +175,7 @@ template <typename TriangleMesh, typename NamedParameters = parameters::Default_
 Metric_star_graph make_plain_metric_star_graph(const Feasibility_report<TriangleMesh>& report,
                                                const NamedParameters& np = parameters::default_values())
 {
-  std::vector<std::size_t> partner(report.boundary_loops.size());
-  for(std::size_t i = 0; i < partner.size(); ++i) partner[i] = i;
-  return make_metric_star_graph(partner, np);
+  return make_metric_star_graph(internal::identity_partners(report.boundary_loops.size()), np);
 }
 
 /*!

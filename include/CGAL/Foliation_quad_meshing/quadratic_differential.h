@@ -302,6 +302,104 @@ void finish_base(Refined_foliation<Point_3>& W)
   for(std::size_t i = 0; i < W.fixed.size(); ++i) W.fixed[i] = W.base_fixed[i];
 }
 
+// For compute_cover_tree_foliation_structure(): the graph `tree` read as a star centred at its
+// node c: `branch` (the leg of every edge: the components of the graph without c) and
+// `branch_length` (the largest height difference to c on every leg); false if a leg does not lie
+// on one side of c's height.
+inline bool read_tree_as_star(const Metric_tree& tree, std::size_t c, std::vector<long>& branch,
+                              std::vector<double>& branch_length)
+{
+  const std::size_t ne_tree = tree.number_of_edges(), nn_tree = tree.number_of_nodes();
+  Indexed_union_find uf(ne_tree); // the edges, joined at every node but c
+  for(std::size_t a = 0; a < nn_tree; ++a) {
+    if(a == c) continue;
+    long first = -1;
+    for(std::size_t e = 0; e < ne_tree; ++e)
+      if(tree.edge_nodes[e][0] == a || tree.edge_nodes[e][1] == a) {
+        if(first < 0) first = long(e);
+        else uf.unite(std::size_t(first), e);
+      }
+  }
+  std::vector<std::size_t> root_branch(ne_tree, std::size_t(-1));
+  std::vector<int> side;
+  branch_length.clear();
+  for(std::size_t e = 0; e < ne_tree; ++e) {
+    const std::size_t root = uf.find(e);
+    if(root_branch[root] == std::size_t(-1)) {
+      root_branch[root] = branch_length.size();
+      branch_length.push_back(0);
+      side.push_back(0);
+    }
+    const std::size_t b = root_branch[root];
+    branch[e] = long(b);
+    for(std::size_t a : tree.edge_nodes[e]) {
+      const double dh = tree.node_height[a] - tree.node_height[c];
+      if(a == c) continue;
+      const int sd = dh > 0 ? 1 : -1;
+      if(side[b] != 0 && side[b] != sd) return false;
+      side[b] = sd;
+      branch_length[b] = (std::max)(branch_length[b], std::abs(dh));
+    }
+  }
+  return true;
+}
+
+// For compute_cover_tree_foliation_structure(): the centre, an internal node such that every
+// component of the graph without it (a leg of the star read off the graph) lies on one side of
+// its height, the one of largest degree (first one), with its star (read_tree_as_star()); the
+// number of nodes if there is none. The coordinate on a leg is then the height difference to the
+// centre, and the other internal nodes are critical levels on their leg.
+inline std::size_t tree_star_centre(const Metric_tree& tree, std::vector<long>& branch, std::vector<double>& branch_length)
+{
+  const std::size_t nn_tree = tree.number_of_nodes();
+  std::size_t centre = nn_tree;
+  for(std::size_t a = 0; a < nn_tree; ++a)
+    if(tree.degree(a) >= 2 && (centre == nn_tree || tree.degree(a) > tree.degree(centre)) &&
+       read_tree_as_star(tree, a, branch, branch_length))
+      centre = a;
+  if(centre != nn_tree) read_tree_as_star(tree, centre, branch, branch_length);
+  return centre;
+}
+
+// For compute_cover_tree_foliation_structure(): the star point (leg, t) of every vertex of D in
+// W (`range`: the longest leg), its glued flag and, in `pinned`, whether it is on a pinned
+// boundary; false if a vertex is mapped to an edge outside the tree.
+template <typename TriangleMesh, typename GeomTraits, typename Point_3>
+bool set_tree_star_values(const Partial_double_cover<TriangleMesh, GeomTraits>& cover, const Metric_tree& tree,
+                          const std::vector<Tree_point>& phi, std::size_t centre, const std::vector<long>& branch,
+                          double range, Refined_foliation<Point_3>& W, std::vector<char>& pinned)
+{
+  for(auto d : vertices(cover.mesh())) {
+    const Tree_point& p = phi[std::size_t(d)];
+    if(p.edge >= tree.number_of_edges()) return false;
+    const int b = cover.boundary_of(d);
+    const bool on_pinned = b >= 0 && tree.is_pinned(std::size_t(b));
+    // a pinned boundary's vertices are exactly at their node
+    const double dist = std::abs((on_pinned ? tree.node_height[tree.boundary_node[std::size_t(b)]] : tree.height(p)) -
+                                 tree.node_height[centre]);
+    const bool at_centre = dist <= 1e-12 * range;
+    W.leg.push_back(at_centre ? -1 : int(branch[p.edge]));
+    W.t.push_back(at_centre ? 0. : dist);
+    W.base_fixed[std::size_t(d)] = cover.is_glued(d) ? 1 : 0;
+    pinned[std::size_t(d)] = on_pinned ? 1 : 0;
+  }
+  return true;
+}
+
+// For compute_cover_tree_foliation_structure(): the levels (leg, t) of the internal nodes but
+// the centre.
+inline std::vector<std::pair<int, double> > tree_pinned_levels(const Metric_tree& tree, std::size_t centre,
+                                                               const std::vector<long>& branch)
+{
+  std::vector<std::pair<int, double> > pinned_levels;
+  for(std::size_t a = 0; a < tree.number_of_nodes(); ++a) {
+    if(a == centre || tree.degree(a) < 2) continue;
+    const Tree_point q = tree.point_at_node(a);
+    pinned_levels.emplace_back(int(branch[q.edge]), std::abs(tree.node_height[a] - tree.node_height[centre]));
+  }
+  return pinned_levels;
+}
+
 } // namespace internal
 
 /*!
@@ -554,55 +652,13 @@ compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, 
     out.message = "the tree does not fit the cover (one boundary node per boundary of the cover, one point per vertex of D)";
     return out;
   }
-  // The centre: an internal node such that every component of the graph without it (a leg of
-  // the star read off the graph) lies on one side of its height, the one of largest degree
-  // (first one). The coordinate on a leg is then the height difference to the centre, and
-  // the other internal nodes are critical levels on their leg.
-  const std::size_t ne_tree = tree.number_of_edges(), nn_tree = tree.number_of_nodes();
-  std::vector<long> branch(ne_tree, -1);
+  std::vector<long> branch(tree.number_of_edges(), -1);
   std::vector<double> branch_length;
-  auto read_as_star = [&](std::size_t c) {
-    internal::Indexed_union_find uf(ne_tree); // the edges, joined at every node but c
-    for(std::size_t a = 0; a < nn_tree; ++a) {
-      if(a == c) continue;
-      long first = -1;
-      for(std::size_t e = 0; e < ne_tree; ++e)
-        if(tree.edge_nodes[e][0] == a || tree.edge_nodes[e][1] == a) {
-          if(first < 0) first = long(e);
-          else uf.unite(std::size_t(first), e);
-        }
-    }
-    std::vector<std::size_t> root_branch(ne_tree, std::size_t(-1));
-    std::vector<int> side;
-    branch_length.clear();
-    for(std::size_t e = 0; e < ne_tree; ++e) {
-      const std::size_t root = uf.find(e);
-      if(root_branch[root] == std::size_t(-1)) {
-        root_branch[root] = branch_length.size();
-        branch_length.push_back(0);
-        side.push_back(0);
-      }
-      const std::size_t b = root_branch[root];
-      branch[e] = long(b);
-      for(std::size_t a : tree.edge_nodes[e]) {
-        const double dh = tree.node_height[a] - tree.node_height[c];
-        if(a == c) continue;
-        const int sd = dh > 0 ? 1 : -1;
-        if(side[b] != 0 && side[b] != sd) return false;
-        side[b] = sd;
-        branch_length[b] = (std::max)(branch_length[b], std::abs(dh));
-      }
-    }
-    return true;
-  };
-  std::size_t centre = nn_tree;
-  for(std::size_t a = 0; a < nn_tree; ++a)
-    if(tree.degree(a) >= 2 && (centre == nn_tree || tree.degree(a) > tree.degree(centre)) && read_as_star(a)) centre = a;
-  if(centre == nn_tree) {
+  const std::size_t centre = internal::tree_star_centre(tree, branch, branch_length);
+  if(centre == tree.number_of_nodes()) {
     out.message = "the graph has no internal node whose legs each lie on one side of its height: " + tree.describe();
     return out;
   }
-  read_as_star(centre);
   std::vector<std::size_t> partner(branch_length.size());
   for(std::size_t e = 0; e < partner.size(); ++e) partner[e] = e;
   const Metric_star_graph star = make_metric_star_graph(partner, parameters::boundary_weights(branch_length));
@@ -618,30 +674,11 @@ compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, 
                                               typename CGAL::Surface_mesh<Point_3>::size_type(i))); });
   W.R = D;
   std::vector<char> pinned(D.number_of_vertices(), 0);
-  for(auto d : vertices(D)) {
-    const Tree_point& p = phi[std::size_t(d)];
-    if(p.edge >= ne_tree) {
-      out.message = "a vertex is mapped to an edge outside the tree";
-      return out;
-    }
-    const int b = cover.boundary_of(d);
-    const bool on_pinned = b >= 0 && tree.is_pinned(std::size_t(b));
-    // a pinned boundary's vertices are exactly at their node
-    const double dist = std::abs((on_pinned ? tree.node_height[tree.boundary_node[std::size_t(b)]] : tree.height(p)) -
-                                 tree.node_height[centre]);
-    const bool at_centre = dist <= 1e-12 * range;
-    W.leg.push_back(at_centre ? -1 : int(branch[p.edge]));
-    W.t.push_back(at_centre ? 0. : dist);
-    W.base_fixed[std::size_t(d)] = cover.is_glued(d) ? 1 : 0;
-    pinned[std::size_t(d)] = on_pinned ? 1 : 0;
+  if(!internal::set_tree_star_values(cover, tree, phi, centre, branch, range, W, pinned)) {
+    out.message = "a vertex is mapped to an edge outside the tree";
+    return out;
   }
-  // the levels of the other internal nodes
-  std::vector<std::pair<int, double> > pinned_levels;
-  for(std::size_t a = 0; a < tree.number_of_nodes(); ++a) {
-    if(a == centre || tree.degree(a) < 2) continue;
-    const Tree_point q = tree.point_at_node(a);
-    pinned_levels.emplace_back(int(branch[q.edge]), std::abs(tree.node_height[a] - tree.node_height[centre]));
-  }
+  const std::vector<std::pair<int, double> > pinned_levels = internal::tree_pinned_levels(tree, centre, branch);
   internal::finish_base(W);
   internal::build_foliation_structure(W, star, tol, verbose, out, &pinned, pinned_levels);
   out.time_total = internal::seconds_since(t0);

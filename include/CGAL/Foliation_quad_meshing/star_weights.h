@@ -309,6 +309,62 @@ Sw_options sw_options(const NamedParameters& np)
   return o;
 }
 
+// For sw_search(): the orbits of the sheet swap on the boundaries, numbered by their smallest
+// boundary (c.orbit, c.number_of_orbits); returns the smallest boundary of every orbit.
+inline std::vector<std::size_t> sw_orbits(const std::vector<std::size_t>& partner, Star_weight_choice& c)
+{
+  const std::size_t n = partner.size();
+  c.orbit.assign(n, 0);
+  std::vector<std::size_t> orbit_root;
+  for(std::size_t i = 0; i < n; ++i) {
+    const std::size_t r = (std::min)(i, partner[i] < n ? partner[i] : i);
+    if(r == i) { c.orbit[i] = orbit_root.size(); orbit_root.push_back(i); }
+    else c.orbit[i] = c.orbit[r];
+  }
+  c.number_of_orbits = orbit_root.size();
+  return orbit_root;
+}
+
+// For sw_search(), stage B on the linear model of the best map's labelling (`fm`, `probe` its
+// value at the best map's log-weights x), then one map (`f`) at the model's optimum, kept if it
+// improves on the best map (a trust-region step): after an improvement the next model is the new
+// map's, within one grid step of it for every coordinate; after none, the same model within half
+// the last move. Returns the best map's objective, x its log-weights.
+inline double sw_model_search(std::vector<double>& x, double best, double probe, double step,
+                              const std::vector<double>& half_width, const Sw_options& o,
+                              const std::function<double(const std::vector<double>&)>& f,
+                              const std::function<double(const std::vector<double>&)>& fm,
+                              const std::function<void()>& model_best_map, Star_weight_choice& c)
+{
+  double radius = step;
+  for(std::size_t it = 0; it < sw_max_models; ++it) {
+    std::vector<double> y = x;
+    const double m = it == 0 ? probe : fm(y);
+    std::vector<double> hw = half_width;
+    if(it > 0) hw.assign(c.number_of_orbits, radius);
+    sw_coordinate_search(y, o.log_range, o.passes, o.tolerance, fm, m, hw);
+    ++c.number_of_models;
+    double moved = 0;
+    for(std::size_t k = 0; k < y.size(); ++k) moved = (std::max)(moved, std::abs(y[k] - x[k]));
+    if(!(moved > 0)) break; // the model sees no better weights
+    const double v = f(y);
+    if(sw_improves(v, best)) { best = v; x = y; radius = step; }
+    else { radius = moved / 2; model_best_map(); }
+  }
+  return best;
+}
+
+// For sw_search(): the message of a finished search.
+inline std::string sw_choice_message(const Star_weight_choice& c)
+{
+  std::ostringstream msg;
+  msg << "weights";
+  for(double w : c.weights) msg << " " << w;
+  msg << ": objective " << c.objective << " (equal weights " << c.equal_weights_objective << "), "
+      << c.number_of_evaluations << " evaluations";
+  return msg.str();
+}
+
 // The search shared by both methods. `evaluate(weights, objective&, floored&)` solves a map and
 // returns its status; `model(weights, objective&, floored&)` evaluates the linear model of the
 // last map's labelling, false if there is none (then every evaluation is a map);
@@ -321,14 +377,7 @@ inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, con
   const auto t0 = std::chrono::steady_clock::now();
   Star_weight_choice c;
   const std::size_t n = partner.size();
-  c.orbit.assign(n, 0);
-  std::vector<std::size_t> orbit_root;
-  for(std::size_t i = 0; i < n; ++i) {
-    const std::size_t r = (std::min)(i, partner[i] < n ? partner[i] : i);
-    if(r == i) { c.orbit[i] = orbit_root.size(); orbit_root.push_back(i); }
-    else c.orbit[i] = c.orbit[r];
-  }
-  c.number_of_orbits = orbit_root.size();
+  const std::vector<std::size_t> orbit_root = sw_orbits(partner, c);
   c.weights.assign(n, 1.);
   if(!o.validity.ok()) {
     c.status = o.validity.status;
@@ -399,35 +448,12 @@ inline Star_weight_choice sw_search(const std::vector<std::size_t>& partner, con
   }
   if(use_model) {
     ++c.number_of_evaluations;
-    // Stage B on the linear model of the best map's labelling, then one map at the model's
-    // optimum, kept if it improves on the best map (a trust-region step): after an improvement
-    // the next model is the new map's, within one grid step of it for every coordinate; after
-    // none, the same model within half the last move.
-    double radius = step;
-    for(std::size_t it = 0; it < sw_max_models; ++it) {
-      std::vector<double> y = x;
-      const double m = it == 0 ? probe : fm(y);
-      std::vector<double> hw = half_width;
-      if(it > 0) hw.assign(c.number_of_orbits, radius);
-      sw_coordinate_search(y, o.log_range, o.passes, o.tolerance, fm, m, hw);
-      ++c.number_of_models;
-      double moved = 0;
-      for(std::size_t k = 0; k < y.size(); ++k) moved = (std::max)(moved, std::abs(y[k] - x[k]));
-      if(!(moved > 0)) break; // the model sees no better weights
-      const double v = f(y);
-      if(sw_improves(v, best)) { best = v; x = y; radius = step; }
-      else { radius = moved / 2; model_best_map(); }
-    }
+    best = sw_model_search(x, best, probe, step, half_width, o, f, fm, model_best_map, c);
   } else
     best = sw_coordinate_search(x, o.log_range, o.passes, o.tolerance, f, best, half_width);
   c.weights = weights_of(x);
   c.objective = best;
-  std::ostringstream msg;
-  msg << "weights";
-  for(double w : c.weights) msg << " " << w;
-  msg << ": objective " << c.objective << " (equal weights " << c.equal_weights_objective << "), "
-      << c.number_of_evaluations << " evaluations";
-  c.message = msg.str();
+  c.message = sw_choice_message(c);
   c.time = seconds_since(t0);
   return c;
 }
@@ -786,8 +812,7 @@ Star_weight_choice choose_plain_star_weights(const TriangleMesh& tm, const Feasi
   using parameters::choose_parameter;
   using parameters::get_parameter;
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-  std::vector<std::size_t> partner(report.boundary_loops.size());
-  for(std::size_t i = 0; i < partner.size(); ++i) partner[i] = i;
+  const std::vector<std::size_t> partner = internal::identity_partners(report.boundary_loops.size());
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
   typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
   const auto fixed = internal::plain_fixed_map(tm, report);

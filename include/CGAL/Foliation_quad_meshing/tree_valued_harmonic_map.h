@@ -228,120 +228,17 @@ struct Reflex_corner_chart
   template <typename Mesh>
   void build(const Mesh& S, typename Mesh::Vertex_index p, typename Mesh::Vertex_index q_untagged, std::size_t rings)
   {
-    typedef typename Mesh::Vertex_index V;
-    typedef typename Mesh::Halfedge_index H;
     typedef typename Mesh::Face_index F;
     const std::size_t n = S.number_of_vertices();
-    auto len = [&S](V a, V b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(S.point(a), S.point(b)))); };
-    auto angle_at = [&](V a, V b, V c) { // angle at a in triangle abc
-      const double x = len(a, b), y = len(a, c), z = len(b, c);
-      const double cs = (x * x + y * y - z * z) / (2 * x * y);
-      return std::acos((std::max)(-1., (std::min)(1., cs)));
-    };
     fit.sheet_vertex = std::size_t(p);
-    // ring distance from p
-    std::vector<int> ring(n, -1);
-    {
-      std::deque<V> queue(1, p);
-      ring[std::size_t(p)] = 0;
-      while(!queue.empty()) {
-        const V x = queue.front();
-        queue.pop_front();
-        if(ring[std::size_t(x)] >= int(rings)) continue;
-        for(H h : CGAL::halfedges_around_target(x, S)) {
-          const V y = source(h, S);
-          if(ring[std::size_t(y)] < 0) { ring[std::size_t(y)] = ring[std::size_t(x)] + 1; queue.push_back(y); }
-        }
-      }
-    }
-    // the fan of p, from the untagged edge p q_untagged across the faces to the other border edge
+    const std::vector<int> ring = ring_distances(S, p, rings);
     std::vector<std::array<double, 2> > pos(n, {{0, 0}});
     std::vector<char> placed(n, 0);
     std::vector<char> face_done(S.number_of_faces() + S.number_of_removed_faces(), 0);
-    placed[std::size_t(p)] = 1;
-    H h = halfedge(p, q_untagged, S).first; // p -> q
-    bool forward = !is_border(h, S);        // walk p->q, p->r, ... through face(h)
-    if(!forward) h = opposite(h, S);        // q -> p, interior
-    double theta = 0;
-    V cur = q_untagged;
-    {
-      const double r = len(p, cur);
-      pos[std::size_t(cur)] = {{r, 0}};
-      placed[std::size_t(cur)] = 1;
-    }
     std::deque<F> queue;
-    for(std::size_t guard = 0; guard < 1000; ++guard) {
-      if(is_border(h, S)) break;
-      const F f = face(h, S);
-      V nxt;
-      H h_next;
-      if(forward) { // h = p -> cur, face (p, cur, nxt)
-        nxt = target(next(h, S), S);
-        h_next = opposite(prev(h, S), S); // p -> nxt
-      } else {      // h = cur -> p, face (cur, p, nxt)
-        nxt = target(next(h, S), S);
-        h_next = opposite(next(h, S), S); // nxt -> p
-      }
-      theta += angle_at(p, cur, nxt);
-      const double r = len(p, nxt);
-      if(!placed[std::size_t(nxt)]) { pos[std::size_t(nxt)] = {{r * std::cos(theta), r * std::sin(theta)}}; placed[std::size_t(nxt)] = 1; }
-      face_done[std::size_t(f)] = 1;
-      queue.push_back(f);
-      cur = nxt;
-      h = h_next;
-    }
-    fit.wedge_angle = theta;
-    // unfold outwards: a face with two placed vertices gets its third on the side away from
-    // the face it was reached from
-    while(!queue.empty()) {
-      const F f = queue.front();
-      queue.pop_front();
-      for(H g : CGAL::halfedges_around_face(halfedge(f, S), S)) {
-        const H o = opposite(g, S);
-        if(is_border(o, S)) continue;
-        const F f2 = face(o, S);
-        if(face_done[std::size_t(f2)]) continue;
-        const V a = source(g, S), b = target(g, S), c = target(next(o, S), S), c_old = target(next(g, S), S);
-        if(ring[std::size_t(c)] < 0 || !placed[std::size_t(a)] || !placed[std::size_t(b)]) continue;
-        face_done[std::size_t(f2)] = 1;
-        if(!placed[std::size_t(c)]) {
-          const double ab = len(a, b), ac = len(a, c), bc = len(b, c);
-          const double ex = (pos[std::size_t(b)][0] - pos[std::size_t(a)][0]) / ab,
-                       ey = (pos[std::size_t(b)][1] - pos[std::size_t(a)][1]) / ab;
-          const double x = (ac * ac - bc * bc + ab * ab) / (2 * ab);
-          const double y = std::sqrt((std::max)(0., ac * ac - x * x));
-          // side of the old third vertex
-          const double ox = pos[std::size_t(c_old)][0] - pos[std::size_t(a)][0],
-                       oy = pos[std::size_t(c_old)][1] - pos[std::size_t(a)][1];
-          const double side = ex * oy - ey * ox;
-          const double s = side > 0 ? -1. : 1.;
-          pos[std::size_t(c)] = {{pos[std::size_t(a)][0] + x * ex - s * y * ey, pos[std::size_t(a)][1] + x * ey + s * y * ex}};
-          placed[std::size_t(c)] = 1;
-        }
-        queue.push_back(f2);
-      }
-    }
-    const double omega = fit.wedge_angle;
-    const double pi = 3.14159265358979323846;
-    for(int k = 0; k < 3; ++k) fit.exponents[std::size_t(k)] = (2 * k + 1) * pi / (2 * omega);
-    for(std::size_t i = 0; i < n; ++i)
-      if(placed[i] && i != std::size_t(p)) sample.push_back(i);
-    fit.number_of_samples = sample.size();
-    A.resize(Eigen::Index(sample.size()), 3);
-    for(std::size_t k = 0; k < sample.size(); ++k) {
-      const double x = pos[sample[k]][0], y = pos[sample[k]][1];
-      const double r = std::sqrt(x * x + y * y);
-      double th = std::atan2(y, x);
-      if(th < 0) th += 2 * pi;
-      if(th > 0.5 * (omega + 2 * pi)) th -= 2 * pi; // just below the untagged side
-      fit.radius = (std::max)(fit.radius, r);
-      for(int c = 0; c < 3; ++c) {
-        const double l = fit.exponents[std::size_t(c)];
-        A(Eigen::Index(k), c) = std::pow(r, l) * std::sin(l * th);
-      }
-    }
-    ok = sample.size() >= 3;
-    if(ok) pinv = A.completeOrthogonalDecomposition().pseudoInverse();
+    unfold_fan(S, p, q_untagged, pos, placed, face_done, queue);
+    unfold_outwards(S, ring, pos, placed, face_done, queue);
+    fit_modes(std::size_t(p), pos, placed);
   }
 
   // the coefficients of u - u(p)
@@ -367,6 +264,151 @@ struct Reflex_corner_chart
     f.rms_residual = sample.empty() ? 0. : std::sqrt((A * c - b).squaredNorm() / double(sample.size()));
     f.relative_c1 = umax > 0 ? f.coefficients[0] * std::pow(f.radius, f.exponents[0]) / umax : 0.;
     return f;
+  }
+
+private:
+  template <typename Mesh>
+  static double edge_length(const Mesh& S, typename Mesh::Vertex_index a, typename Mesh::Vertex_index b)
+  {
+    return std::sqrt(CGAL::to_double(CGAL::squared_distance(S.point(a), S.point(b))));
+  }
+
+  // the ring distance from p of the vertices within `rings` rings of it, -1 beyond
+  template <typename Mesh>
+  static std::vector<int> ring_distances(const Mesh& S, typename Mesh::Vertex_index p, std::size_t rings)
+  {
+    typedef typename Mesh::Vertex_index V;
+    typedef typename Mesh::Halfedge_index H;
+    std::vector<int> ring(S.number_of_vertices(), -1);
+    std::deque<V> queue(1, p);
+    ring[std::size_t(p)] = 0;
+    while(!queue.empty()) {
+      const V x = queue.front();
+      queue.pop_front();
+      if(ring[std::size_t(x)] >= int(rings)) continue;
+      for(H h : CGAL::halfedges_around_target(x, S)) {
+        const V y = source(h, S);
+        if(ring[std::size_t(y)] < 0) { ring[std::size_t(y)] = ring[std::size_t(x)] + 1; queue.push_back(y); }
+      }
+    }
+    return ring;
+  }
+
+  // the fan of p, from the untagged edge p q_untagged across the faces to the other border edge:
+  // its vertices placed at their polar coordinates (the angles accumulated from the triangle
+  // angles), its faces done and queued for the unfolding; sets the wedge angle
+  template <typename Mesh>
+  void unfold_fan(const Mesh& S, typename Mesh::Vertex_index p, typename Mesh::Vertex_index q_untagged,
+                  std::vector<std::array<double, 2> >& pos, std::vector<char>& placed, std::vector<char>& face_done,
+                  std::deque<typename Mesh::Face_index>& queue)
+  {
+    typedef typename Mesh::Vertex_index V;
+    typedef typename Mesh::Halfedge_index H;
+    typedef typename Mesh::Face_index F;
+    auto angle_at = [&](V a, V b, V c) { // angle at a in triangle abc
+      const double x = edge_length(S, a, b), y = edge_length(S, a, c), z = edge_length(S, b, c);
+      const double cs = (x * x + y * y - z * z) / (2 * x * y);
+      return std::acos((std::max)(-1., (std::min)(1., cs)));
+    };
+    placed[std::size_t(p)] = 1;
+    H h = halfedge(p, q_untagged, S).first; // p -> q
+    bool forward = !is_border(h, S);        // walk p->q, p->r, ... through face(h)
+    if(!forward) h = opposite(h, S);        // q -> p, interior
+    double theta = 0;
+    V cur = q_untagged;
+    {
+      const double r = edge_length(S, p, cur);
+      pos[std::size_t(cur)] = {{r, 0}};
+      placed[std::size_t(cur)] = 1;
+    }
+    for(std::size_t guard = 0; guard < 1000; ++guard) {
+      if(is_border(h, S)) break;
+      const F f = face(h, S);
+      V nxt;
+      H h_next;
+      if(forward) { // h = p -> cur, face (p, cur, nxt)
+        nxt = target(next(h, S), S);
+        h_next = opposite(prev(h, S), S); // p -> nxt
+      } else {      // h = cur -> p, face (cur, p, nxt)
+        nxt = target(next(h, S), S);
+        h_next = opposite(next(h, S), S); // nxt -> p
+      }
+      theta += angle_at(p, cur, nxt);
+      const double r = edge_length(S, p, nxt);
+      if(!placed[std::size_t(nxt)]) { pos[std::size_t(nxt)] = {{r * std::cos(theta), r * std::sin(theta)}}; placed[std::size_t(nxt)] = 1; }
+      face_done[std::size_t(f)] = 1;
+      queue.push_back(f);
+      cur = nxt;
+      h = h_next;
+    }
+    fit.wedge_angle = theta;
+  }
+
+  // unfold outwards, up to the faces whose third vertex is beyond the rings: a face with two
+  // placed vertices gets its third on the side away from the face it was reached from
+  template <typename Mesh>
+  static void unfold_outwards(const Mesh& S, const std::vector<int>& ring, std::vector<std::array<double, 2> >& pos,
+                              std::vector<char>& placed, std::vector<char>& face_done,
+                              std::deque<typename Mesh::Face_index>& queue)
+  {
+    typedef typename Mesh::Vertex_index V;
+    typedef typename Mesh::Halfedge_index H;
+    typedef typename Mesh::Face_index F;
+    while(!queue.empty()) {
+      const F f = queue.front();
+      queue.pop_front();
+      for(H g : CGAL::halfedges_around_face(halfedge(f, S), S)) {
+        const H o = opposite(g, S);
+        if(is_border(o, S)) continue;
+        const F f2 = face(o, S);
+        if(face_done[std::size_t(f2)]) continue;
+        const V a = source(g, S), b = target(g, S), c = target(next(o, S), S), c_old = target(next(g, S), S);
+        if(ring[std::size_t(c)] < 0 || !placed[std::size_t(a)] || !placed[std::size_t(b)]) continue;
+        face_done[std::size_t(f2)] = 1;
+        if(!placed[std::size_t(c)]) {
+          const double ab = edge_length(S, a, b), ac = edge_length(S, a, c), bc = edge_length(S, b, c);
+          const double ex = (pos[std::size_t(b)][0] - pos[std::size_t(a)][0]) / ab,
+                       ey = (pos[std::size_t(b)][1] - pos[std::size_t(a)][1]) / ab;
+          const double x = (ac * ac - bc * bc + ab * ab) / (2 * ab);
+          const double y = std::sqrt((std::max)(0., ac * ac - x * x));
+          // side of the old third vertex
+          const double ox = pos[std::size_t(c_old)][0] - pos[std::size_t(a)][0],
+                       oy = pos[std::size_t(c_old)][1] - pos[std::size_t(a)][1];
+          const double side = ex * oy - ey * ox;
+          const double s = side > 0 ? -1. : 1.;
+          pos[std::size_t(c)] = {{pos[std::size_t(a)][0] + x * ex - s * y * ey, pos[std::size_t(a)][1] + x * ey + s * y * ex}};
+          placed[std::size_t(c)] = 1;
+        }
+        queue.push_back(f2);
+      }
+    }
+  }
+
+  // the exponents, the samples (the placed vertices but p) with their radius, the design
+  // matrix and its pseudo-inverse
+  void fit_modes(std::size_t p, const std::vector<std::array<double, 2> >& pos, const std::vector<char>& placed)
+  {
+    const double omega = fit.wedge_angle;
+    const double pi = 3.14159265358979323846;
+    for(int k = 0; k < 3; ++k) fit.exponents[std::size_t(k)] = (2 * k + 1) * pi / (2 * omega);
+    for(std::size_t i = 0; i < placed.size(); ++i)
+      if(placed[i] && i != p) sample.push_back(i);
+    fit.number_of_samples = sample.size();
+    A.resize(Eigen::Index(sample.size()), 3);
+    for(std::size_t k = 0; k < sample.size(); ++k) {
+      const double x = pos[sample[k]][0], y = pos[sample[k]][1];
+      const double r = std::sqrt(x * x + y * y);
+      double th = std::atan2(y, x);
+      if(th < 0) th += 2 * pi;
+      if(th > 0.5 * (omega + 2 * pi)) th -= 2 * pi; // just below the untagged side
+      fit.radius = (std::max)(fit.radius, r);
+      for(int c = 0; c < 3; ++c) {
+        const double l = fit.exponents[std::size_t(c)];
+        A(Eigen::Index(k), c) = std::pow(r, l) * std::sin(l * th);
+      }
+    }
+    ok = sample.size() >= 3;
+    if(ok) pinv = A.completeOrthogonalDecomposition().pseudoInverse();
   }
 };
 
@@ -404,37 +446,18 @@ Step_outcome reflex_corners_of_cover(const Feasibility_report<TriangleMesh>& rep
   return Step_outcome();
 }
 
-// The leaf space of the height u on S, for a height whose critical levels are the boundary
-// levels only (no interior critical point). For every boundary b, the component of the level
-// set {u = h_b} through b is followed across the triangles it passes through (a flood over
-// the triangles straddling h_b, from those incident to b): the vertices on it join b's node,
-// boundaries it reaches (same height) join b's node too, and the mesh edges crossing it are
-// cut. The components of the remaining vertices over the uncut edges are the regions; each
-// must touch exactly two nodes (through a neighbour on a node, or a cut edge), and is the
-// edge of the tree between them. A level crossing not connected to a boundary of that
-// height is a regular level and cuts nothing.
+// For leaf_space_tree(): follows the critical level of every boundary b (see there), filling
+// `on_node`, the classes of the boundaries and `cut_by`.
 template <typename Mesh>
-Step_outcome leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const std::vector<double>& u,
-                             const std::vector<double>& boundary_height, Metric_tree& tree, std::vector<Tree_point>& map,
-                             Tree_harmonic_map_report& r)
+void leaf_space_levels(const Mesh& S, const std::vector<int>& fixed, const std::vector<double>& u,
+                       const std::vector<double>& boundary_height, double eps, Indexed_union_find& level_classes,
+                       std::vector<long>& on_node, std::vector<std::vector<std::size_t> >& cut_by)
 {
   typedef typename Mesh::Vertex_index V;
   typedef typename Mesh::Face_index F;
   typedef typename Mesh::Halfedge_index H;
-  const std::size_t nv = S.number_of_vertices(), nb = boundary_height.size();
+  const std::size_t nb = boundary_height.size();
   const std::size_t nf = S.number_of_faces() + S.number_of_removed_faces();
-  const std::size_t ne = S.number_of_edges() + S.number_of_removed_edges();
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for(double h : boundary_height) { lo = (std::min)(lo, h); hi = (std::max)(hi, h); }
-  const double eps = 1e-9 * (hi > lo ? hi - lo : 1.);
-  // classes of boundaries joined by a critical level; a class's node takes the height of its
-  // representative, which join() keeps as the set joined to (the heights within a class
-  // differ by up to eps, so the choice shows in the tree)
-  Indexed_union_find level_classes(nb);
-  std::vector<long> on_node(nv, -1); // the boundary whose node a vertex sits on
-  for(std::size_t i = 0; i < nv; ++i)
-    if(fixed[i] >= 0) on_node[i] = fixed[i];
-  std::vector<std::vector<std::size_t> > cut_by(ne); // the boundaries whose critical level crosses the edge
   auto straddles = [&](double a, double b, double h) { return (std::min)(a, b) - eps <= h && h <= (std::max)(a, b) + eps; };
   std::vector<char> seen(nf, 0);
   for(std::size_t b = 0; b < nb; ++b) {
@@ -471,9 +494,18 @@ Step_outcome leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const
       }
     }
   }
-  // regions
-  std::vector<long> region(nv, -1);
-  std::vector<std::vector<std::size_t> > region_nodes;
+}
+
+// For leaf_space_tree(): the regions, the components of the vertices off the nodes over the
+// edges crossing no critical level (`region`, -1 on a node), and for each the boundaries whose
+// levels bound it (`region_nodes`).
+template <typename Mesh>
+void leaf_space_regions(const Mesh& S, const std::vector<double>& u, const std::vector<double>& boundary_height,
+                        const std::vector<long>& on_node, const std::vector<std::vector<std::size_t> >& cut_by,
+                        std::vector<long>& region, std::vector<std::vector<std::size_t> >& region_nodes)
+{
+  typedef typename Mesh::Vertex_index V;
+  typedef typename Mesh::Halfedge_index H;
   for(V v0 : vertices(S)) {
     if(on_node[std::size_t(v0)] >= 0 || region[std::size_t(v0)] >= 0) continue;
     const long id = long(region_nodes.size());
@@ -499,15 +531,16 @@ Step_outcome leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const
       }
     }
   }
-  // the tree: one node per class of boundaries, one edge per region
-  tree = Metric_tree();
-  std::vector<std::size_t> node_of(nb, std::size_t(-1));
-  auto node = [&](std::size_t b) {
-    const std::size_t root = level_classes.find(b);
-    if(node_of[root] == std::size_t(-1)) node_of[root] = tree.add_node(boundary_height[root]);
-    return node_of[root];
-  };
-  std::vector<std::size_t> region_edge(region_nodes.size());
+}
+
+// For leaf_space_tree(): the edge of the tree of every region, between the two nodes it touches
+// (`node(b)`: the node of boundary b's class); fails if a region touches another number of nodes,
+// or two of one height.
+template <typename NodeOf>
+Step_outcome leaf_space_region_edges(const std::vector<std::vector<std::size_t> >& region_nodes,
+                                     const std::vector<double>& boundary_height, double eps, const NodeOf& node,
+                                     Metric_tree& tree, std::vector<std::size_t>& region_edge)
+{
   for(std::size_t k = 0; k < region_nodes.size(); ++k) {
     std::vector<std::size_t> ends;
     for(std::size_t b : region_nodes[k]) ends.push_back(node(b));
@@ -525,29 +558,81 @@ Step_outcome leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const
     }
     region_edge[k] = tree.add_edge(ends[0], ends[1]);
   }
-  // regions too thin to hold a vertex: two critical levels crossed one after the other by a
-  // mesh edge, with no region between their nodes yet
-  {
-    std::set<std::pair<std::size_t, std::size_t> > linked;
-    for(std::size_t e = 0; e < tree.number_of_edges(); ++e)
-      linked.insert(std::make_pair(tree.edge_nodes[e][0], tree.edge_nodes[e][1]));
-    for(auto ed : edges(S)) {
-      const H g = halfedge(ed, S);
-      const std::size_t a = std::size_t(source(g, S)), c = std::size_t(target(g, S));
-      std::vector<std::pair<double, std::size_t> > crossings; // (height, node) along the edge
-      for(std::size_t b : cut_by[std::size_t(ed)]) crossings.emplace_back(boundary_height[b], node(b));
-      if(on_node[a] >= 0) crossings.emplace_back(boundary_height[std::size_t(on_node[a])], node(std::size_t(on_node[a])));
-      if(on_node[c] >= 0) crossings.emplace_back(boundary_height[std::size_t(on_node[c])], node(std::size_t(on_node[c])));
-      std::sort(crossings.begin(), crossings.end());
-      crossings.erase(std::unique(crossings.begin(), crossings.end()), crossings.end());
-      for(std::size_t k = 0; k + 1 < crossings.size(); ++k) {
-        const std::size_t x = crossings[k].second, y = crossings[k + 1].second;
-        if(x == y || !(crossings[k + 1].first - crossings[k].first > eps)) continue;
-        const std::pair<std::size_t, std::size_t> key = tree.node_height[x] < tree.node_height[y] ? std::make_pair(x, y) : std::make_pair(y, x);
-        if(linked.insert(key).second) tree.add_edge(key.first, key.second);
-      }
+  return Step_outcome();
+}
+
+// For leaf_space_tree(): the edges of the regions too thin to hold a vertex: two critical levels
+// crossed one after the other by a mesh edge, with no region between their nodes yet
+template <typename Mesh, typename NodeOf>
+void leaf_space_thin_regions(const Mesh& S, const std::vector<double>& boundary_height, double eps,
+                             const std::vector<long>& on_node, const std::vector<std::vector<std::size_t> >& cut_by,
+                             const NodeOf& node, Metric_tree& tree)
+{
+  typedef typename Mesh::Halfedge_index H;
+  std::set<std::pair<std::size_t, std::size_t> > linked;
+  for(std::size_t e = 0; e < tree.number_of_edges(); ++e)
+    linked.insert(std::make_pair(tree.edge_nodes[e][0], tree.edge_nodes[e][1]));
+  for(auto ed : edges(S)) {
+    const H g = halfedge(ed, S);
+    const std::size_t a = std::size_t(source(g, S)), c = std::size_t(target(g, S));
+    std::vector<std::pair<double, std::size_t> > crossings; // (height, node) along the edge
+    for(std::size_t b : cut_by[std::size_t(ed)]) crossings.emplace_back(boundary_height[b], node(b));
+    if(on_node[a] >= 0) crossings.emplace_back(boundary_height[std::size_t(on_node[a])], node(std::size_t(on_node[a])));
+    if(on_node[c] >= 0) crossings.emplace_back(boundary_height[std::size_t(on_node[c])], node(std::size_t(on_node[c])));
+    std::sort(crossings.begin(), crossings.end());
+    crossings.erase(std::unique(crossings.begin(), crossings.end()), crossings.end());
+    for(std::size_t k = 0; k + 1 < crossings.size(); ++k) {
+      const std::size_t x = crossings[k].second, y = crossings[k + 1].second;
+      if(x == y || !(crossings[k + 1].first - crossings[k].first > eps)) continue;
+      const std::pair<std::size_t, std::size_t> key = tree.node_height[x] < tree.node_height[y] ? std::make_pair(x, y) : std::make_pair(y, x);
+      if(linked.insert(key).second) tree.add_edge(key.first, key.second);
     }
   }
+}
+
+// The leaf space of the height u on S, for a height whose critical levels are the boundary
+// levels only (no interior critical point). For every boundary b, the component of the level
+// set {u = h_b} through b is followed across the triangles it passes through (a flood over
+// the triangles straddling h_b, from those incident to b): the vertices on it join b's node,
+// boundaries it reaches (same height) join b's node too, and the mesh edges crossing it are
+// cut. The components of the remaining vertices over the uncut edges are the regions; each
+// must touch exactly two nodes (through a neighbour on a node, or a cut edge), and is the
+// edge of the tree between them. A level crossing not connected to a boundary of that
+// height is a regular level and cuts nothing.
+template <typename Mesh>
+Step_outcome leaf_space_tree(const Mesh& S, const std::vector<int>& fixed, const std::vector<double>& u,
+                             const std::vector<double>& boundary_height, Metric_tree& tree, std::vector<Tree_point>& map,
+                             Tree_harmonic_map_report& r)
+{
+  const std::size_t nv = S.number_of_vertices(), nb = boundary_height.size();
+  const std::size_t ne = S.number_of_edges() + S.number_of_removed_edges();
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for(double h : boundary_height) { lo = (std::min)(lo, h); hi = (std::max)(hi, h); }
+  const double eps = 1e-9 * (hi > lo ? hi - lo : 1.);
+  // classes of boundaries joined by a critical level; a class's node takes the height of its
+  // representative, which join() keeps as the set joined to (the heights within a class
+  // differ by up to eps, so the choice shows in the tree)
+  Indexed_union_find level_classes(nb);
+  std::vector<long> on_node(nv, -1); // the boundary whose node a vertex sits on
+  for(std::size_t i = 0; i < nv; ++i)
+    if(fixed[i] >= 0) on_node[i] = fixed[i];
+  std::vector<std::vector<std::size_t> > cut_by(ne); // the boundaries whose critical level crosses the edge
+  leaf_space_levels(S, fixed, u, boundary_height, eps, level_classes, on_node, cut_by);
+  std::vector<long> region(nv, -1);
+  std::vector<std::vector<std::size_t> > region_nodes;
+  leaf_space_regions(S, u, boundary_height, on_node, cut_by, region, region_nodes);
+  // the tree: one node per class of boundaries, one edge per region
+  tree = Metric_tree();
+  std::vector<std::size_t> node_of(nb, std::size_t(-1));
+  auto node = [&](std::size_t b) {
+    const std::size_t root = level_classes.find(b);
+    if(node_of[root] == std::size_t(-1)) node_of[root] = tree.add_node(boundary_height[root]);
+    return node_of[root];
+  };
+  std::vector<std::size_t> region_edge(region_nodes.size());
+  const Step_outcome edges_built = leaf_space_region_edges(region_nodes, boundary_height, eps, node, tree, region_edge);
+  if(!edges_built.ok()) return edges_built;
+  leaf_space_thin_regions(S, boundary_height, eps, on_node, cut_by, node, tree);
   tree.boundary_node.resize(nb);
   for(std::size_t b = 0; b < nb; ++b) tree.boundary_node[b] = node(b);
   tree.partner.resize(nb);
@@ -651,49 +736,17 @@ Tree_harmonic_map_report one_sheet_tree_map(const Cover& cover, Sheet_height_pro
   return r;
 }
 
-// The boundary heights of compute_reflex_corner_foliation() (see there), for the boundaries of
-// the cover not marked in `neumann`; the marked ones (corner-free loops) are left free in `H`
-// and get height 0. Fills `H`, the reflex corners and their charts, `heights` (one per boundary
-// of the cover) and, in `r`, the timings, the singular values of the reduced conditions and the
-// "before" c1. Returns false with r's status and message on failure.
-template <typename TriangleMesh, typename Cover, typename NamedParameters>
-bool reflex_corner_heights(const Feasibility_report<TriangleMesh>& report, const Cover& cover, const NamedParameters& np,
-                           const std::vector<char>& neumann, std::chrono::steady_clock::time_point t0,
-                           Sheet_height_problem& H, std::vector<std::array<std::size_t, 3> >& corners,
-                           std::vector<Reflex_corner_chart>& charts, std::vector<double>& heights,
-                           Tree_harmonic_map_report& r)
+// For reflex_corner_heights(): the charts at the reflex corners and the condition matrix C
+// (R x N, zero on input): C_pj is the coefficient c1 at corner p of the harmonic measure phi_j.
+// Returns false with r's status and message if a corner has too few vertices for the fit.
+template <typename Cover>
+bool reflex_condition_matrix(const Cover& cover, const std::vector<std::array<std::size_t, 3> >& corners,
+                             const std::vector<std::vector<double> >& phi, std::size_t rings,
+                             std::vector<Reflex_corner_chart>& charts, Eigen::MatrixXd& C, Tree_harmonic_map_report& r)
 {
   typedef typename Cover::Vertex Vertex;
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  const std::size_t rings = choose_parameter(get_parameter(np, fqm_np::reflex_fit_rings), std::size_t(3));
-  const double level_tol = choose_parameter(get_parameter(np, fqm_np::reflex_level_tolerance), 1e-3);
-  const Step_outcome found = reflex_corners_of_cover(report, cover, corners);
-  if(!found.ok()) { r.status = found.status; r.message = found.message; return false; }
-  std::vector<std::size_t> active;
-  for(std::size_t b = 0; b < cover.number_of_boundaries(); ++b)
-    if(b >= neumann.size() || !neumann[b]) active.push_back(b);
-  const std::size_t N = active.size(), R = corners.size();
-  if(N < 2) { r.message = "the cover has fewer than two boundaries with Dirichlet data"; return false; }
-
-  H.build(cover, np, neumann);
-  r.time_laplacian = seconds_since(t0);
-  if(!H.ok) { r.status = Status::SOLVER_FAILED; r.message = "the factorisation of the sheet Laplacian failed"; return false; }
-
-  // basis solutions, one back substitution each
-  auto t1 = std::chrono::steady_clock::now();
-  std::vector<std::vector<double> > phi(N);
-  for(std::size_t j = 0; j < N; ++j) {
-    std::vector<double> e(cover.number_of_boundaries(), 0.);
-    e[active[j]] = 1;
-    if(!H.solve(e, phi[j])) { r.status = Status::SOLVER_FAILED; r.message = "a back substitution failed"; return false; }
-  }
-  r.time_solves = seconds_since(t1);
-
-  // the condition matrix C (R x N)
-  t1 = std::chrono::steady_clock::now();
+  const std::size_t N = phi.size(), R = corners.size();
   charts.assign(R, Reflex_corner_chart());
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(Eigen::Index(R), Eigen::Index(N));
   for(std::size_t p = 0; p < R; ++p) {
     charts[p].build(cover.sheet(), Vertex(typename Vertex::size_type(corners[p][0])),
                     Vertex(typename Vertex::size_type(corners[p][1])), rings);
@@ -701,12 +754,46 @@ bool reflex_corner_heights(const Feasibility_report<TriangleMesh>& report, const
     if(!charts[p].ok) { r.status = Status::INVALID_PARAMETER; r.message = "too few vertices around a reflex corner for the fit"; return false; }
     for(std::size_t j = 0; j < N; ++j) C(Eigen::Index(p), Eigen::Index(j)) = charts[p].coefficients(phi[j])[0];
   }
-  r.time_fits = seconds_since(t1);
+  return true;
+}
 
-  // solve C G y = 0 on the complement of the constants, G the grouping (boundary -> group)
-  std::vector<std::size_t> group(N);
+// For reflex_corner_heights(): the groups of the heights h, sorted, that agree to `level_tol`
+// times their range, numbered in the order of their first boundary.
+inline std::vector<std::size_t> reflex_level_groups(const std::vector<double>& h, double level_tol)
+{
+  const std::size_t N = h.size();
+  const double hmin = *std::min_element(h.begin(), h.end()), hmax = *std::max_element(h.begin(), h.end());
+  const double tol = level_tol * (hmax - hmin);
+  std::vector<std::size_t> order(N);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&h](std::size_t a, std::size_t b) { return h[a] < h[b]; });
+  std::vector<std::size_t> new_group(N);
+  std::size_t g = 0;
+  for(std::size_t k = 0; k < N; ++k) {
+    if(k > 0 && h[order[k]] - h[order[k - 1]] > tol) ++g;
+    new_group[order[k]] = g;
+  }
+  // canonical numbering: by first boundary
+  std::vector<std::size_t> renum(N, std::size_t(-1));
+  std::size_t next = 0;
+  for(std::size_t j = 0; j < N; ++j) {
+    if(renum[new_group[j]] == std::size_t(-1)) renum[new_group[j]] = next++;
+    new_group[j] = renum[new_group[j]];
+  }
+  return new_group;
+}
+
+// For reflex_corner_heights(): solves C G y = 0 on the complement of the constants, G the
+// grouping (boundary -> group), regrouping until the grouping is stable (at most 8 passes);
+// `group` and the heights `h = G y` of the N boundaries. Returns false with r's status and
+// message if all boundaries fall in one group.
+inline bool reflex_null_heights(const Eigen::MatrixXd& C, double level_tol, std::vector<std::size_t>& group,
+                                std::vector<double>& h, Tree_harmonic_map_report& r)
+{
+  const std::size_t N = std::size_t(C.cols()), R = std::size_t(C.rows());
+  group.resize(N);
   std::iota(group.begin(), group.end(), 0);
-  std::vector<double> h(N, 0.);
+  h.assign(N, 0.);
   for(int pass = 0; pass < 8; ++pass) {
     const std::size_t ng = *std::max_element(group.begin(), group.end()) + 1;
     Eigen::MatrixXd G = Eigen::MatrixXd::Zero(Eigen::Index(N), Eigen::Index(ng));
@@ -730,25 +817,7 @@ bool reflex_corner_heights(const Feasibility_report<TriangleMesh>& report, const
     }
     Eigen::VectorXd hv = G * y;
     for(std::size_t j = 0; j < N; ++j) h[j] = hv[Eigen::Index(j)];
-    // regroup
-    const double hmin = *std::min_element(h.begin(), h.end()), hmax = *std::max_element(h.begin(), h.end());
-    const double tol = level_tol * (hmax - hmin);
-    std::vector<std::size_t> order(N);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&h](std::size_t a, std::size_t b) { return h[a] < h[b]; });
-    std::vector<std::size_t> new_group(N);
-    std::size_t g = 0;
-    for(std::size_t k = 0; k < N; ++k) {
-      if(k > 0 && h[order[k]] - h[order[k - 1]] > tol) ++g;
-      new_group[order[k]] = g;
-    }
-    // canonical numbering: by first boundary
-    std::vector<std::size_t> renum(N, std::size_t(-1));
-    std::size_t next = 0;
-    for(std::size_t j = 0; j < N; ++j) {
-      if(renum[new_group[j]] == std::size_t(-1)) renum[new_group[j]] = next++;
-      new_group[j] = renum[new_group[j]];
-    }
+    std::vector<std::size_t> new_group = reflex_level_groups(h, level_tol);
     // grouped heights must be exactly equal in the end: repeat if the grouping changed
     bool same = true;
     for(std::size_t a = 0; a < N && same; ++a)
@@ -756,7 +825,18 @@ bool reflex_corner_heights(const Feasibility_report<TriangleMesh>& report, const
     group = new_group;
     if(same) break;
   }
-  // sign, translation, scale
+  return true;
+}
+
+// For reflex_corner_heights(): the sign, translation and scale of the heights h of the N
+// boundaries with Dirichlet data (`phi` their harmonic measures), then every group snapped to
+// one height. Returns false with r's status and message if the height is constant.
+template <typename Cover>
+bool reflex_normalise_heights(const Cover& cover, const Sheet_height_problem& H,
+                              const std::vector<std::vector<double> >& phi, const std::vector<std::size_t>& group,
+                              std::vector<double>& h, Tree_harmonic_map_report& r)
+{
+  const std::size_t N = h.size();
   const double mean = std::accumulate(h.begin(), h.end(), 0.) / double(N);
   if(h[0] > mean) for(double& x : h) x = -x;
   const double hmin = *std::min_element(h.begin(), h.end());
@@ -783,22 +863,77 @@ bool reflex_corner_heights(const Feasibility_report<TriangleMesh>& report, const
     for(std::size_t j = 0; j < N; ++j) { sum[group[j]] += h[j]; cnt[group[j]] += 1; }
     for(std::size_t j = 0; j < N; ++j) h[j] = sum[group[j]] / cnt[group[j]];
   }
+  return true;
+}
 
-  // "before": equally spaced heights in the order of the chosen ones, same range
-  {
-    const std::vector<double> levels = distinct_levels(h);
-    std::vector<double> h0(N);
-    for(std::size_t j = 0; j < N; ++j) {
-      const std::size_t k = std::size_t(std::lower_bound(levels.begin(), levels.end(), h[j] - 1e-12 * levels.back()) - levels.begin());
-      h0[j] = levels.size() > 1 ? levels.back() * double(k) / double(levels.size() - 1) : 0.;
-    }
-    r.initial_max_abs_c1 = 0;
-    for(std::size_t p = 0; p < R; ++p) {
-      double c = 0;
-      for(std::size_t j = 0; j < N; ++j) c += C(Eigen::Index(p), Eigen::Index(j)) * h0[j];
-      r.initial_max_abs_c1 = (std::max)(r.initial_max_abs_c1, std::abs(c));
-    }
+// For reflex_corner_heights(), the "before" value: the largest |c1| at the reflex corners for
+// equally spaced heights in the order of the heights h (of the columns of C), same range.
+inline double reflex_initial_max_abs_c1(const Eigen::MatrixXd& C, const std::vector<double>& h)
+{
+  const std::size_t N = h.size(), R = std::size_t(C.rows());
+  const std::vector<double> levels = distinct_levels(h);
+  std::vector<double> h0(N);
+  for(std::size_t j = 0; j < N; ++j) {
+    const std::size_t k = std::size_t(std::lower_bound(levels.begin(), levels.end(), h[j] - 1e-12 * levels.back()) - levels.begin());
+    h0[j] = levels.size() > 1 ? levels.back() * double(k) / double(levels.size() - 1) : 0.;
   }
+  double max_abs_c1 = 0;
+  for(std::size_t p = 0; p < R; ++p) {
+    double c = 0;
+    for(std::size_t j = 0; j < N; ++j) c += C(Eigen::Index(p), Eigen::Index(j)) * h0[j];
+    max_abs_c1 = (std::max)(max_abs_c1, std::abs(c));
+  }
+  return max_abs_c1;
+}
+
+// The boundary heights of compute_reflex_corner_foliation() (see there), for the boundaries of
+// the cover not marked in `neumann`; the marked ones (corner-free loops) are left free in `H`
+// and get height 0. Fills `H`, the reflex corners and their charts, `heights` (one per boundary
+// of the cover) and, in `r`, the timings, the singular values of the reduced conditions and the
+// "before" c1. Returns false with r's status and message on failure.
+template <typename TriangleMesh, typename Cover, typename NamedParameters>
+bool reflex_corner_heights(const Feasibility_report<TriangleMesh>& report, const Cover& cover, const NamedParameters& np,
+                           const std::vector<char>& neumann, std::chrono::steady_clock::time_point t0,
+                           Sheet_height_problem& H, std::vector<std::array<std::size_t, 3> >& corners,
+                           std::vector<Reflex_corner_chart>& charts, std::vector<double>& heights,
+                           Tree_harmonic_map_report& r)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const std::size_t rings = choose_parameter(get_parameter(np, fqm_np::reflex_fit_rings), std::size_t(3));
+  const double level_tol = choose_parameter(get_parameter(np, fqm_np::reflex_level_tolerance), 1e-3);
+  const Step_outcome found = reflex_corners_of_cover(report, cover, corners);
+  if(!found.ok()) { r.status = found.status; r.message = found.message; return false; }
+  std::vector<std::size_t> active;
+  for(std::size_t b = 0; b < cover.number_of_boundaries(); ++b)
+    if(b >= neumann.size() || !neumann[b]) active.push_back(b);
+  const std::size_t N = active.size(), R = corners.size();
+  if(N < 2) { r.message = "the cover has fewer than two boundaries with Dirichlet data"; return false; }
+
+  H.build(cover, np, neumann);
+  r.time_laplacian = seconds_since(t0);
+  if(!H.ok) { r.status = Status::SOLVER_FAILED; r.message = "the factorisation of the sheet Laplacian failed"; return false; }
+
+  // basis solutions, one back substitution each
+  auto t1 = std::chrono::steady_clock::now();
+  std::vector<std::vector<double> > phi(N);
+  for(std::size_t j = 0; j < N; ++j) {
+    std::vector<double> e(cover.number_of_boundaries(), 0.);
+    e[active[j]] = 1;
+    if(!H.solve(e, phi[j])) { r.status = Status::SOLVER_FAILED; r.message = "a back substitution failed"; return false; }
+  }
+  r.time_solves = seconds_since(t1);
+
+  t1 = std::chrono::steady_clock::now();
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(Eigen::Index(R), Eigen::Index(N));
+  if(!reflex_condition_matrix(cover, corners, phi, rings, charts, C, r)) return false;
+  r.time_fits = seconds_since(t1);
+
+  std::vector<std::size_t> group;
+  std::vector<double> h;
+  if(!reflex_null_heights(C, level_tol, group, h, r)) return false;
+  if(!reflex_normalise_heights(cover, H, phi, group, h, r)) return false;
+  r.initial_max_abs_c1 = reflex_initial_max_abs_c1(C, h);
 
   std::vector<double> h_all(cover.number_of_boundaries(), 0.);
   for(std::size_t j = 0; j < N; ++j) h_all[active[j]] = h[j];

@@ -105,6 +105,133 @@ struct Cylinder_conjugate
   Step_outcome compute(Mesh& C, const std::vector<double>& f)
   {
     const std::size_t nv = C.number_of_vertices();
+    std::vector<std::size_t> path;
+    const Step_outcome found = seam_path(C, path);
+    if(!found.ok()) return found;
+
+    Seam_edge_map sem = C.template add_property_map<Edge, bool>("e:fqm_seam", false).first;
+    Seam_vertex_map svm = C.template add_property_map<Vertex, bool>("v:fqm_seam", false).first;
+    Seam sm(C, sem, svm);
+    std::set<Seam_vertex> plus;
+    bool seam_ok = true;
+    for(std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const Vertex a = Vertex(typename Mesh::size_type(path[k])), b = Vertex(typename Mesh::size_type(path[k + 1]));
+      seam_ok = seam_ok && sm.add_seam(a, b);
+      const Halfedge h = CGAL::halfedge(a, b, C).first;
+      seam.push_back(h);
+    }
+    if(!seam_ok) {
+      C.remove_property_map(sem);
+      C.remove_property_map(svm);
+      return step_failure(Status::INVALID_FOLIATION, "the seam could not be added");
+    }
+    for(Halfedge h : seam) {
+      // the corners of face(h) at both ends of the seam edge are on the "+" side
+      plus.insert(target(Seam_halfedge(h), sm));
+      plus.insert(target(Seam_halfedge(prev(h, C)), sm));
+    }
+
+    Conjugate_system sys(C);
+    sys.assemble(C, f, sm, plus);
+    C.remove_property_map(sem);
+    C.remove_property_map(svm);
+    return solve(nv, sys);
+  }
+
+private:
+  typedef typename Mesh::template Property_map<Edge, bool> Seam_edge_map;
+  typedef typename Mesh::template Property_map<Vertex, bool> Seam_vertex_map;
+  typedef CGAL::Seam_mesh<Mesh, Seam_edge_map, Seam_vertex_map> Seam;
+  typedef typename boost::graph_traits<Seam>::vertex_descriptor Seam_vertex;
+  typedef typename boost::graph_traits<Seam>::halfedge_descriptor Seam_halfedge;
+
+  // unknowns: g at vertices 1..nv-1 (index v - 1), and the period L (index nv - 1)
+  static long var(std::size_t v) { return long(v) - 1; }
+
+  // The least-squares system on C cut open along the seam, and per face what the residual needs.
+  struct Conjugate_system
+  {
+    std::vector<Eigen::Triplet<double> > trip;
+    Eigen::VectorXd rhs;
+    double norm_f = 0;
+    std::vector<std::array<std::size_t, 3> > fv;
+    std::vector<std::array<int, 3> > fs; // 1 for the corners on the "+" side of the seam
+    std::vector<Face_gradients> fg;
+    std::vector<std::array<double, 3> > target_grad;
+
+    explicit Conjugate_system(const Mesh& C)
+      : rhs(Eigen::VectorXd::Zero(long(C.number_of_vertices()))), fv(C.number_of_faces()), fs(C.number_of_faces()),
+        fg(C.number_of_faces()), target_grad(C.number_of_faces())
+    {}
+
+    // the normal equations of min sum A |grad g - grad f x n|^2, the corners in `plus` taking g + L
+    void assemble(const Mesh& C, const std::vector<double>& f, const Seam& sm, const std::set<Seam_vertex>& plus)
+    {
+      const long nL = long(C.number_of_vertices()) - 1;
+      for(Face fc : faces(C)) {
+        const std::size_t fi = std::size_t(fc);
+        int k = 0;
+        std::array<Point_3, 3> P;
+        for(Halfedge h : halfedges_around_face(halfedge(fc, C), C)) {
+          fv[fi][std::size_t(k)] = std::size_t(target(h, C));
+          fs[fi][std::size_t(k)] = plus.count(target(Seam_halfedge(h), sm)) ? 1 : 0;
+          P[std::size_t(k)] = C.point(target(h, C));
+          ++k;
+        }
+        const Face_gradients G = face_gradients(P[0], P[1], P[2]);
+        fg[fi] = G;
+        if(!(G.area > 0)) continue;
+        std::array<double, 3> gf = {{0., 0., 0.}};
+        for(int c = 0; c < 3; ++c)
+          for(int j = 0; j < 3; ++j) gf[std::size_t(j)] += f[fv[fi][std::size_t(c)]] * G.grad[std::size_t(c)][std::size_t(j)];
+        // grad f rotated by -90 degrees about the normal: grad f x n (zeta = g + i f holomorphic)
+        const std::array<double, 3> X = {{gf[1] * G.normal[2] - gf[2] * G.normal[1], gf[2] * G.normal[0] - gf[0] * G.normal[2],
+                                          gf[0] * G.normal[1] - gf[1] * G.normal[0]}};
+        target_grad[fi] = X;
+        norm_f += G.area * dot3(X, X);
+        for(int a = 0; a < 3; ++a) {
+          const double r = G.area * dot3(G.grad[std::size_t(a)], X);
+          const std::size_t va = fv[fi][std::size_t(a)];
+          const int sa = fs[fi][std::size_t(a)];
+          if(va != 0) rhs[var(va)] += r;
+          if(sa) rhs[nL] += r;
+          for(int b = 0; b < 3; ++b) {
+            const double kab = G.area * dot3(G.grad[std::size_t(a)], G.grad[std::size_t(b)]);
+            const std::size_t vb = fv[fi][std::size_t(b)];
+            const int sb = fs[fi][std::size_t(b)];
+            if(va != 0 && vb != 0) trip.emplace_back(var(va), var(vb), kab);
+            if(va != 0 && sb) trip.emplace_back(var(va), nL, kab);
+            if(sa && vb != 0) trip.emplace_back(nL, var(vb), kab);
+            if(sa && sb) trip.emplace_back(nL, nL, kab);
+          }
+        }
+      }
+    }
+
+    // the corner values of g (`period` added on the "+" side); returns the relative residual
+    double corner_values(const std::vector<double>& g, double period, std::vector<std::array<double, 3> >& corner_g) const
+    {
+      corner_g.assign(fv.size(), std::array<double, 3>{{0., 0., 0.}});
+      double res = 0;
+      for(std::size_t fi = 0; fi < fv.size(); ++fi) {
+        std::array<double, 3> gg = {{0., 0., 0.}};
+        for(int c = 0; c < 3; ++c) {
+          corner_g[fi][std::size_t(c)] = g[fv[fi][std::size_t(c)]] + (fs[fi][std::size_t(c)] ? period : 0.);
+          for(int j = 0; j < 3; ++j) gg[std::size_t(j)] += corner_g[fi][std::size_t(c)] * fg[fi].grad[std::size_t(c)][std::size_t(j)];
+        }
+        if(!(fg[fi].area > 0)) continue;
+        const std::array<double, 3> d = {{gg[0] - target_grad[fi][0], gg[1] - target_grad[fi][1], gg[2] - target_grad[fi][2]}};
+        res += fg[fi].area * dot3(d, d);
+      }
+      return norm_f > 0 ? res / norm_f : 0.;
+    }
+  };
+
+  // Checks that C is an annulus, and finds the seam: a shortest path (in edges) from boundary
+  // cycle 0 to cycle 1 through interior vertices.
+  static Step_outcome seam_path(const Mesh& C, std::vector<std::size_t>& path)
+  {
+    const std::size_t nv = C.number_of_vertices();
     std::vector<Halfedge> cycles;
     CGAL::Polygon_mesh_processing::extract_boundary_cycles(C, std::back_inserter(cycles));
     const long chi = long(nv) - long(C.number_of_edges()) + long(C.number_of_faces());
@@ -113,7 +240,6 @@ struct Cylinder_conjugate
       m << "a cylinder is not an annulus (Euler characteristic " << chi << ", " << cycles.size() << " boundary cycles)";
       return step_failure(Status::INVALID_FOLIATION, m.str());
     }
-    // the seam: a shortest path (in edges) from cycle 0 to cycle 1 through interior vertices
     std::vector<int> side(nv, -1);
     for(int c = 0; c < 2; ++c)
       for(Halfedge h : halfedges_around_face(cycles[std::size_t(c)], C)) side[std::size_t(target(h, C))] = c;
@@ -138,118 +264,35 @@ struct Cylinder_conjugate
     if(end < 0) {
       return step_failure(Status::INVALID_FOLIATION, "no seam path across a cylinder");
     }
-    std::vector<std::size_t> path;
     for(long v = end; v >= 0; v = pred[std::size_t(v)]) path.push_back(std::size_t(v));
     std::reverse(path.begin(), path.end()); // from cycle 0 to cycle 1
+    return Step_outcome();
+  }
 
-    typedef typename Mesh::template Property_map<Edge, bool> Seam_edge_map;
-    typedef typename Mesh::template Property_map<Vertex, bool> Seam_vertex_map;
-    Seam_edge_map sem = C.template add_property_map<Edge, bool>("e:fqm_seam", false).first;
-    Seam_vertex_map svm = C.template add_property_map<Vertex, bool>("v:fqm_seam", false).first;
-    typedef CGAL::Seam_mesh<Mesh, Seam_edge_map, Seam_vertex_map> Seam;
-    Seam sm(C, sem, svm);
-    std::set<typename boost::graph_traits<Seam>::vertex_descriptor> plus;
-    bool seam_ok = true;
-    for(std::size_t k = 0; k + 1 < path.size(); ++k) {
-      const Vertex a = Vertex(typename Mesh::size_type(path[k])), b = Vertex(typename Mesh::size_type(path[k + 1]));
-      seam_ok = seam_ok && sm.add_seam(a, b);
-      const Halfedge h = CGAL::halfedge(a, b, C).first;
-      seam.push_back(h);
-    }
-    if(!seam_ok) {
-      C.remove_property_map(sem);
-      C.remove_property_map(svm);
-      return step_failure(Status::INVALID_FOLIATION, "the seam could not be added");
-    }
-    typedef typename boost::graph_traits<Seam>::halfedge_descriptor Seam_halfedge;
-    for(Halfedge h : seam) {
-      // the corners of face(h) at both ends of the seam edge are on the "+" side
-      plus.insert(target(Seam_halfedge(h), sm));
-      plus.insert(target(Seam_halfedge(prev(h, C)), sm));
-    }
-
-    // unknowns: g at vertices 1..nv-1 (index v - 1), and the period L (index nv - 1)
+  // g, its period and its corner values, and the residual, from the system on the nv vertices of C
+  Step_outcome solve(std::size_t nv, Conjugate_system& sys)
+  {
     const long nL = long(nv) - 1;
-    auto var = [](std::size_t v) { return long(v) - 1; };
-    std::vector<Eigen::Triplet<double> > trip;
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(long(nv));
-    double norm_f = 0;
-    std::vector<std::array<std::size_t, 3> > fv(C.number_of_faces());
-    std::vector<std::array<int, 3> > fs(C.number_of_faces());
-    std::vector<Face_gradients> fg(C.number_of_faces());
-    std::vector<std::array<double, 3> > target_grad(C.number_of_faces());
-    for(Face fc : faces(C)) {
-      const std::size_t fi = std::size_t(fc);
-      int k = 0;
-      std::array<Point_3, 3> P;
-      for(Halfedge h : halfedges_around_face(halfedge(fc, C), C)) {
-        fv[fi][std::size_t(k)] = std::size_t(target(h, C));
-        fs[fi][std::size_t(k)] = plus.count(target(Seam_halfedge(h), sm)) ? 1 : 0;
-        P[std::size_t(k)] = C.point(target(h, C));
-        ++k;
-      }
-      const Face_gradients G = face_gradients(P[0], P[1], P[2]);
-      fg[fi] = G;
-      if(!(G.area > 0)) continue;
-      std::array<double, 3> gf = {{0., 0., 0.}};
-      for(int c = 0; c < 3; ++c)
-        for(int j = 0; j < 3; ++j) gf[std::size_t(j)] += f[fv[fi][std::size_t(c)]] * G.grad[std::size_t(c)][std::size_t(j)];
-      // grad f rotated by -90 degrees about the normal: grad f x n (zeta = g + i f holomorphic)
-      const std::array<double, 3> X = {{gf[1] * G.normal[2] - gf[2] * G.normal[1], gf[2] * G.normal[0] - gf[0] * G.normal[2],
-                                        gf[0] * G.normal[1] - gf[1] * G.normal[0]}};
-      target_grad[fi] = X;
-      norm_f += G.area * dot3(X, X);
-      for(int a = 0; a < 3; ++a) {
-        const double r = G.area * dot3(G.grad[std::size_t(a)], X);
-        const std::size_t va = fv[fi][std::size_t(a)];
-        const int sa = fs[fi][std::size_t(a)];
-        if(va != 0) rhs[var(va)] += r;
-        if(sa) rhs[nL] += r;
-        for(int b = 0; b < 3; ++b) {
-          const double kab = G.area * dot3(G.grad[std::size_t(a)], G.grad[std::size_t(b)]);
-          const std::size_t vb = fv[fi][std::size_t(b)];
-          const int sb = fs[fi][std::size_t(b)];
-          if(va != 0 && vb != 0) trip.emplace_back(var(va), var(vb), kab);
-          if(va != 0 && sb) trip.emplace_back(var(va), nL, kab);
-          if(sa && vb != 0) trip.emplace_back(nL, var(vb), kab);
-          if(sa && sb) trip.emplace_back(nL, nL, kab);
-        }
-      }
-    }
-    C.remove_property_map(sem);
-    C.remove_property_map(svm);
     // (the triplets, then the matrix, are freed as soon as they are used: the largest cylinder's
     // factorisation is its tagging's memory high-water mark, benchmark notes)
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > solver;
     {
       Eigen::SparseMatrix<double> A{Eigen::Index(nv), Eigen::Index(nv)};
-      A.setFromTriplets(trip.begin(), trip.end());
-      std::vector<Eigen::Triplet<double> >().swap(trip);
+      A.setFromTriplets(sys.trip.begin(), sys.trip.end());
+      std::vector<Eigen::Triplet<double> >().swap(sys.trip);
       solver.compute(A);
     }
     if(solver.info() != Eigen::Success) {
       return step_failure(Status::INVALID_FOLIATION, "the conjugate's factorisation failed");
     }
-    const Eigen::VectorXd x = solver.solve(rhs);
+    const Eigen::VectorXd x = solver.solve(sys.rhs);
     if(solver.info() != Eigen::Success || !x.allFinite()) {
       return step_failure(Status::INVALID_FOLIATION, "the conjugate's solve failed");
     }
     g.assign(nv, 0.);
     for(std::size_t v = 1; v < nv; ++v) g[v] = x[var(v)];
     period = x[nL];
-    corner_g.assign(C.number_of_faces(), std::array<double, 3>{{0., 0., 0.}});
-    double res = 0;
-    for(std::size_t fi = 0; fi < fv.size(); ++fi) {
-      std::array<double, 3> gg = {{0., 0., 0.}};
-      for(int c = 0; c < 3; ++c) {
-        corner_g[fi][std::size_t(c)] = g[fv[fi][std::size_t(c)]] + (fs[fi][std::size_t(c)] ? period : 0.);
-        for(int j = 0; j < 3; ++j) gg[std::size_t(j)] += corner_g[fi][std::size_t(c)] * fg[fi].grad[std::size_t(c)][std::size_t(j)];
-      }
-      if(!(fg[fi].area > 0)) continue;
-      const std::array<double, 3> d = {{gg[0] - target_grad[fi][0], gg[1] - target_grad[fi][1], gg[2] - target_grad[fi][2]}};
-      res += fg[fi].area * dot3(d, d);
-    }
-    residual = norm_f > 0 ? res / norm_f : 0.;
+    residual = sys.corner_values(g, period, corner_g);
     return Step_outcome();
   }
 };
