@@ -79,58 +79,77 @@ bool contour(const std::array<double, 3>& v, const std::array<Eigen::Vector2d, 3
 }
 
 // Writes the picture of the faces `shown` of the refined mesh.
-void write_svg(const std::string& file, const Structure& fs, const std::vector<bool>& shown)
+// The picture's plane: the best-fit plane of the shown part of the refined mesh, oriented like
+// the input (SVG's y axis points down), 1000 px wide with a 20 px margin.
+struct Svg_view
 {
-  const Mesh& R = fs.refined_mesh;
-  // the best-fit plane of the shown vertices
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  std::size_t n = 0;
-  for(auto f : faces(R))
-    if(shown[std::size_t(f)])
-      for(auto v : vertices_around_face(halfedge(f, R), R)) {
-        c += Eigen::Vector3d(R.point(v).x(), R.point(v).y(), R.point(v).z());
-        ++n;
-      }
-  c /= double(n);
-  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-  for(auto v : vertices(R)) {
-    const Eigen::Vector3d d = Eigen::Vector3d(R.point(v).x(), R.point(v).y(), R.point(v).z()) - c;
-    M += d * d.transpose();
+  Eigen::Vector3d c, e1, e2;
+  Eigen::Vector2d lo;
+  double width = 1000, margin = 20, scale = 1, height = 0;
+
+  Svg_view(const Mesh& R, const std::vector<bool>& shown)
+  {
+    // the best-fit plane of the shown vertices
+    c = Eigen::Vector3d::Zero();
+    std::size_t n = 0;
+    for(auto f : faces(R))
+      if(shown[std::size_t(f)])
+        for(auto v : vertices_around_face(halfedge(f, R), R)) {
+          c += Eigen::Vector3d(R.point(v).x(), R.point(v).y(), R.point(v).z());
+          ++n;
+        }
+    c /= double(n);
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    for(auto v : vertices(R)) {
+      const Eigen::Vector3d d = Eigen::Vector3d(R.point(v).x(), R.point(v).y(), R.point(v).z()) - c;
+      M += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M);
+    e1 = es.eigenvectors().col(2);
+    e2 = es.eigenvectors().col(1);
+    // keep the input's orientation: e1 x e2 along the mean face normal
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    for(auto f : faces(R)) {
+      if(!shown[std::size_t(f)]) continue;
+      std::vector<Eigen::Vector3d> q;
+      for(auto v : vertices_around_face(halfedge(f, R), R)) q.emplace_back(R.point(v).x(), R.point(v).y(), R.point(v).z());
+      normal += (q[1] - q[0]).cross(q[2] - q[0]);
+    }
+    if(e1.cross(e2).dot(normal) < 0) e2 = -e2;
+    lo = Eigen::Vector2d(1e300, 1e300);
+    Eigen::Vector2d hi(-1e300, -1e300);
+    for(auto v : vertices(R)) {
+      const Eigen::Vector2d q = project(R.point(v));
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    scale = width / (hi - lo).x();
+    height = (hi - lo).y() * scale;
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M);
-  Eigen::Vector3d e1 = es.eigenvectors().col(2), e2 = es.eigenvectors().col(1);
-  // keep the input's orientation: e1 x e2 along the mean face normal
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-  for(auto f : faces(R)) {
-    if(!shown[std::size_t(f)]) continue;
-    std::vector<Eigen::Vector3d> q;
-    for(auto v : vertices_around_face(halfedge(f, R), R)) q.emplace_back(R.point(v).x(), R.point(v).y(), R.point(v).z());
-    normal += (q[1] - q[0]).cross(q[2] - q[0]);
-  }
-  if(e1.cross(e2).dot(normal) < 0) e2 = -e2;
-  auto project = [&](const Point_3& p) {
+  // the plane's coordinates of `p`
+  Eigen::Vector2d project(const Point_3& p) const
+  {
     const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), p.z()) - c;
     return Eigen::Vector2d(d.dot(e1), -d.dot(e2)); // SVG's y axis points down
-  };
-  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
-  for(auto v : vertices(R)) {
-    const Eigen::Vector2d q = project(R.point(v));
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
   }
-  const double width = 1000, scale = width / (hi - lo).x(), margin = 20;
-  const double height = (hi - lo).y() * scale;
-  auto px = [&](const Eigen::Vector2d& q) { return Eigen::Vector2d(margin + (q.x() - lo.x()) * scale, margin + (q.y() - lo.y()) * scale); };
+  // the pixel of `p`
+  Eigen::Vector2d operator()(const Point_3& p) const
+  {
+    const Eigen::Vector2d q = project(p);
+    return Eigen::Vector2d(margin + (q.x() - lo.x()) * scale, margin + (q.y() - lo.y()) * scale);
+  }
+};
 
+// Each cylinder's faces in its colour, its leaves (blue) and its trajectories (red), at spacings
+// near the flat grid size that close up around the cylinder and fit its height.
+void write_cylinders(std::ostream& os, const Structure& fs, const std::vector<bool>& shown, const Svg_view& px)
+{
+  const Mesh& R = fs.refined_mesh;
   // flat grid size: about 1500 squares over the flat area
   double flat_area = 0;
   for(const auto& C : fs.cylinders) flat_area += C.height() * C.circumference;
   const double delta = std::sqrt(flat_area / 1500);
 
-  std::ofstream os(file);
-  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width + 2 * margin << "\" height=\"" << height + 2 * margin
-     << "\" viewBox=\"0 0 " << width + 2 * margin << " " << height + 2 * margin << "\">\n";
-  os << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   std::ostringstream fill, leaves, trajectories;
   for(std::size_t ci = 0; ci < fs.cylinders.size(); ++ci) {
     const auto& C = fs.cylinders[ci];
@@ -145,7 +164,7 @@ void write_svg(const std::string& file, const Structure& fs, const std::vector<b
       std::array<double, 3> g, h;
       int j = 0;
       for(auto hd : halfedges_around_face(halfedge(f, R), R)) {
-        p[std::size_t(j)] = px(project(R.point(target(hd, R))));
+        p[std::size_t(j)] = px(R.point(target(hd, R)));
         g[std::size_t(j)] = C.corner_zeta[k][std::size_t(j)].real();
         h[std::size_t(j)] = C.corner_zeta[k][std::size_t(j)].imag();
         ++j;
@@ -168,13 +187,19 @@ void write_svg(const std::string& file, const Structure& fs, const std::vector<b
   os << fill.str();
   os << "<path d=\"" << leaves.str() << "\" stroke=\"rgb(40,40,160)\" stroke-width=\"0.7\" fill=\"none\"/>\n";
   os << "<path d=\"" << trajectories.str() << "\" stroke=\"rgb(160,40,40)\" stroke-width=\"0.7\" fill=\"none\"/>\n";
+}
+
+// The boundary of the shown part, the critical graph and the zeros (squares: saddles).
+void write_critical_graph(std::ostream& os, const Structure& fs, const std::vector<bool>& shown, const Svg_view& px)
+{
+  const Mesh& R = fs.refined_mesh;
   // the boundary of the shown part
   std::ostringstream border;
   for(auto h : halfedges(R)) {
     const bool in = !is_border(h, R) && shown[std::size_t(face(h, R))];
     const bool out = is_border(opposite(h, R), R) || !shown[std::size_t(face(opposite(h, R), R))];
     if(in && out) {
-      const Eigen::Vector2d a = px(project(R.point(source(h, R)))), b = px(project(R.point(target(h, R))));
+      const Eigen::Vector2d a = px(R.point(source(h, R))), b = px(R.point(target(h, R)));
       border << "M" << a.x() << " " << a.y() << "L" << b.x() << " " << b.y();
     }
   }
@@ -187,7 +212,7 @@ void write_svg(const std::string& file, const Structure& fs, const std::vector<b
       const auto visible = [&](Mesh::Face_index f) { return f != Mesh::null_face() && shown[std::size_t(f)]; };
       const bool vis = visible(face(h, R)) || visible(face(opposite(h, R), R));
       if(!vis) continue;
-      const Eigen::Vector2d a = px(project(R.point(source(h, R)))), b = px(project(R.point(target(h, R))));
+      const Eigen::Vector2d a = px(R.point(source(h, R))), b = px(R.point(target(h, R)));
       crit << "M" << a.x() << " " << a.y() << "L" << b.x() << " " << b.y();
     }
   os << "<path d=\"" << crit.str() << "\" stroke=\"black\" stroke-width=\"3\" fill=\"none\" stroke-linecap=\"round\"/>\n";
@@ -196,7 +221,7 @@ void write_svg(const std::string& file, const Structure& fs, const std::vector<b
     for(auto f : faces_around_target(halfedge(z.vertex, R), R))
       if(f != Mesh::null_face() && shown[std::size_t(f)]) vis = true;
     if(!vis) continue;
-    const Eigen::Vector2d q = px(project(z.point));
+    const Eigen::Vector2d q = px(z.point);
     const double r = 5 + 2 * z.order;
     if(z.kind == FQM::Zero_kind::SADDLE)
       os << "<rect x=\"" << q.x() - r << "\" y=\"" << q.y() - r << "\" width=\"" << 2 * r << "\" height=\"" << 2 * r
@@ -204,6 +229,18 @@ void write_svg(const std::string& file, const Structure& fs, const std::vector<b
     else
       os << "<circle cx=\"" << q.x() << "\" cy=\"" << q.y() << "\" r=\"" << r << "\" fill=\"rgb(220,0,0)\" stroke=\"black\"/>\n";
   }
+}
+
+void write_svg(const std::string& file, const Structure& fs, const std::vector<bool>& shown)
+{
+  const Svg_view view(fs.refined_mesh, shown);
+  const double width = view.width, height = view.height, margin = view.margin;
+  std::ofstream os(file);
+  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width + 2 * margin << "\" height=\"" << height + 2 * margin
+     << "\" viewBox=\"0 0 " << width + 2 * margin << " " << height + 2 * margin << "\">\n";
+  os << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  write_cylinders(os, fs, shown, view);
+  write_critical_graph(os, fs, shown, view);
   os << "</svg>\n";
 }
 

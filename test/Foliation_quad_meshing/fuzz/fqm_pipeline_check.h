@@ -470,6 +470,10 @@ inline void serialize_map(std::ostringstream& canon, const FQM::Harmonic_map_rep
   their star graphs and (step 5) the cover and one-sheet harmonic maps; when the plain one is
   OK, the plain star graph and harmonic map. Never throws on bad input (an exception escaping
   a stage is recorded as a violation).
+
+  (One function of about 190 lines on purpose: the stages in pipeline order, each followed by
+  its invariants, with the one place where new stages plug in; every check it makes is a
+  helper above.)
 */
 template <typename Mesh>
 Pipeline_result run_pipeline(const Mesh& tm, const Pipeline_options& opt = Pipeline_options())
