@@ -16,6 +16,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <string>
@@ -181,9 +182,18 @@ FQM::Foliation_quad_mesh_result<Mesh> dispatch(const Run& run, double h, double 
   return with_tagging(run, weights, has_tagging, tagging);
 }
 
-py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, const Options& o)
+// The keyword arguments, checked (TypeError, ValueError) and converted: `edge_length` -1 and
+// `quads` 0 when not given.
+struct Checked_options
 {
-  const Soup s = to_soup(V, F);
+  double edge_length = -1, quads = 0;
+  std::size_t weight_search_faces = 20000;
+  bool has_tagging = false;
+  int tagging = 0;
+};
+
+Checked_options check_options(bool corner, const Options& o)
+{
   auto number = [](const py::object& x, const char* name) {
     try {
       return x.cast<double>();
@@ -191,55 +201,39 @@ py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, 
       throw py::type_error(std::string(name) + " must be a number or None");
     }
   };
-  double h = -1, n = 0;
+  Checked_options c;
   if(!o.edge_length.is_none()) {
-    h = number(o.edge_length, "edge_length");
-    if(!(h > 0) || !std::isfinite(h)) throw py::value_error("edge_length must be a positive finite number");
+    c.edge_length = number(o.edge_length, "edge_length");
+    if(!(c.edge_length > 0) || !std::isfinite(c.edge_length)) throw py::value_error("edge_length must be a positive finite number");
   }
   if(!o.quads.is_none()) {
-    n = number(o.quads, "quads");
-    if(!(n >= 1) || !std::isfinite(n)) throw py::value_error("quads must be a finite number >= 1");
+    c.quads = number(o.quads, "quads");
+    if(!(c.quads >= 1) || !std::isfinite(c.quads)) throw py::value_error("quads must be a finite number >= 1");
   }
-  std::size_t weight_search_faces = 20000;
-  {
-    long long k = -1;
-    try {
-      k = o.weight_search_faces.cast<long long>();
-    } catch(const py::cast_error&) {
-      throw py::type_error("weight_search_faces must be an int");
-    }
-    if(k < 0) throw py::value_error("weight_search_faces must be >= 0 (0: the weight search on the surface itself)");
-    weight_search_faces = std::size_t(k);
+  long long k = -1;
+  try {
+    k = o.weight_search_faces.cast<long long>();
+  } catch(const py::cast_error&) {
+    throw py::type_error("weight_search_faces must be an int");
   }
-  const bool has_tagging = !o.tagging.is_none();
-  int tagging = 0;
-  if(has_tagging) {
+  if(k < 0) throw py::value_error("weight_search_faces must be >= 0 (0: the weight search on the surface itself)");
+  c.weight_search_faces = std::size_t(k);
+  c.has_tagging = !o.tagging.is_none();
+  if(c.has_tagging) {
     if(!corner) throw py::value_error("tagging applies to corner_preserving_quad_mesh only");
     try {
-      tagging = o.tagging.cast<int>();
+      c.tagging = o.tagging.cast<int>();
     } catch(const py::cast_error&) {
       throw py::type_error("tagging must be an int (0 or 1; below 2^k with k cornered loops) or None");
     }
-    if(tagging < 0) throw py::value_error("tagging must be 0 or 1 (below 2^k with k cornered loops), or None");
+    if(c.tagging < 0) throw py::value_error("tagging must be 0 or 1 (below 2^k with k cornered loops), or None");
   }
+  return c;
+}
 
-  Mesh tm, quads;
-  PMP::polygon_soup_to_polygon_mesh(s.points, s.faces, tm);
-  Cylinder_map cyl;
-  Kind_map kind;
-  const auto np_out = FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind)),
-                                              boost::make_assoc_property_map(cyl));
-  FQM::Foliation_quad_mesh_result<Mesh> r;
-  {
-    py::gil_scoped_release release; // the pipeline touches no Python object
-    if(corner)
-      r = dispatch([&](const auto& np) { return CGAL::corner_preserving_foliation_quad_mesh(tm, quads, np, np_out); }, h,
-                   n, has_tagging, tagging, o.equal_weights, weight_search_faces);
-    else
-      r = dispatch([&](const auto& np) { return CGAL::foliation_quad_mesh(tm, quads, np, np_out); }, h, n, false, 0,
-                   o.equal_weights, weight_search_faces);
-  }
-
+// The result as the report dict, `seconds` the wall clock of the call.
+py::dict report_of(const FQM::Foliation_quad_mesh_result<Mesh>& r, double seconds)
+{
   py::dict report;
   report["status"] = std::string(FQM::status_name(r.status));
   report["message"] = r.message;
@@ -253,7 +247,7 @@ py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, 
   report["number_of_singularities"] = r.number_of_singularities;
   report["all_corners_preserved"] = r.all_corners_preserved;
   report["star_weights"] = r.star_weights;
-  report["time"] = r.timings.total;
+  report["time"] = seconds;
   py::list corners;
   for(const auto& c : r.corners) {
     py::dict d;
@@ -268,16 +262,13 @@ py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, 
     corners.append(d);
   }
   report["corners"] = corners;
+  return report;
+}
 
-  if(!r.ok()) {
-    py::object err = py::reinterpret_borrow<py::object>(foliation_error)(std::string(FQM::status_name(r.status)) + ": " + r.message);
-    err.attr("status") = report["status"];
-    err.attr("message") = r.message;
-    err.attr("report") = report;
-    PyErr_SetObject(foliation_error, err.ptr());
-    throw py::error_already_set();
-  }
-
+// The quad mesh as arrays (V, F), and into `report` the cylinder of each quad and the kind of
+// each vertex (-1 where the maps have none).
+py::tuple quad_arrays(const Mesh& quads, const Kind_map& kind, const Cylinder_map& cyl, py::dict& report)
+{
   const std::size_t nv = vertices(quads).size(), nf = faces(quads).size();
   py::array_t<double> QV({py::ssize_t(nv), py::ssize_t(3)});
   py::array_t<long long> QF({py::ssize_t(nf), py::ssize_t(4)});
@@ -302,7 +293,7 @@ py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, 
   for(auto f : faces(quads)) {
     int c = 0;
     for(auto v : vertices_around_face(halfedge(f, quads), quads)) {
-      if(c < 4) qf(i, c) = pos[v];
+      if(c < 4) qf(i, c) = pos.at(v);
       ++c;
     }
     const auto cc = cyl.find(f);
@@ -311,7 +302,41 @@ py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, 
   }
   report["cylinders"] = cylinders;
   report["vertex_kinds"] = kinds;
-  return py::make_tuple(QV, QF, report);
+  return py::make_tuple(QV, QF);
+}
+
+py::tuple quad_mesh_impl(bool corner, const py::object& V, const py::object& F, const Options& o)
+{
+  const Soup s = to_soup(V, F);
+  const Checked_options c = check_options(corner, o);
+  Mesh tm, quads;
+  PMP::polygon_soup_to_polygon_mesh(s.points, s.faces, tm);
+  Cylinder_map cyl;
+  Kind_map kind;
+  const auto np_out = FQMP::quad_cylinder_map(FQMP::quad_vertex_kind_map(boost::make_assoc_property_map(kind)),
+                                              boost::make_assoc_property_map(cyl));
+  FQM::Foliation_quad_mesh_result<Mesh> r;
+  const auto start = std::chrono::steady_clock::now();
+  {
+    py::gil_scoped_release release; // the pipeline touches no Python object
+    if(corner)
+      r = dispatch([&](const auto& np) { return CGAL::corner_preserving_foliation_quad_mesh(tm, quads, np, np_out); },
+                   c.edge_length, c.quads, c.has_tagging, c.tagging, o.equal_weights, c.weight_search_faces);
+    else
+      r = dispatch([&](const auto& np) { return CGAL::foliation_quad_mesh(tm, quads, np, np_out); }, c.edge_length,
+                   c.quads, false, 0, o.equal_weights, c.weight_search_faces);
+  }
+  py::dict report = report_of(r, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  if(!r.ok()) {
+    py::object err = py::reinterpret_borrow<py::object>(foliation_error)(std::string(FQM::status_name(r.status)) + ": " + r.message);
+    err.attr("status") = report["status"];
+    err.attr("message") = r.message;
+    err.attr("report") = report;
+    PyErr_SetObject(foliation_error, err.ptr());
+    throw py::error_already_set();
+  }
+  const py::tuple mesh = quad_arrays(quads, kind, cyl, report);
+  return py::make_tuple(mesh[0], mesh[1], report);
 }
 
 const char* doc_corner = R"doc(corner_preserving_quad_mesh(V, F=None, quads=None, edge_length=None, tagging=None, equal_weights=False, weight_search_faces=20000)

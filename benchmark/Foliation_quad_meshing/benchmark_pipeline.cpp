@@ -30,6 +30,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -105,15 +106,18 @@ void run_case(const std::string& method, double triangles, double quads)
   const auto np = FQM::parameters::number_of_quads(quads);
   const double rss0 = resident_mb("VmRSS"), cpu0 = cpu_seconds();
   reset_peak_memory();
-  const auto r = method == "corner" ? CGAL::corner_preserving_foliation_quad_mesh(mesh, out, np)
-                                    : CGAL::foliation_quad_mesh(mesh, out, np);
+  FQM::Foliation_quad_mesh_stage_timer timer;
+  const auto timed = FQM::parameters::visitor(np, std::ref(timer));
+  const auto r = method == "corner" ? CGAL::corner_preserving_foliation_quad_mesh(mesh, out, timed)
+                                    : CGAL::foliation_quad_mesh(mesh, out, timed);
   const double cpu = cpu_seconds() - cpu0, peak = resident_mb("VmHWM");
   const double t_one = fqm_benchmark::one_factorization_and_solve<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > >(
     fqm_benchmark::input_laplacian_problem(mesh, r.feasibility));
-  const auto& t = r.timings;
+  // (the stages summed over the configurations tried: with the taggings at once, more than the wall clock)
+  const FQM::Foliation_quad_mesh_timings& t = timer.timings();
   std::printf("  %zu triangles: %s, %zu quads, %zu singularities, min/mean SJ %.3f/%.3f, max aspect %.2f\n",
               mesh.number_of_faces(), FQM::status_name(r.status), r.number_of_quads, r.number_of_singularities,
-              r.min_scaled_jacobian, r.mean_scaled_jacobian, r.max_aspect_ratio);
+              r.quality.min_scaled_jacobian, r.quality.mean_scaled_jacobian, r.quality.max_aspect_ratio);
   std::printf("  seconds: feasibility %.2f, cover %.2f, star weights %.2f, star %.3f, harmonic map %.2f (%zu factorisations, "
               "%zu solves), foliation %.2f, quads %.2f, quality %.2f, total %.2f\n",
               t.feasibility, t.cover, t.star_weights, t.star_graph, t.harmonic_map, r.harmonic_map.factorizations,
@@ -129,7 +133,10 @@ void run_case(const std::string& method, double triangles, double quads)
     Mesh seq_out;
     const double seq_rss0 = resident_mb("VmRSS"), seq_cpu0 = cpu_seconds();
     reset_peak_memory();
-    const auto s = CGAL::corner_preserving_foliation_quad_mesh(mesh, seq_out, FQM::parameters::parallel_taggings(np, false));
+    FQM::Foliation_quad_mesh_stage_timer seq_timer;
+    const auto s = CGAL::corner_preserving_foliation_quad_mesh(
+      mesh, seq_out, FQM::parameters::parallel_taggings(FQM::parameters::visitor(np, std::ref(seq_timer)), false));
+    const double seq_total = seq_timer.timings().total;
     const double seq_cpu = cpu_seconds() - seq_cpu0, seq_peak = resident_mb("VmHWM");
     bool same = r.status == s.status && r.tagging == s.tagging && r.tagging_reason == s.tagging_reason &&
                 r.tagging_candidates.size() == s.tagging_candidates.size() && arrays(out) == arrays(seq_out);
@@ -140,9 +147,9 @@ void run_case(const std::string& method, double triangles, double quads)
     }
     std::printf("  taggings at once: %.2f s wall, %.2f s CPU, peak %.0f MB (from %.0f MB), total / 1 f+s %.1f\n", t.total, cpu,
                 peak, rss0, t.total / t_one);
-    std::printf("  one after the other: %.2f s wall, %.2f s CPU, peak %.0f MB (from %.0f MB), total / 1 f+s %.1f\n", s.timings.total,
-                seq_cpu, seq_peak, seq_rss0, s.timings.total / t_one);
-    std::printf("  speed-up %.2f; outputs (mesh, kept tagging, candidates) %s\n", s.timings.total / t.total,
+    std::printf("  one after the other: %.2f s wall, %.2f s CPU, peak %.0f MB (from %.0f MB), total / 1 f+s %.1f\n", seq_total,
+                seq_cpu, seq_peak, seq_rss0, seq_total / t_one);
+    std::printf("  speed-up %.2f; outputs (mesh, kept tagging, candidates) %s\n", seq_total / t.total,
                 same ? "identical" : "DIFFERENT");
   }
   // The default search (on a simplified copy above weight_search_face_limit faces) against the

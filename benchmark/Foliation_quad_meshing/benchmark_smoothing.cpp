@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,24 +50,32 @@ double hausdorff(const Surface_mesh& m, Surface_mesh quads)
 
 // Two calls: the default one (the candidates on two threads at once), whose mesh and measures the
 // row reports, and the same call with the candidates one after the other (the same output), whose
-// wall time is the call's work and gives the timings (the faster of two such calls). And the
-// Hausdorff distance of the mesh.
+// wall time is the call's work and gives the timings (the faster of two such calls, by the
+// package's stage timer). And the Hausdorff distance of the mesh.
+struct Timed
+{
+  Result result;
+  FQM::Foliation_quad_mesh_timings timings;
+};
+
 template <typename Call>
-Result run(const Surface_mesh& m, Call call, bool smooth, double& distance)
+Timed run(const Surface_mesh& m, Call call, bool smooth, double& distance)
 {
   const auto np = FQMP::smooth_quad_mesh(smooth);
-  const auto once = [&](Surface_mesh& q, bool parallel) {
-    const auto pnp = FQMP::parallel_taggings(np, parallel);
+  const auto once = [&](Surface_mesh& q, bool parallel, FQM::Foliation_quad_mesh_stage_timer& timer) {
+    const auto pnp = FQMP::parallel_taggings(FQMP::visitor(np, std::ref(timer)), parallel);
     return grid_steps < 0 ? call(q, pnp) : call(q, FQMP::local_grid_steps(pnp, grid_steps == 1));
   };
   Surface_mesh quads;
-  Result r = once(quads, true);
+  FQM::Foliation_quad_mesh_stage_timer first;
+  Timed r{once(quads, true, first), {}};
   for(int i = 0; i < 2; ++i) { // the faster of two (the machine is not quiet)
     Surface_mesh again;
-    const Result t = once(again, false);
-    if(i == 0 || t.timings.total < r.timings.total) r.timings = t.timings;
+    FQM::Foliation_quad_mesh_stage_timer timer;
+    once(again, false, timer);
+    if(i == 0 || timer.timings().total < r.timings.total) r.timings = timer.timings();
   }
-  distance = r.ok() ? hausdorff(m, quads) : -1;
+  distance = r.result.ok() ? hausdorff(m, quads) : -1;
   return r;
 }
 
@@ -80,26 +89,26 @@ void row(const std::string& name, const Surface_mesh& m)
     return plain ? CGAL::foliation_quad_mesh(m, q, np) : CGAL::corner_preserving_foliation_quad_mesh(m, q, np);
   };
   double d_off = 0, d_on = 0;
-  const Result off = run(m, call, false, d_off), on = run(m, call, true, d_on);
+  const Timed timed_off = run(m, call, false, d_off), timed_on = run(m, call, true, d_on);
+  const Result &off = timed_off.result, &on = timed_on.result;
   if(!off.ok() || !on.ok()) {
     std::printf("| %s | %s | failed: %s / %s |\n", name.c_str(), plain ? "plain" : "corner", off.message.c_str(),
                 on.message.c_str());
     return;
   }
   const auto& s = on.smoothing;
-  const double pass = on.timings.smoothing; // every candidate and size tried
-  // the share of the sequential call's wall time (the stages' timings cannot serve: steps 3 to 7
-  // count the kept configuration only, the pass every one tried)
-  const double work = on.timings.total;
+  const double pass = timed_on.timings.smoothing; // every candidate and size tried
+  // the share of the sequential call's wall time
+  const double work = timed_on.timings.total;
   std::printf("| %s (%zu tri) | %s | %zu / %zu | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.2f / %.2f | %.3f -> %.3f, %.3f -> %.3f, "
               "%.2f -> %.2f | %.1e | %.1e / %.1e | %zu | %.3f | %.3f / %.3f | %.0f%% |\n",
               name.c_str(), faces(m).size(), plain ? "plain" : "corner", off.number_of_quads, on.number_of_quads,
-              off.edge_length_variation, on.edge_length_variation, off.min_scaled_jacobian, on.min_scaled_jacobian,
-              off.mean_scaled_jacobian, on.mean_scaled_jacobian, off.max_aspect_ratio, on.max_aspect_ratio,
+              off.edge_length_variation, on.edge_length_variation, off.quality.min_scaled_jacobian, on.quality.min_scaled_jacobian,
+              off.quality.mean_scaled_jacobian, on.quality.mean_scaled_jacobian, off.quality.max_aspect_ratio, on.quality.max_aspect_ratio,
               s.edge_length_variation_before, s.edge_length_variation_after, s.min_scaled_jacobian_before,
               s.min_scaled_jacobian_after, s.max_aspect_ratio_before, s.max_aspect_ratio_after, on.quality.max_distance_to_surface,
               d_off, d_on,
-              s.iterations, pass, off.timings.total, on.timings.total, 100. * pass / work);
+              s.iterations, pass, timed_off.timings.total, work, 100. * pass / work);
   std::fflush(stdout);
 }
 
@@ -110,15 +119,17 @@ void row(const std::string& name, const Surface_mesh& m)
 void sizing_row(const std::string& name, const Surface_mesh& m)
 {
   Surface_mesh probe;
-  const Result even = CGAL::corner_preserving_foliation_quad_mesh(m, probe);
+  FQM::Foliation_quad_mesh_stage_timer t0, t1;
+  const Result even = CGAL::corner_preserving_foliation_quad_mesh(m, probe, FQMP::visitor(std::ref(t0)));
   const bool plain = !even.ok();
   Surface_mesh q0, q1;
-  const Result r0 = plain ? CGAL::foliation_quad_mesh(m, q0) : even;
+  if(plain) t0.reset();
+  const Result r0 = plain ? CGAL::foliation_quad_mesh(m, q0, FQMP::visitor(std::ref(t0))) : even;
   if(!plain) q0 = probe;
   const CGAL::Bbox_3 b = CGAL::Polygon_mesh_processing::bbox(m);
   const double x0 = b.xmin(), w = b.xmax() - b.xmin();
   const auto field = [=](const Point_3& p) { return 1 + 2 * (p.x() - x0) / w; };
-  const auto np = FQMP::number_of_quads(FQMP::sizing_field(field), double(r0.number_of_quads));
+  const auto np = FQMP::visitor(FQMP::number_of_quads(FQMP::sizing_field(field), double(r0.number_of_quads)), std::ref(t1));
   const Result r1 = plain ? CGAL::foliation_quad_mesh(m, q1, np) : CGAL::corner_preserving_foliation_quad_mesh(m, q1, np);
   if(!r0.ok() || !r1.ok()) {
     std::printf("| %s | %s | failed: %s / %s |\n", name.c_str(), plain ? "plain" : "corner", r0.message.c_str(), r1.message.c_str());
@@ -127,8 +138,8 @@ void sizing_row(const std::string& name, const Surface_mesh& m)
   const auto ratio = [&](const Surface_mesh& q) { return fqm_test::mean_edge_length_in(q, x0 + 2 * w / 3, x0 + w) / fqm_test::mean_edge_length_in(q, x0, x0 + w / 3); };
   std::printf("| %s | %s | %zu / %zu | %.2f / %.2f | %.3f | %.3f / %.3f | %.2f / %.2f | %s | %.3f / %.3f |\n", name.c_str(),
               plain ? "plain" : "corner", r0.number_of_quads, r1.number_of_quads, ratio(q0), ratio(q1),
-              r1.edge_length_variation, r0.min_scaled_jacobian, r1.min_scaled_jacobian, r0.max_aspect_ratio,
-              r1.max_aspect_ratio, r1.quality.satisfies_output_contract() ? "yes" : "NO", r0.timings.total, r1.timings.total);
+              r1.edge_length_variation, r0.quality.min_scaled_jacobian, r1.quality.min_scaled_jacobian, r0.quality.max_aspect_ratio,
+              r1.quality.max_aspect_ratio, r1.quality.satisfies_output_contract() ? "yes" : "NO", t0.timings().total, t1.timings().total);
   std::fflush(stdout);
 }
 

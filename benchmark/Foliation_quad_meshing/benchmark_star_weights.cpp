@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,23 +48,29 @@ Row run(Call call, bool automatic, double N)
 {
   Row row;
   Surface_mesh quads;
-  const auto np = FQMP::automatic_star_weights(FQMP::number_of_quads(N), automatic);
+  FQM::Foliation_quad_mesh_stage_timer timer;
+  const auto np = FQMP::visitor(FQMP::automatic_star_weights(FQMP::number_of_quads(N), automatic), std::ref(timer));
   auto r = call(quads, np);
   if(!r.ok()) { std::fprintf(stderr, "failed: %s\n", r.message.c_str()); return row; }
-  // the fastest of three runs (the output is deterministic; the machine is not quiet)
-  double best = r.timings.total, best_search = r.timings.star_weights;
+  // the fastest of three runs (the output is deterministic; the machine is not quiet), by the
+  // package's stage timer (the search's seconds summed over the taggings)
+  double best = timer.timings().total, best_search = timer.timings().star_weights;
   for(int k = 0; k < 2; ++k) {
     Surface_mesh again;
-    const auto t = call(again, np);
-    if(t.timings.total < best) { best = t.timings.total; best_search = t.timings.star_weights; }
+    timer.reset();
+    call(again, np);
+    if(timer.timings().total < best) {
+      best = timer.timings().total;
+      best_search = timer.timings().star_weights;
+    }
   }
   row.ok = true;
   row.tagging = r.tagging;
   row.quads = r.number_of_quads;
   row.cv = r.edge_length_variation;
-  row.sj_min = r.min_scaled_jacobian;
-  row.sj_mean = r.mean_scaled_jacobian;
-  row.aspect = r.max_aspect_ratio;
+  row.sj_min = r.quality.min_scaled_jacobian;
+  row.sj_mean = r.quality.mean_scaled_jacobian;
+  row.aspect = r.quality.max_aspect_ratio;
   row.objective = r.star_weight_objective;
   row.time = best;
   row.search = best_search;

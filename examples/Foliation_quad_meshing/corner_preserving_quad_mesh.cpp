@@ -46,7 +46,7 @@ int main(int argc, char** argv)
             << "singularities:     " << result.number_of_singularities << " (" << zeros << " at zeros)\n"
             << "corners preserved: " << (result.all_corners_preserved ? "all " : "not all ")
             << result.corners.size() << "\n"
-            << "min scaled Jacobian: " << result.min_scaled_jacobian << "\n"
+            << "min scaled Jacobian: " << result.quality.min_scaled_jacobian << "\n"
             << "output contract:   " << (result.quality.satisfies_output_contract() ? "holds" : "fails") << "\n";
   // `quads` is written only when a mesh was made (a refused input leaves it empty).
   if(result.number_of_quads > 0 &&

@@ -36,7 +36,7 @@ int main(int argc, char** argv)
             << "boundary loops:  " << result.feasibility.boundary_loops.size() << "\n"
             << "quads:           " << result.number_of_quads << "\n"
             << "singularities:   " << result.number_of_singularities << " (" << result.number_of_zeros() << " zeros)\n"
-            << "min scaled Jacobian: " << result.min_scaled_jacobian << "\n"
+            << "min scaled Jacobian: " << result.quality.min_scaled_jacobian << "\n"
             << "output contract: " << (result.quality.satisfies_output_contract() ? "holds" : "fails") << "\n";
   // A refused input (fewer than two boundary loops, genus > 0, ...) leaves `quads` empty.
   if(result.number_of_quads > 0 &&

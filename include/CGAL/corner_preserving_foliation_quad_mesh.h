@@ -53,6 +53,7 @@
 #include <deque>
 #include <exception>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <thread>
@@ -85,8 +86,8 @@ CGAL_FQM_ADD_NAMED_PARAMETER(parallel_taggings, parallel_taggings)
 
 /*!
   \ingroup PkgFoliationQuadMeshingRef
-  \brief seconds spent in each step of the pipeline (when several configurations are tried,
-  steps 3 to 7 are those of the configuration kept; `star_weights`, `smoothing`, `quality` and `total` cover all).
+  \brief seconds spent in each stage of the pipeline, as `Foliation_quad_mesh_stage_timer` adds
+  up the visitor's calls: one field per `Stage`, and the whole call.
 */
 struct Foliation_quad_mesh_timings
 {
@@ -94,7 +95,7 @@ struct Foliation_quad_mesh_timings
   double feasibility = 0;
   /// step 3: the partial double cover (`0` for the plain method)
   double cover = 0;
-  /// the automatic choice of the star weights (`Foliation_quad_meshing::choose_star_weights()`), all candidates
+  /// the automatic choice of the star weights (`Foliation_quad_meshing::choose_star_weights()`)
   double star_weights = 0;
   /// step 4: the metric star graph
   double star_graph = 0;
@@ -104,11 +105,11 @@ struct Foliation_quad_mesh_timings
   double foliation = 0;
   /// step 7: the quad extraction
   double quad_extraction = 0;
-  /// the smoothing post-pass (`Foliation_quad_meshing::smooth_quad_mesh()`) of the candidate(s), every size tried
+  /// the smoothing post-pass (`Foliation_quad_meshing::smooth_quad_mesh()`), every size tried
   double smoothing = 0;
-  /// the quality evaluation of the candidate(s)
+  /// the quality evaluations
   double quality = 0;
-  /// the whole call
+  /// the whole call (`Foliation_quad_mesh_stage_timer::timings()` only)
   double total = 0;
 };
 
@@ -168,8 +169,6 @@ struct Tagging_candidate
   /// the number of quads aimed at: `number_of_quads` if given, else the input area over the
   /// square of the target edge length used
   double target_number_of_quads = 0;
-  /// the seconds spent in each step for this tagging (`feasibility` and `total` unused)
-  Foliation_quad_mesh_timings timings;
   /// `true` iff `status == Status::OK`
   bool ok() const { return status == Status::OK; }
   /// `true` iff OK, the output contract holds (`Quad_mesh_quality::satisfies_output_contract()`),
@@ -185,8 +184,9 @@ struct Tagging_candidate
 /*!
   \ingroup PkgFoliationQuadMeshingRef
   \brief the stages of the pipeline that the entry points report to their visitor (named
-  parameter `visitor`, concept `FoliationQuadMeshVisitor`), in pipeline order; each is timed by
-  the field of `Foliation_quad_mesh_timings` of the same name.
+  parameter `visitor`, concept `FoliationQuadMeshVisitor`), in pipeline order;
+  `Foliation_quad_mesh_stage_timer` adds up their seconds in the fields of
+  `Foliation_quad_mesh_timings` of the same names.
 */
 enum class Stage
 {
@@ -235,15 +235,114 @@ struct Default_foliation_quad_mesh_visitor
   /// called when stage `s` starts, for configuration `tagging` (`-1` for the plain method and
   /// for the stages not tied to a tagging)
   void stage_started(Stage /*s*/, int /*tagging*/) {}
-  /// called when stage `s` ends, with the seconds it took: those added to its
-  /// `Foliation_quad_mesh_timings` field
+  /// called when stage `s` ends, with the wall-clock seconds it took
   void stage_finished(Stage /*s*/, int /*tagging*/, double /*seconds*/) {}
   /// called when a configuration has run, with what it gave (the entry of
   /// `Foliation_quad_mesh_result::tagging_candidates` it becomes)
   void candidate_finished(const Tagging_candidate& /*candidate*/) {}
 };
 
+/*!
+  \ingroup PkgFoliationQuadMeshingRef
+  \brief a visitor that adds up the seconds of the stages of a call: over the whole call, and
+  per configuration tried.
+
+  \cgalModels `FoliationQuadMeshVisitor`
+
+  The entry points take their visitor by copy: pass the timer as
+  `parameters::visitor(std::ref(timer))` to read it afterwards. A timer serves one call
+  (`reset()` makes it ready for another). With `parallel_taggings(true)` the configurations'
+  stages overlap in time, so their sums can exceed `timings().total`.
+*/
+class Foliation_quad_mesh_stage_timer
+{
+public:
+  /// the first call starts the clock of `timings().total`
+  void stage_started(Stage /*s*/, int /*tagging*/)
+  {
+    if(!started_) start_ = std::chrono::steady_clock::now();
+    started_ = true;
+  }
+  /// adds `seconds` to the stage's field: in `timings()`, and, except for the feasibility
+  /// analysis, in the open configuration of `tagging`
+  void stage_finished(Stage s, int tagging, double seconds)
+  {
+    field(all_, s) += seconds;
+    if(s != Stage::FEASIBILITY) field(open_[tagging], s) += seconds;
+    all_.total = internal::seconds_since(start_);
+  }
+  /// closes the open configuration of `candidate.tagging`: the stages of that tagging since its
+  /// previous configuration ended (for the plain method, the weight search included)
+  void candidate_finished(const Tagging_candidate& candidate)
+  {
+    ended_[candidate.tagging].push_back(open_[candidate.tagging]);
+    open_.erase(candidate.tagging);
+    all_.total = internal::seconds_since(start_);
+  }
+
+  /// every stage's seconds summed over the configurations, and in `total` the wall-clock seconds
+  /// from the start of the first stage to the last call
+  const Foliation_quad_mesh_timings& timings() const { return all_; }
+  /// the seconds of each configuration's stages (`feasibility` and `total` zero), entry `i` for
+  /// `candidates[i]`, the result's `Foliation_quad_mesh_result::tagging_candidates`: the `j`-th
+  /// configuration of a tagging to end is the result's `j`-th of that tagging (with
+  /// `parallel_taggings(true)` they may end out of the result's order)
+  std::vector<Foliation_quad_mesh_timings> candidate_timings(const std::vector<Tagging_candidate>& candidates) const
+  {
+    std::vector<Foliation_quad_mesh_timings> out;
+    std::map<int, std::size_t> seen;
+    for(const Tagging_candidate& c : candidates) {
+      const auto it = ended_.find(c.tagging);
+      const std::size_t j = seen[c.tagging]++;
+      out.push_back(it != ended_.end() && j < it->second.size() ? it->second[j] : Foliation_quad_mesh_timings());
+    }
+    return out;
+  }
+  /// forgets every call
+  void reset() { *this = Foliation_quad_mesh_stage_timer(); }
+
+private:
+  static double& field(Foliation_quad_mesh_timings& t, Stage s)
+  {
+    switch(s) {
+      case Stage::FEASIBILITY: return t.feasibility;
+      case Stage::COVER: return t.cover;
+      case Stage::STAR_WEIGHTS: return t.star_weights;
+      case Stage::STAR_GRAPH: return t.star_graph;
+      case Stage::HARMONIC_MAP: return t.harmonic_map;
+      case Stage::FOLIATION: return t.foliation;
+      case Stage::QUAD_EXTRACTION: return t.quad_extraction;
+      case Stage::SMOOTHING: return t.smoothing;
+      case Stage::QUALITY: return t.quality;
+    }
+    return t.total; // (unreachable: every stage is listed)
+  }
+
+  bool started_ = false;
+  std::chrono::steady_clock::time_point start_;
+  Foliation_quad_mesh_timings all_;
+  std::map<int, Foliation_quad_mesh_timings> open_;
+  std::map<int, std::vector<Foliation_quad_mesh_timings> > ended_;
+};
+
 namespace internal {
+// Runs `work()` as stage `s` of `tagging`: the visitor's pair of calls around it, with the
+// wall-clock seconds it took; returns what `work()` returns.
+template <typename Visitor, typename Work>
+decltype(auto) ep_stage(Visitor& vis, Stage s, int tagging, Work&& work)
+{
+  vis.stage_started(s, tagging);
+  const auto t = std::chrono::steady_clock::now();
+  if constexpr(std::is_void_v<decltype(work())>) {
+    work();
+    vis.stage_finished(s, tagging, seconds_since(t));
+  } else {
+    auto result = work();
+    vis.stage_finished(s, tagging, seconds_since(t));
+    return result;
+  }
+}
+
 // The visitor of the named parameter `visitor` (a copy of it, taken once per call) or the one
 // its `std::reference_wrapper` refers to.
 template <typename Visitor>
@@ -369,19 +468,10 @@ struct Foliation_quad_mesh_result
   /// the number of irregular vertices: interior vertices of valence other than 4 and
   /// non-corner boundary vertices with other than two quads
   std::size_t number_of_singularities = 0;
-  /// the smallest scaled Jacobian over the quad corners
-  double min_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();
-  /// the mean scaled Jacobian over the quad corners
-  double mean_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();
-  /// the largest ratio of longest to shortest edge of a quad
-  double max_aspect_ratio = std::numeric_limits<double>::quiet_NaN();
   /// each corner of the input and whether it got its `2 - n` quads (empty for the plain method)
   std::vector<Corner_outcome> corners;
   /// `true` iff every entry of `corners` is preserved
   bool all_corners_preserved = true;
-
-  /// seconds per step
-  Foliation_quad_mesh_timings timings;
 
   /// the number of zeros of the quadratic differential
   std::size_t number_of_zeros() const { return zero_orders.size(); }
@@ -606,21 +696,9 @@ struct Ep_run
   Tree_harmonic_map_report tree_harmonic_map;
 };
 
-// `run` becomes the second attempt `aside` on the same cover, which keeps step 3's records and
-// adds the seconds of both. A Surface_mesh's descriptors are indices, which survive a move of the
+// `run` becomes the second attempt `aside` on the same cover, which keeps step 3's records. A Surface_mesh's descriptors are indices, which survive a move of the
 // run: it is moved. Other meshes' descriptors (Polyhedron_3's handles) may not survive it, so
 // `rerun()` repeats the attempt in `run` (deterministic: the same result, its work twice).
-inline void ep_add_step_seconds(Foliation_quad_mesh_timings& t, const Foliation_quad_mesh_timings& a)
-{
-  t.cover += a.cover;
-  t.star_weights += a.star_weights;
-  t.star_graph += a.star_graph;
-  t.harmonic_map += a.harmonic_map;
-  t.foliation += a.foliation;
-  t.quad_extraction += a.quad_extraction;
-  t.smoothing += a.smoothing;
-  t.quality += a.quality;
-}
 template <typename QuadMesh>
 struct Ep_descriptors_survive_a_move : std::false_type {};
 template <typename P>
@@ -630,11 +708,9 @@ template <typename QuadMesh, typename Rerun>
 void ep_take_run(Ep_run<QuadMesh>& run, Ep_run<QuadMesh>& aside, Rerun rerun)
 {
   if constexpr(Ep_descriptors_survive_a_move<QuadMesh>::value) {
-    const Foliation_quad_mesh_timings first = run.candidate.timings;
     const std::size_t boundaries = run.number_of_cover_boundaries;
     run = std::move(aside);
     run.number_of_cover_boundaries = boundaries;
-    ep_add_step_seconds(run.candidate.timings, first);
   } else {
     rerun();
   }
@@ -815,140 +891,174 @@ bool ep_check_size(const TriangleMesh& tm, const Ep_input& in, const NamedParame
 // corners are those a concave input corner in one quad makes anyway; with such corners the
 // quality bar is out of reach and only inverted corners count.
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Extract, typename Visitor>
-void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, const Ep_input& input,
-                             std::size_t tolerated, const NamedParameters& np, Extract extract, Ep_run<QuadMesh>& run,
-                             Visitor& vis)
+class Ep_sized_extraction
 {
-  const int tagging = run.candidate.tagging;
-  constexpr bool no_field = parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value;
-  const bool default_size = parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value &&
-                            parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value && no_field;
+  static constexpr bool no_field = parameters::is_default_parameter<NamedParameters, fqm_np::sizing_field_t>::value;
   // Unless the user chose (a sizing field always has a step per cylinder), a step per cylinder
   // first, and one step for the whole surface if that mesh misses the shape targets: the first
   // gives more even sizes on most inputs, the second is safer where the steps differ much
   // between cylinders (user manual, "Size Control").
-  constexpr bool fall_back_to_one_step =
+  static constexpr bool fall_back_to_one_step =
     no_field && parameters::is_default_parameter<NamedParameters, fqm_np::local_grid_steps_t>::value;
-  bool local = parameters::choose_parameter(parameters::get_parameter(np, fqm_np::local_grid_steps), true) || !no_field;
-  // step 7 alone, at edge length `h`
-  auto extract_at = [&](double h) {
-    vis.stage_started(Stage::QUAD_EXTRACTION, tagging);
-    auto t = std::chrono::steady_clock::now();
-    CGAL::clear(run.quads);
-    run.quad_cylinder.clear();
-    run.vertex_kind.clear();
-    run.candidate.local_grid_steps = local;
-    run.quad_extraction = extract(run.quads, h, local);
-    const double extraction_seconds = seconds_since(t);
-    run.candidate.timings.quad_extraction += extraction_seconds;
-    vis.stage_finished(Stage::QUAD_EXTRACTION, tagging, extraction_seconds);
-    run.candidate.status = run.quad_extraction.status;
-    run.candidate.message = run.quad_extraction.message;
-    return run.quad_extraction.ok();
-  };
-  // step 7, the quality check and the smoothing pass, at edge length `h`
-  auto run_at = [&](double h) {
-    if(!extract_at(h)) return false;
-    auto evaluate = [&]() {
-      vis.stage_started(Stage::QUALITY, tagging);
-      const auto t = std::chrono::steady_clock::now();
-      run.candidate.quality = evaluate_quad_mesh_quality_against(run.quads, tm, report, parameters::default_values(), np);
-      const double quality_seconds = seconds_since(t);
-      run.candidate.timings.quality += quality_seconds;
-      vis.stage_finished(Stage::QUALITY, tagging, quality_seconds);
-    };
-    evaluate();
-    // The pass moves vertices only: a mesh whose connectivity fails the contract (valences,
-    // corners, topology) fails it after the pass too, and loses to any mesh that passes.
-    if(parameters::choose_parameter(parameters::get_parameter(np, fqm_np::smooth_quad_mesh), true)) {
-      if(run.candidate.quality.has_valid_connectivity()) {
-        vis.stage_started(Stage::SMOOTHING, tagging);
-        run.candidate.smoothing = smooth_quad_mesh(
-          run.quads, tm, parameters::quad_vertex_kind_map(boost::make_assoc_property_map(run.vertex_kind)), np);
-        run.candidate.timings.smoothing += run.candidate.smoothing.time;
-        vis.stage_finished(Stage::SMOOTHING, tagging, run.candidate.smoothing.time);
-        evaluate();
-      } else {
-        run.candidate.smoothing = Quad_mesh_smoothing_report();
-        run.candidate.smoothing.message = "not smoothed: the connectivity fails the output contract";
-      }
-    }
-    return true;
-  };
-  auto wants_finer = [&]() {
-    return run.candidate.quality.inverted_corners > tolerated || (tolerated == 0 && !run.candidate.meets_quality_bar());
-  };
-  auto better = [](const Quad_mesh_quality& a, const Quad_mesh_quality& b) {
-    if(a.inverted_corners != b.inverted_corners) return a.inverted_corners < b.inverted_corners;
-    return a.min_scaled_jacobian > b.min_scaled_jacobian + 0.02;
-  };
+  typedef typename boost::property_traits<typename boost::property_map<QuadMesh, CGAL::vertex_point_t>::type>::value_type
+    Quad_point;
   // A mesh to come back to after a try that loses: its smoothed points and its candidate. A run's
   // meshes cannot be copied in general (see ep_take_run()), but the extraction is deterministic: the
   // same size gives the same mesh again, which then takes back its points and measures instead of
   // being smoothed and measured a second time.
-  typedef typename boost::property_traits<typename boost::property_map<QuadMesh, CGAL::vertex_point_t>::type>::value_type
-    Quad_point;
   struct Kept
   {
     Tagging_candidate candidate;
     std::vector<Quad_point> points;
   };
-  auto keep = [&]() {
-    Kept k{run.candidate, {}};
-    const auto vpm = get(CGAL::vertex_point, run.quads);
-    for(auto v : vertices(run.quads)) k.points.push_back(get(vpm, v));
-    return k;
-  };
-  auto restore = [&](double h, const Kept& k) {
-    if(!extract_at(h)) return false;
-    CGAL_assertion(vertices(run.quads).size() == k.points.size());
-    if(vertices(run.quads).size() != k.points.size()) return run_at(h); // (unreachable: deterministic)
-    const auto vpm = get(CGAL::vertex_point, run.quads);
-    std::size_t i = 0;
-    for(auto v : vertices(run.quads)) put(vpm, v, k.points[i++]);
-    const Foliation_quad_mesh_timings timings = run.candidate.timings;
-    run.candidate = k.candidate;
-    run.candidate.timings = timings;
-    return true;
-  };
-  double h = input.edge_length; // the user's edge length in the normalised frame, or 0
-  if(!run_at(h)) return;
-  while(default_size && run.candidate.number_of_size_refinements < 3 && wants_finer() &&
-        run.quad_extraction.target_edge_length > 0) {
-    const Kept coarser = keep();
-    const double finer = run.quad_extraction.target_edge_length / std::sqrt(2.);
-    if(run_at(finer) && better(run.candidate.quality, coarser.candidate.quality)) {
-      h = finer;
-      ++run.candidate.number_of_size_refinements;
-      continue;
+
+public:
+  Ep_sized_extraction(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, const Ep_input& input,
+                      std::size_t tolerated, const NamedParameters& np, Extract extract, Ep_run<QuadMesh>& run,
+                      Visitor& vis)
+    : tm_(tm), report_(report), input_(input), tolerated_(tolerated), np_(np), extract_(extract), run_(run), vis_(vis)
+  {}
+
+  void run()
+  {
+    const bool default_size = parameters::is_default_parameter<NamedParameters, fqm_np::target_edge_length_t>::value &&
+                              parameters::is_default_parameter<NamedParameters, fqm_np::number_of_quads_t>::value && no_field;
+    double h = input_.edge_length; // the user's edge length in the normalised frame, or 0
+    if(!run_at(h)) return;
+    while(default_size && run_.candidate.number_of_size_refinements < 3 && wants_finer() &&
+          run_.quad_extraction.target_edge_length > 0) {
+      const Kept coarser = keep();
+      const double finer = run_.quad_extraction.target_edge_length / std::sqrt(2.);
+      if(run_at(finer) && better(run_.candidate.quality, coarser.candidate.quality)) {
+        h = finer;
+        ++run_.candidate.number_of_size_refinements;
+        continue;
+      }
+      // not better (or failed): back to the coarser mesh
+      if(!restore(h, coarser)) return;
+      break;
     }
-    // not better (or failed): back to the coarser mesh
-    if(!restore(h, coarser)) return;
-    break;
+    measure();
+    if constexpr(fall_back_to_one_step) {
+      if(ep_on_shape_targets(run_.candidate)) return;
+      // The same size with one step, kept if the ranking prefers it; else back to the first mesh.
+      const Kept per_cylinder = keep();
+      local_ = false;
+      if(run_at(h)) {
+        measure();
+        if(ep_ranking(np_)(run_.candidate, per_cylinder.candidate, nullptr)) return;
+      }
+      local_ = true;
+      if(restore(h, per_cylinder)) measure();
+    }
   }
-  auto measure = [&]() {
-    run.candidate.number_of_quads = faces(run.quads).size();
-    run.candidate.target_number_of_quads = ep_target_number_of_quads(np, run.quad_extraction, input.area);
+
+private:
+  // step 7 alone, at edge length `h`
+  bool extract_at(double h)
+  {
+    ep_stage(vis_, Stage::QUAD_EXTRACTION, run_.candidate.tagging, [&] {
+      CGAL::clear(run_.quads);
+      run_.quad_cylinder.clear();
+      run_.vertex_kind.clear();
+      run_.candidate.local_grid_steps = local_;
+      run_.quad_extraction = extract_(run_.quads, h, local_);
+    });
+    run_.candidate.status = run_.quad_extraction.status;
+    run_.candidate.message = run_.quad_extraction.message;
+    return run_.quad_extraction.ok();
+  }
+
+  void evaluate()
+  {
+    run_.candidate.quality = ep_stage(vis_, Stage::QUALITY, run_.candidate.tagging, [&] {
+      return evaluate_quad_mesh_quality_against(run_.quads, tm_, report_, parameters::default_values(), np_);
+    });
+  }
+
+  // step 7, the quality check and the smoothing pass, at edge length `h`
+  bool run_at(double h)
+  {
+    if(!extract_at(h)) return false;
+    evaluate();
+    if(!parameters::choose_parameter(parameters::get_parameter(np_, fqm_np::smooth_quad_mesh), true)) return true;
+    // The pass moves vertices only: a mesh whose connectivity fails the contract (valences,
+    // corners, topology) fails it after the pass too, and loses to any mesh that passes.
+    if(run_.candidate.quality.has_valid_connectivity()) {
+      run_.candidate.smoothing = ep_stage(vis_, Stage::SMOOTHING, run_.candidate.tagging, [&] {
+        return smooth_quad_mesh(run_.quads, tm_,
+                                parameters::quad_vertex_kind_map(boost::make_assoc_property_map(run_.vertex_kind)), np_);
+      });
+      evaluate();
+    } else {
+      run_.candidate.smoothing = Quad_mesh_smoothing_report();
+      run_.candidate.smoothing.message = "not smoothed: the connectivity fails the output contract";
+    }
+    return true;
+  }
+
+  bool wants_finer() const
+  {
+    return run_.candidate.quality.inverted_corners > tolerated_ || (tolerated_ == 0 && !run_.candidate.meets_quality_bar());
+  }
+
+  static bool better(const Quad_mesh_quality& a, const Quad_mesh_quality& b)
+  {
+    if(a.inverted_corners != b.inverted_corners) return a.inverted_corners < b.inverted_corners;
+    return a.min_scaled_jacobian > b.min_scaled_jacobian + 0.02;
+  }
+
+  Kept keep() const
+  {
+    Kept k{run_.candidate, {}};
+    const auto vpm = get(CGAL::vertex_point, run_.quads);
+    for(auto v : vertices(run_.quads)) k.points.push_back(get(vpm, v));
+    return k;
+  }
+
+  bool restore(double h, const Kept& k)
+  {
+    if(!extract_at(h)) return false;
+    CGAL_assertion(vertices(run_.quads).size() == k.points.size());
+    if(vertices(run_.quads).size() != k.points.size()) return run_at(h); // (unreachable: deterministic)
+    const auto vpm = get(CGAL::vertex_point, run_.quads);
+    std::size_t i = 0;
+    for(auto v : vertices(run_.quads)) put(vpm, v, k.points[i++]);
+    run_.candidate = k.candidate;
+    return true;
+  }
+
+  void measure()
+  {
+    run_.candidate.number_of_quads = faces(run_.quads).size();
+    run_.candidate.target_number_of_quads = ep_target_number_of_quads(np_, run_.quad_extraction, input_.area);
     // with a sizing field, how evenly the quads follow it (the ranking compares this)
     if constexpr(no_field)
-      run.candidate.edge_length_variation = edge_length_variation(run.quads);
+      run_.candidate.edge_length_variation = edge_length_variation(run_.quads);
     else
-      run.candidate.edge_length_variation =
-        edge_length_variation(run.quads, parameters::sizing_field(parameters::get_parameter(np, fqm_np::sizing_field)));
-  };
-  measure();
-  if constexpr(fall_back_to_one_step) {
-    if(ep_on_shape_targets(run.candidate)) return;
-    // The same size with one step, kept if the ranking prefers it; else back to the first mesh.
-    const Kept per_cylinder = keep();
-    local = false;
-    if(run_at(h)) {
-      measure();
-      if(ep_ranking(np)(run.candidate, per_cylinder.candidate, nullptr)) return;
-    }
-    local = true;
-    if(restore(h, per_cylinder)) measure();
+      run_.candidate.edge_length_variation =
+        edge_length_variation(run_.quads, parameters::sizing_field(parameters::get_parameter(np_, fqm_np::sizing_field)));
   }
+
+  const TriangleMesh& tm_;
+  const Feasibility_report<TriangleMesh>& report_;
+  const Ep_input& input_;
+  const std::size_t tolerated_;
+  const NamedParameters& np_;
+  Extract extract_;
+  Ep_run<QuadMesh>& run_;
+  Visitor& vis_;
+  bool local_ = parameters::choose_parameter(parameters::get_parameter(np_, fqm_np::local_grid_steps), true) || !no_field;
+};
+
+template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename Extract, typename Visitor>
+void ep_extract_and_evaluate(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, const Ep_input& input,
+                             std::size_t tolerated, const NamedParameters& np, Extract extract, Ep_run<QuadMesh>& run,
+                             Visitor& vis)
+{
+  Ep_sized_extraction<TriangleMesh, QuadMesh, NamedParameters, Extract, Visitor>(tm, report, input, tolerated, np, extract,
+                                                                                 run, vis)
+    .run();
 }
 
 // Where the star weights of a run come from.
@@ -966,9 +1076,8 @@ Ep_weights ep_weight_mode(const NamedParameters& np)
 
 // Records the weight search in the run; false (with the run failed) if it failed.
 template <typename QuadMesh>
-bool ep_record_weight_choice(const Star_weight_choice& w, double seconds, Ep_run<QuadMesh>& run)
+bool ep_record_weight_choice(const Star_weight_choice& w, Ep_run<QuadMesh>& run)
 {
-  run.candidate.timings.star_weights = seconds;
   run.candidate.automatic_weights = true;
   run.candidate.equal_weights_objective = w.equal_weights_objective;
   run.candidate.objective = w.objective;
@@ -995,11 +1104,8 @@ bool ep_make_cover(const TriangleMesh& tm, const Feasibility_report<TriangleMesh
                    const NamedParameters& np, Cover& cover, Ep_run<QuadMesh>& run, Visitor& vis)
 {
   run.candidate.tagging = tagging;
-  vis.stage_started(Stage::COVER, tagging);
-  const auto t = std::chrono::steady_clock::now();
-  const Status cs = make_partial_double_cover(tm, report, cover, parameters::tagging(np, tagging));
-  run.candidate.timings.cover = seconds_since(t);
-  vis.stage_finished(Stage::COVER, tagging, run.candidate.timings.cover);
+  const Status cs = ep_stage(vis, Stage::COVER, tagging,
+                             [&] { return make_partial_double_cover(tm, report, cover, parameters::tagging(np, tagging)); });
   run.candidate.status = cs;
   run.candidate.message = cover.message();
   if(cs != Status::OK) {
@@ -1097,47 +1203,37 @@ void ep_run_steps(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>
   const int tagging = run.candidate.tagging;
   std::vector<double> weights(domain.number_of_boundaries(), 1.);
   if(mode == Ep_weights::AUTOMATIC) {
-    if(!ep_record_weight_choice(*automatic, automatic->time, run)) return;
+    if(!ep_record_weight_choice(*automatic, run)) return;
     weights = automatic->weights;
   }
 
   // Step 4: the metric star graph, one edge per boundary of the domain.
-  vis.stage_started(Stage::STAR_GRAPH, tagging);
-  auto t = std::chrono::steady_clock::now();
-  const Metric_star_graph star = mode == Ep_weights::GIVEN
-                                   ? make_metric_star_graph(domain, np)
-                                   : make_metric_star_graph(domain, parameters::boundary_weights(weights));
-  run.candidate.timings.star_graph = seconds_since(t);
-  vis.stage_finished(Stage::STAR_GRAPH, tagging, run.candidate.timings.star_graph);
+  const Metric_star_graph star = ep_stage(vis, Stage::STAR_GRAPH, tagging, [&] {
+    return mode == Ep_weights::GIVEN ? make_metric_star_graph(domain, np)
+                                     : make_metric_star_graph(domain, parameters::boundary_weights(weights));
+  });
   if(star.status != Status::OK) return ep_fail(run, star.status, "metric star graph", star.message);
   for(std::size_t i = 0; i < star.number_of_edges(); ++i) run.candidate.star_weights.push_back(star.weight(i));
 
   // Step 5: the graph-valued harmonic map from the domain to the star, warm-started from the
   // search's map when there is one (the same minimiser, fewer factorisations).
-  vis.stage_started(Stage::HARMONIC_MAP, tagging);
-  t = std::chrono::steady_clock::now();
   const auto& searched_on = ep_search_mesh(domain);
   const bool warm = mode == Ep_weights::AUTOMATIC &&
                     automatic->harmonic_map.size() == std::size_t(num_vertices(searched_on));
   std::vector<Star_point> storage;
   auto phi = ep_map_storage(domain, storage);
-  run.harmonic_map =
-    warm ? compute_harmonic_map(domain, star, phi,
-                                parameters::initial_harmonic_map(dnp, ep_initial_map(domain, automatic->harmonic_map)))
-         : compute_harmonic_map(domain, star, phi, dnp);
-  run.candidate.timings.harmonic_map = seconds_since(t);
-  vis.stage_finished(Stage::HARMONIC_MAP, tagging, run.candidate.timings.harmonic_map);
+  run.harmonic_map = ep_stage(vis, Stage::HARMONIC_MAP, tagging, [&] {
+    return warm ? compute_harmonic_map(domain, star, phi,
+                                       parameters::initial_harmonic_map(dnp, ep_initial_map(domain, automatic->harmonic_map)))
+                : compute_harmonic_map(domain, star, phi, dnp);
+  });
   if(!run.harmonic_map.ok()) return ep_fail(run, run.harmonic_map.status, "harmonic map", run.harmonic_map.message);
   // (a search on a simplified copy gives the copy's objective: the ranking compares the surface's)
   if(mode != Ep_weights::AUTOMATIC || automatic->number_of_search_faces != std::size_t(faces(searched_on).size()))
     run.candidate.objective = ep_objective(domain, phi, dnp);
 
   // Step 6: the holomorphic quadratic differential: zeros, critical graph, cylinders.
-  vis.stage_started(Stage::FOLIATION, tagging);
-  t = std::chrono::steady_clock::now();
-  const auto fs = compute_foliation_structure(domain, star, phi, dnp);
-  run.candidate.timings.foliation = seconds_since(t);
-  vis.stage_finished(Stage::FOLIATION, tagging, run.candidate.timings.foliation);
+  const auto fs = ep_stage(vis, Stage::FOLIATION, tagging, [&] { return compute_foliation_structure(domain, star, phi, dnp); });
   ep_record_foliation(fs, run);
   if(!fs.ok()) return ep_fail(run, fs.status, "foliation", fs.message);
 
@@ -1157,12 +1253,7 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   // The star weights: the automatic choice (the weights that make the quad sizes most even),
   // equal weights, or the user's.
   Star_weight_choice w;
-  if(mode == Ep_weights::AUTOMATIC) {
-    // (the search times itself: its `time` is what the timings record)
-    vis.stage_started(Stage::STAR_WEIGHTS, tagging);
-    w = choose_star_weights(cover, np);
-    vis.stage_finished(Stage::STAR_WEIGHTS, tagging, w.time);
-  }
+  if(mode == Ep_weights::AUTOMATIC) w = ep_stage(vis, Stage::STAR_WEIGHTS, tagging, [&] { return choose_star_weights(cover, np); });
   // (a concave corner in one quad makes inverted corners anyway: tolerated)
   ep_run_steps(tm, report, cover, mode, &w, report.number_of_concave_corners, input, np, ep_cover_parameters(cover, np),
                run, vis);
@@ -1173,6 +1264,54 @@ void ep_run_corner_steps(const TriangleMesh& tm, const Feasibility_report<Triang
 // holes 0.51 -> 0.98, L bracket with a hole 0.43 -> 1.17)
 constexpr double ep_hole_leg_row_fraction = 0.75;
 constexpr double ep_hole_leg_max_factor = 2;
+
+// Steps 4 to 7 of a reflex-corner configuration on its cover, the boundary heights within
+// `level_tolerance` of the height range grouped, the holes' legs `leg_factor` times their radius.
+template <typename TriangleMesh, typename Cover, typename QuadMesh, typename NamedParameters, typename CoverParameters,
+          typename Visitor>
+void ep_reflex_attempt(const TriangleMesh& tm, const Feasibility_report<TriangleMesh>& report, Cover& cover,
+                       bool with_holes, const Ep_input& input, const NamedParameters& np, const CoverParameters& cnp,
+                       double level_tolerance, double leg_factor, Ep_run<QuadMesh>& out, Visitor& vis)
+{
+  const int tagging = out.candidate.tagging;
+  out.candidate.metric_tree = true;
+  // Steps 4 and 5: the graph and its lengths (the reflex-corner conditions), then the map on the cover.
+  Metric_tree tree;
+  std::vector<Tree_point> sheet_map, cover_map;
+  std::vector<double> heights;
+  Tree_harmonic_map_report cover_report;
+  ep_stage(vis, Stage::HARMONIC_MAP, tagging, [&] {
+    if(with_holes) { // corner-free loops: the star solver with pinned boundaries, on both sheets at once
+      out.tree_harmonic_map = compute_reflex_corner_foliation_with_holes(
+        report, cover, tree, cover_map,
+        parameters::hole_leg_length(parameters::reflex_level_tolerance(np, level_tolerance), leg_factor));
+      cover_report = out.tree_harmonic_map;
+    } else {
+      out.tree_harmonic_map =
+        compute_reflex_corner_foliation(report, cover, tree, sheet_map, parameters::reflex_level_tolerance(np, level_tolerance));
+      if(out.tree_harmonic_map.ok())
+        cover_report = compute_cover_tree_harmonic_map(cover, tree, sheet_map, cover_map, heights, np);
+    }
+  });
+  if(!out.tree_harmonic_map.ok())
+    return ep_fail(out, out.tree_harmonic_map.status, "reflex-corner foliation", out.tree_harmonic_map.message);
+  if(!cover_report.ok()) return ep_fail(out, cover_report.status, "tree harmonic map", cover_report.message);
+  out.target_graph = tree.describe();
+  out.candidate.max_abs_c1 = out.tree_harmonic_map.max_abs_c1;
+  out.candidate.star_weights = out.tree_harmonic_map.boundary_heights;
+  out.harmonic_map.status = Status::OK;
+  out.harmonic_map.energy = cover_report.energy;
+  out.harmonic_map.factorizations = out.tree_harmonic_map.factorizations;
+  out.harmonic_map.solves = out.tree_harmonic_map.solves;
+  out.harmonic_map.message = out.tree_harmonic_map.message;
+
+  // Step 6 on the graph, step 7 unchanged.
+  const auto fs =
+    ep_stage(vis, Stage::FOLIATION, tagging, [&] { return compute_foliation_structure(cover, tree, cover_map, cnp); });
+  ep_record_foliation(fs, out);
+  if(!fs.ok()) return ep_fail(out, fs.status, "foliation", fs.message);
+  ep_extract_on(tm, report, input, 0, cover, fs, np, cnp, out, vis); // every corner exact: nothing tolerated
+}
 
 // Steps 3 to 7 of the corner-preserving method on an input with reflex corners (n = -1) (user
 // manual, "Target graphs beyond the star"): the target is the metric tree or graph whose lengths
@@ -1192,54 +1331,8 @@ void ep_run_reflex_steps(const TriangleMesh& tm, const Feasibility_report<Triang
   const auto cnp = ep_cover_parameters(cover, np);
   const bool with_holes = internal::has_corner_free_loops(cover);
 
-  // Steps 4 to 7, the boundary heights within `level_tolerance` of the height range grouped, the
-  // holes' legs `leg_factor` times their radius.
   auto attempt = [&](double level_tolerance, double leg_factor, Ep_run<QuadMesh>& out) {
-    out.candidate.metric_tree = true;
-    // Steps 4 and 5: the graph and its lengths (the reflex-corner conditions), then the map on the cover.
-    vis.stage_started(Stage::HARMONIC_MAP, tagging);
-    auto t = std::chrono::steady_clock::now();
-    Metric_tree tree;
-    std::vector<Tree_point> sheet_map, cover_map;
-    std::vector<double> heights;
-    Tree_harmonic_map_report cover_report;
-    if(with_holes) { // corner-free loops: the star solver with pinned boundaries, on both sheets at once
-      out.tree_harmonic_map = compute_reflex_corner_foliation_with_holes(
-        report, cover, tree, cover_map,
-        parameters::hole_leg_length(parameters::reflex_level_tolerance(np, level_tolerance), leg_factor));
-      cover_report = out.tree_harmonic_map;
-    } else {
-      out.tree_harmonic_map =
-        compute_reflex_corner_foliation(report, cover, tree, sheet_map, parameters::reflex_level_tolerance(np, level_tolerance));
-      if(out.tree_harmonic_map.ok())
-        cover_report = compute_cover_tree_harmonic_map(cover, tree, sheet_map, cover_map, heights, np);
-    }
-    // (a failed graph is not added to the timings; the visitor still sees the stage end)
-    const double map_seconds = seconds_since(t);
-    vis.stage_finished(Stage::HARMONIC_MAP, tagging, map_seconds);
-    if(!out.tree_harmonic_map.ok())
-      return ep_fail(out, out.tree_harmonic_map.status, "reflex-corner foliation", out.tree_harmonic_map.message);
-    out.candidate.timings.harmonic_map += map_seconds;
-    if(!cover_report.ok()) return ep_fail(out, cover_report.status, "tree harmonic map", cover_report.message);
-    out.target_graph = tree.describe();
-    out.candidate.max_abs_c1 = out.tree_harmonic_map.max_abs_c1;
-    out.candidate.star_weights = out.tree_harmonic_map.boundary_heights;
-    out.harmonic_map.status = Status::OK;
-    out.harmonic_map.energy = cover_report.energy;
-    out.harmonic_map.factorizations = out.tree_harmonic_map.factorizations;
-    out.harmonic_map.solves = out.tree_harmonic_map.solves;
-    out.harmonic_map.message = out.tree_harmonic_map.message;
-
-    // Step 6 on the graph, step 7 unchanged.
-    vis.stage_started(Stage::FOLIATION, tagging);
-    t = std::chrono::steady_clock::now();
-    const auto fs = compute_foliation_structure(cover, tree, cover_map, cnp);
-    const double foliation_seconds = seconds_since(t);
-    out.candidate.timings.foliation += foliation_seconds;
-    vis.stage_finished(Stage::FOLIATION, tagging, foliation_seconds);
-    ep_record_foliation(fs, out);
-    if(!fs.ok()) return ep_fail(out, fs.status, "foliation", fs.message);
-    ep_extract_on(tm, report, input, 0, cover, fs, np, cnp, out, vis); // every corner exact: nothing tolerated
+    ep_reflex_attempt(tm, report, cover, with_holes, input, np, cnp, level_tolerance, leg_factor, out, vis);
   };
   const double tolerance = choose_parameter(get_parameter(np, fqm_np::reflex_level_tolerance), 1e-3);
   const double leg_factor = choose_parameter(get_parameter(np, fqm_np::hole_leg_length), 0.5);
@@ -1357,21 +1450,6 @@ void ep_finish(Ep_run<QuadMesh>& run, const Ep_input& input, Foliation_quad_mesh
   r.quad_extraction = run.quad_extraction;
   r.quad_extraction.target_edge_length /= input.scale;
   r.quad_extraction.surface_area /= input.scale * input.scale;
-  const Foliation_quad_mesh_timings& t = run.candidate.timings;
-  r.timings.cover = t.cover;
-  r.timings.star_graph = t.star_graph;
-  // the weight searches and quality evaluations of every configuration tried
-  r.timings.star_weights = 0;
-  r.timings.smoothing = 0;
-  r.timings.quality = 0;
-  for(const Tagging_candidate& c : r.tagging_candidates) {
-    r.timings.star_weights += c.timings.star_weights;
-    r.timings.smoothing += c.timings.smoothing;
-    r.timings.quality += c.timings.quality;
-  }
-  r.timings.harmonic_map = t.harmonic_map;
-  r.timings.foliation = t.foliation;
-  r.timings.quad_extraction = t.quad_extraction;
   r.status = run.candidate.status;
   if(!run.candidate.ok()) {
     r.message = run.candidate.message;
@@ -1380,9 +1458,6 @@ void ep_finish(Ep_run<QuadMesh>& run, const Ep_input& input, Foliation_quad_mesh
   r.quality = run.candidate.quality;
   r.number_of_quads = run.candidate.number_of_quads;
   r.number_of_singularities = ep_singularities(r.quality);
-  r.min_scaled_jacobian = r.quality.min_scaled_jacobian;
-  r.mean_scaled_jacobian = r.quality.mean_scaled_jacobian;
-  r.max_aspect_ratio = r.quality.max_aspect_ratio;
   if(!r.quality.satisfies_output_contract()) {
     r.status = Status::QUAD_MESH_CHECK_FAILED;
     r.message = "the quad mesh fails the output contract: " + r.quality.failed_checks() +
@@ -1662,6 +1737,64 @@ bool ep_vertex_sizing_map_usable(const TriangleMesh& tm, const NamedParameters& 
   return false;
 }
 
+// `true` iff no failed condition is about the mesh or its topology: a surface on which "no
+// corners" means that the plain method can run instead.
+template <typename TriangleMesh>
+bool ep_structurally_sound(const Feasibility_report<TriangleMesh>& f)
+{
+  return f.ok() || !(f.failed(Status::NOT_TRIANGLE_MESH) || f.failed(Status::INVALID_MESH) ||
+                     f.failed(Status::NON_FINITE_COORDINATES) || f.failed(Status::DEGENERATE_FACES) ||
+                     f.failed(Status::NOT_CONNECTED) || f.failed(Status::CLOSED_SURFACE) ||
+                     f.failed(Status::POSITIVE_GENUS) || f.failed(Status::INVALID_PARAMETER));
+}
+
+// Reflex corners (n = -1), every loop cornered: the analysis again with concave corners allowed,
+// and the target graph becomes a metric tree, or a graph with cycles for several cornered loops
+// (the paper's star cannot give reflex corners their three quads); other concave
+// configurations stay refused, the message saying what is not supported.
+template <typename TriangleMesh, typename NamedParameters>
+void ep_take_reflex_corners(const TriangleMesh& tm, const NamedParameters& pnp, Foliation_quad_mesh_result<TriangleMesh>& r)
+{
+  std::string unsupported;
+  if(ep_reflex_corners_supported(r.feasibility, unsupported)) {
+    r.feasibility = analyze_corner_preserving_feasibility(tm, parameters::allow_concave_corners(pnp, true));
+    r.reflex_corners = r.feasibility.ok();
+  } else if((r.feasibility.status == Status::CONCAVE_CORNERS || r.feasibility.status == Status::SEVERAL_CORNERED_LOOPS) &&
+            !unsupported.empty()) {
+    r.feasibility.message += "; " + unsupported;
+  }
+}
+
+// The taggings of the first round: the forced one, or both alternating taggings (with reflex
+// corners, one bit per cornered loop: every one of the 2^k).
+template <typename TriangleMesh, typename NamedParameters>
+std::vector<int> ep_taggings(const Foliation_quad_mesh_result<TriangleMesh>& r, const NamedParameters& np)
+{
+  if(r.tagging_forced)
+    return {int(parameters::choose_parameter(parameters::get_parameter(np, fqm_np::tagging), 0))};
+  std::vector<int> taggings = {0, 1};
+  if(r.reflex_corners)
+    for(int t = 2; t < (1 << r.feasibility.number_of_cornered_loops); ++t) taggings.push_back(t);
+  return taggings;
+}
+
+// The message of a corner-preserving quad mesh made: its counts, and the corners that lack their quads.
+template <typename TriangleMesh>
+std::string ep_corner_message(const Foliation_quad_mesh_result<TriangleMesh>& r)
+{
+  std::ostringstream msg;
+  msg << "corner-preserving foliation quad mesh (tagging " << r.tagging << "): " << r.number_of_quads << " quads, "
+      << r.number_of_singularities << " singularities, " << r.corners.size() << " corner(s)";
+  if(r.reflex_corners)
+    msg << " of which " << r.feasibility.number_of_concave_corners << " reflex (target: a metric "
+        << (r.feasibility.number_of_cornered_loops > 1 ? "graph with cycles)" : "tree)");
+  if(!r.all_corners_preserved) {
+    const auto lost = std::count_if(r.corners.begin(), r.corners.end(), [](const Corner_outcome& c) { return !c.preserved; });
+    msg << ", " << lost << " of them without their 2 - n quads";
+  }
+  return msg.str();
+}
+
 // The body of CGAL::foliation_quad_mesh(), with its visitor already taken from `np` (the corner
 // entry point, on an input without corners, calls it with its own visitor).
 template <typename TriangleMesh, typename QuadMesh, typename NamedParameters, typename NamedParametersOut,
@@ -1672,38 +1805,27 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
 {
   namespace FQM = Foliation_quad_meshing;
   typedef FQM::Stage Stage;
-  const auto t0 = std::chrono::steady_clock::now();
   FQM::Foliation_quad_mesh_result<TriangleMesh> r;
   r.method = FQM::Method::PLAIN;
-
-  if(!FQM::internal::ep_vertex_sizing_map_usable(tm, np, r)) {
-    r.timings.total = FQM::internal::seconds_since(t0);
-    return r;
-  }
+  if(!FQM::internal::ep_vertex_sizing_map_usable(tm, np, r)) return r;
 
   // Every stage sees the points scaled by a power of two into the unit range (exact).
   double scale = 1;
   const auto pnp = FQM::internal::with_normalised_points(tm, np, scale);
 
   // Step 2 (there is no step 1: no corners): the topology, Q = 2 chi, and the conditions.
-  vis.stage_started(Stage::FEASIBILITY, -1);
-  r.feasibility = FQM::analyze_plain_foliation_feasibility(tm, pnp);
-  r.timings.feasibility = FQM::internal::seconds_since(t0);
-  vis.stage_finished(Stage::FEASIBILITY, -1, r.timings.feasibility);
+  r.feasibility =
+    FQM::internal::ep_stage(vis, Stage::FEASIBILITY, -1, [&] { return FQM::analyze_plain_foliation_feasibility(tm, pnp); });
   if(!r.feasibility.ok()) {
     r.status = r.feasibility.status;
     r.message = r.feasibility.message;
-    r.timings.total = FQM::internal::seconds_since(t0);
     return r;
   }
   // the vertex_sizing_map, if any, as the sizing field from here on (its tree built once)
   const auto snp = FQM::internal::with_vertex_sizing_field(tm, pnp, scale);
   const FQM::internal::Ep_input input = FQM::internal::ep_input(tm, scale, snp);
   double estimate = 0; // the memory of one run
-  if(!FQM::internal::ep_check_size(tm, input, snp, r, &estimate)) {
-    r.timings.total = FQM::internal::seconds_since(t0);
-    return r;
-  }
+  if(!FQM::internal::ep_check_size(tm, input, snp, r, &estimate)) return r;
   // one AABB tree of the input for every smoothing pass and quality check of the run
   // (internal/shared_input_surface.h; counted in the total only)
   const FQM::internal::Shared_input_surface<TriangleMesh, std::decay_t<decltype(snp)> > surface(tm, snp);
@@ -1733,12 +1855,8 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
   };
   // (the automatic candidate's thread is the only one that calls `vis` while both run)
   auto automatic_run = [&] {
-    if(mode == FQM::internal::Ep_weights::AUTOMATIC) {
-      // the search times itself: its `time` is what the timings record
-      vis.stage_started(Stage::STAR_WEIGHTS, -1);
-      w = FQM::choose_star_weights(domain, snp);
-      vis.stage_finished(Stage::STAR_WEIGHTS, -1, w.time);
-    }
+    if(mode == FQM::internal::Ep_weights::AUTOMATIC)
+      w = FQM::internal::ep_stage(vis, Stage::STAR_WEIGHTS, -1, [&] { return FQM::choose_star_weights(domain, snp); });
     run_steps(mode, &w, runs[0], vis);
   };
   // the search kept equal weights: the equal-weight candidate would be the same
@@ -1754,8 +1872,10 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
     else recorded.replay(vis);
   } else {
     automatic_run();
-    if(runs.size() == 2 && search_kept_equal_weights()) runs.pop_back();
-    else if(runs.size() == 2) run_steps(FQM::internal::Ep_weights::EQUAL, nullptr, runs[1], vis);
+    if(runs.size() == 2) {
+      if(search_kept_equal_weights()) runs.pop_back();
+      else run_steps(FQM::internal::Ep_weights::EQUAL, nullptr, runs[1], vis);
+    }
   }
   for(const auto& run : runs) r.tagging_candidates.push_back(run.candidate);
   const std::size_t kept = FQM::internal::ep_pick(runs, FQM::internal::ep_ranking(np), r.tagging_reason);
@@ -1766,7 +1886,6 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
         << " singularities, " << r.zero_orders.size() << " zero(s)";
     r.message = msg.str();
   }
-  r.timings.total = FQM::internal::seconds_since(t0);
   return r;
 }
 } // namespace internal
@@ -1811,7 +1930,7 @@ Foliation_quad_mesh_result<TriangleMesh> ep_foliation_quad_mesh(const TriangleMe
      boundary loops, the equal-weight configuration runs on a second thread while the first
      searches the weights and runs the automatic configuration, and is dropped if the search chose
      equal weights: the output, and the visitor's calls, are those of `parallel_taggings(false)`,
-     except for the timings (see the user manual, \ref sec_FQM_parallel);
+     except for their seconds (see the user manual, \ref sec_FQM_parallel);
      the `visitor` sees the feasibility analysis, the weight search and, for each configuration,
      steps 4 to 7, the smoothing and the evaluations, all with tagging `-1`
   \param np_out the named parameters of `quad_mesh`, as for `CGAL::corner_preserving_foliation_quad_mesh()`
@@ -2058,7 +2177,7 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
     \cgalParamNEnd
     \cgalParamNBegin{visitor}
       \cgalParamDescription{called at the start and the end of every stage (`Foliation_quad_meshing::Stage`), with
-        the seconds that go into `Foliation_quad_mesh_result::timings` or the candidate's, and once per entry of
+        the seconds it took (`Foliation_quad_meshing::Foliation_quad_mesh_stage_timer` adds them up), and once per entry of
         `Foliation_quad_mesh_result::tagging_candidates` when it has run (see below); it does not change the
         output. Set with `Foliation_quad_meshing::parameters::visitor()` (the member `.visitor()` of \cgal's own
         packs sets another tag, which is ignored). The pack holds a copy: the entry point copies it once
@@ -2077,9 +2196,9 @@ foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mesh,
       \cgalParamDescription{if `true`, the configurations of each round (the taggings, then, if any, those with
         equal weights) run at once on their own threads: at most `std::thread::hardware_concurrency()`, and at
         most `memory_limit` divided by one run's memory estimate (sequentially if that is below `2`). The output
-        (the mesh, the configuration kept, every field of the result) is the same as with `false` except for
-        the timings, each the wall clock of its stage in its thread (their sums over the configurations can
-        then exceed `total`). Only for `CGAL::Surface_mesh` and `CGAL::Polyhedron_3` inputs (the threads share
+        (the mesh, the configuration kept, every field of the result) is the same as with `false`; the
+        visitor's seconds are each the wall clock of its stage in its thread (their sums over the configurations can
+        then exceed the call's). Only for `CGAL::Surface_mesh` and `CGAL::Polyhedron_3` inputs (the threads share
         `tm`, which they only read); other mesh types always run sequentially. The `visitor` is then called
         from the threads, one call at a time (see
         `FoliationQuadMeshVisitor`), `candidate_ranking` may be called from several threads at once, and the
@@ -2132,20 +2251,13 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
 {
   namespace FQM = Foliation_quad_meshing;
   FQM::internal::ep_check_output_maps_not_in_input<NamedParameters>();
-  using FQM::internal::seconds_since;
-  typedef FQM::Stage Stage;
-  const auto t0 = std::chrono::steady_clock::now();
   FQM::Foliation_quad_mesh_result<TriangleMesh> r;
   r.method = FQM::Method::CORNER_PRESERVING;
   // one copy of the visitor per call (or the user's own object, through a std::reference_wrapper)
   auto visitor = FQM::parameters::choose_parameter(FQM::parameters::get_parameter(np, FQM::fqm_np::visitor),
                                                    FQM::Default_foliation_quad_mesh_visitor());
   auto& vis = FQM::internal::ep_visitor_ref(visitor);
-
-  if(!FQM::internal::ep_vertex_sizing_map_usable(tm, np, r)) {
-    r.timings.total = seconds_since(t0);
-    return r;
-  }
+  if(!FQM::internal::ep_vertex_sizing_map_usable(tm, np, r)) return r;
 
   // Every stage sees the points scaled by a power of two into the unit range (exact).
   double scale = 1;
@@ -2153,42 +2265,20 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
 
   // Steps 1 and 2: the corner classes (curvature thresholds or the user's map), Q, and every
   // condition of the method; the analysis checks the mesh before classifying its corners.
-  vis.stage_started(Stage::FEASIBILITY, -1);
-  r.feasibility = FQM::analyze_corner_preserving_feasibility(tm, pnp);
-  r.timings.feasibility = seconds_since(t0);
-  vis.stage_finished(Stage::FEASIBILITY, -1, r.timings.feasibility);
-
+  r.feasibility = FQM::internal::ep_stage(vis, FQM::Stage::FEASIBILITY, -1,
+                                          [&] { return FQM::analyze_corner_preserving_feasibility(tm, pnp); });
   // No corner at all: nothing to preserve, so the plain method runs (documented above).
-  const bool structurally_sound =
-    r.feasibility.ok() || !(r.feasibility.failed(FQM::Status::NOT_TRIANGLE_MESH) || r.feasibility.failed(FQM::Status::INVALID_MESH) ||
-                            r.feasibility.failed(FQM::Status::NON_FINITE_COORDINATES) ||
-                            r.feasibility.failed(FQM::Status::DEGENERATE_FACES) ||
-                            r.feasibility.failed(FQM::Status::NOT_CONNECTED) ||
-                            r.feasibility.failed(FQM::Status::CLOSED_SURFACE) ||
-                            r.feasibility.failed(FQM::Status::POSITIVE_GENUS) ||
-                            r.feasibility.failed(FQM::Status::INVALID_PARAMETER));
-  if(structurally_sound && r.feasibility.number_of_convex_corners + r.feasibility.number_of_concave_corners == 0) {
+  if(FQM::internal::ep_structurally_sound(r.feasibility) &&
+     r.feasibility.number_of_convex_corners + r.feasibility.number_of_concave_corners == 0) {
     FQM::Foliation_quad_mesh_result<TriangleMesh> p = FQM::internal::ep_foliation_quad_mesh(tm, quad_mesh, np, np_out, vis);
     p.ran_plain_method_without_corners = true;
     p.message = "no corners: the plain method was run; " + p.message;
-    p.timings.total = seconds_since(t0);
     return p;
   }
-  // Reflex corners (n = -1), every loop cornered: the target graph is a metric tree, or a graph
-  // with cycles for several cornered loops (the paper's star cannot give reflex corners their
-  // three quads); other concave configurations stay refused.
-  std::string unsupported;
-  if(FQM::internal::ep_reflex_corners_supported(r.feasibility, unsupported)) {
-    r.feasibility = FQM::analyze_corner_preserving_feasibility(tm, FQM::parameters::allow_concave_corners(pnp, true));
-    r.reflex_corners = r.feasibility.ok();
-  } else if((r.feasibility.status == FQM::Status::CONCAVE_CORNERS ||
-              r.feasibility.status == FQM::Status::SEVERAL_CORNERED_LOOPS) && !unsupported.empty()) {
-    r.feasibility.message += "; " + unsupported;
-  }
+  FQM::internal::ep_take_reflex_corners(tm, pnp, r);
   if(!r.feasibility.ok()) {
     r.status = r.feasibility.status;
     r.message = r.feasibility.message;
-    r.timings.total = seconds_since(t0);
     return r;
   }
   // the vertex_sizing_map, if any, as the sizing field from here on (its tree built once, after
@@ -2196,27 +2286,17 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   const auto snp = FQM::internal::with_vertex_sizing_field(tm, pnp, scale);
   const FQM::internal::Ep_input input = FQM::internal::ep_input(tm, scale, snp);
   double estimate = 0; // the memory of one run
-  if(!FQM::internal::ep_check_size(tm, input, snp, r, &estimate)) {
-    r.timings.total = seconds_since(t0);
-    return r;
-  }
+  if(!FQM::internal::ep_check_size(tm, input, snp, r, &estimate)) return r;
   // one AABB tree of the input for every smoothing pass and quality check of the run, shared by
-  // the threads (its queries are const; CGAL builds it under a mutex; counted in the total only)
+  // the threads (its queries are const; CGAL builds it under a mutex)
   const FQM::internal::Shared_input_surface<TriangleMesh, std::decay_t<decltype(snp)> > surface(tm, snp);
   const auto qnp = surface.parameters(snp);
 
-  // Steps 3 to 7 for the forced tagging, or for both, with the automatic weights by default;
+  // Steps 3 to 7 for the forced tagging, or for every one, with the automatic weights by default;
   // if no configuration meets the quality bar, with equal weights as well.
   const FQM::internal::Ep_weights mode = FQM::internal::ep_weight_mode(np);
   r.tagging_forced = !FQM::parameters::is_default_parameter<NamedParameters, FQM::fqm_np::tagging_t>::value;
-  std::vector<int> taggings = {0, 1};
-  if(r.reflex_corners) // one alternating tagging per cornered loop
-    for(int t = 2; t < (1 << r.feasibility.number_of_cornered_loops); ++t) taggings.push_back(t);
-  if(r.tagging_forced) {
-    using FQM::parameters::choose_parameter;
-    using FQM::parameters::get_parameter;
-    taggings = {int(choose_parameter(get_parameter(np, FQM::fqm_np::tagging), 0))};
-  }
+  const std::vector<int> taggings = FQM::internal::ep_taggings(r, np);
   // Each round's candidates are independent (each its own cover, maps and meshes; the input and
   // the feasibility report are only read): with parallel_taggings(true) they run concurrently
   // (internal::ep_run_candidates()), each into its preallocated run, so `runs` keeps the
@@ -2251,22 +2331,7 @@ corner_preserving_foliation_quad_mesh(const TriangleMesh& tm, QuadMesh& quad_mes
   r.tagging = runs[kept].candidate.tagging;
   FQM::internal::ep_finish(runs[kept], input, r, quad_mesh, np_out);
   if(r.ok() || r.status == FQM::Status::QUAD_MESH_CHECK_FAILED) FQM::internal::ep_corner_outcomes(tm, quad_mesh, np, np_out, r);
-  if(r.ok()) {
-    std::ostringstream msg;
-    msg << "corner-preserving foliation quad mesh (tagging " << r.tagging << "): " << r.number_of_quads << " quads, "
-        << r.number_of_singularities << " singularities, " << r.corners.size() << " corner(s)";
-    if(r.reflex_corners)
-      msg << " of which " << r.feasibility.number_of_concave_corners << " reflex (target: a metric "
-          << (r.feasibility.number_of_cornered_loops > 1 ? "graph with cycles)" : "tree)");
-    if(!r.all_corners_preserved) {
-      std::size_t lost = 0;
-      for(const auto& c : r.corners)
-        if(!c.preserved) ++lost;
-      msg << ", " << lost << " of them without their 2 - n quads";
-    }
-    r.message = msg.str();
-  }
-  r.timings.total = seconds_since(t0);
+  if(r.ok()) r.message = FQM::internal::ep_corner_message(r);
   return r;
 }
 

@@ -100,8 +100,8 @@ void check_accepted(const std::string& name, const Mesh& tm, const Mesh& quads,
   const double hd = hausdorff(tm, quads);
   std::ostringstream row;
   row << "ROW | " << name << " | " << (r.method == FQM::Method::PLAIN ? "plain" : "corner t" + std::to_string(r.tagging))
-      << " | " << r.number_of_quads << " | " << r.number_of_singularities << " | " << r.min_scaled_jacobian << " | "
-      << r.mean_scaled_jacobian << " | " << r.max_aspect_ratio << " | " << hd << " | " << r.timings.total << " | "
+      << " | " << r.number_of_quads << " | " << r.number_of_singularities << " | " << r.quality.min_scaled_jacobian << " | "
+      << r.quality.mean_scaled_jacobian << " | " << r.quality.max_aspect_ratio << " | " << hd << " | "
       << r.tagging_reason;
   BOOST_TEST_MESSAGE(row.str());
 }
@@ -235,8 +235,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(cylinder_patches, Mesh, fqm_test::Mesh_types)
     Mesh quads;
     const auto r = corner_and_check("rectangle, cylinder", m, quads);
     BOOST_CHECK_EQUAL(r.number_of_singularities, 0u);
-    BOOST_CHECK_GT(r.min_scaled_jacobian, 0.95);
-    BOOST_CHECK_LT(r.max_aspect_ratio, 1.3);
+    BOOST_CHECK_GT(r.quality.min_scaled_jacobian, 0.95);
+    BOOST_CHECK_LT(r.quality.max_aspect_ratio, 1.3);
   }
   for(const auto& in : std::vector<std::pair<std::string, fqm_test::Soup> >{{"one hole, cylinder", fqm_test::mapped(one_hole(), bend)},
                                                                           {"two holes, cylinder", fqm_test::mapped(two_holes(), bend)}}) {
@@ -334,14 +334,14 @@ BOOST_AUTO_TEST_CASE(three_peaks_default_size)
   BOOST_CHECK_GE(refinements, 1u);
   BOOST_CHECK_GT(r.number_of_quads, 168u);
   // the result meets the quality bar (min scaled Jacobian >= 0.3, max aspect ratio <= 4)
-  BOOST_CHECK_GE(r.min_scaled_jacobian, 0.3);
-  BOOST_CHECK_LE(r.max_aspect_ratio, 4.);
+  BOOST_CHECK_GE(r.quality.min_scaled_jacobian, 0.3);
+  BOOST_CHECK_LE(r.quality.max_aspect_ratio, 4.);
   Surface_mesh smoothed;
   const auto s = corner_and_check("three_peaks.off, corner, default size, smoothed", m, smoothed);
   BOOST_CHECK(s.smoothing.ran);
-  BOOST_CHECK_GE(s.min_scaled_jacobian, 0.3); // the quality bar
-  BOOST_CHECK_LE(s.max_aspect_ratio, 4.);
-  BOOST_CHECK_GE(s.min_scaled_jacobian, std::min(s.smoothing.min_scaled_jacobian_before, 0.9) - 1e-12);
+  BOOST_CHECK_GE(s.quality.min_scaled_jacobian, 0.3); // the quality bar
+  BOOST_CHECK_LE(s.quality.max_aspect_ratio, 4.);
+  BOOST_CHECK_GE(s.quality.min_scaled_jacobian, std::min(s.smoothing.min_scaled_jacobian_before, 0.9) - 1e-12);
   BOOST_CHECK_LT(s.number_of_quads, r.number_of_quads);
 
   // At the explicit coarse size the mesh has inverted quad corners: the output contract makes
@@ -487,8 +487,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(concave_corners_opt_in, Mesh, fqm_test::Mesh_types
   // a reflex corner in one quad makes that quad non-convex (angle 3 pi/2 there, scaled Jacobian -1):
   // the only quad corners allowed to be inverted are those at unpreserved concave corners
   BOOST_CHECK_LE(r.quality.inverted_corners, concave);
-  BOOST_TEST_MESSAGE("L-shape (allow concave): " << r.message << "; min SJ " << r.min_scaled_jacobian << ", max aspect "
-                                                 << r.max_aspect_ratio);
+  BOOST_TEST_MESSAGE("L-shape (allow concave): " << r.message << "; min SJ " << r.quality.min_scaled_jacobian << ", max aspect "
+                                                 << r.quality.max_aspect_ratio);
 }
 
 // The ranking's documented trade: a candidate with every quad within the shape targets (min SJ
@@ -762,20 +762,20 @@ BOOST_AUTO_TEST_CASE(smoothing_is_on_by_default)
                         q_on.number_of_vertices());
       BOOST_CHECK_LE(on.quality.max_distance_to_surface, 1e-9);
       // the report's measures: before = the unsmoothed mesh's, after = the result's
-      BOOST_CHECK_CLOSE(s.min_scaled_jacobian_before, off.min_scaled_jacobian, 1e-7);
-      BOOST_CHECK_CLOSE(s.mean_scaled_jacobian_before, off.mean_scaled_jacobian, 1e-7);
-      BOOST_CHECK_CLOSE(s.max_aspect_ratio_before, off.max_aspect_ratio, 1e-7);
+      BOOST_CHECK_CLOSE(s.min_scaled_jacobian_before, off.quality.min_scaled_jacobian, 1e-7);
+      BOOST_CHECK_CLOSE(s.mean_scaled_jacobian_before, off.quality.mean_scaled_jacobian, 1e-7);
+      BOOST_CHECK_CLOSE(s.max_aspect_ratio_before, off.quality.max_aspect_ratio, 1e-7);
       BOOST_CHECK_CLOSE(s.edge_length_variation_before, off.edge_length_variation, 1e-7);
-      BOOST_CHECK_CLOSE(s.min_scaled_jacobian_after, on.min_scaled_jacobian, 1e-7);
-      BOOST_CHECK_CLOSE(s.mean_scaled_jacobian_after, on.mean_scaled_jacobian, 1e-7);
-      BOOST_CHECK_CLOSE(s.max_aspect_ratio_after, on.max_aspect_ratio, 1e-7);
+      BOOST_CHECK_CLOSE(s.min_scaled_jacobian_after, on.quality.min_scaled_jacobian, 1e-7);
+      BOOST_CHECK_CLOSE(s.mean_scaled_jacobian_after, on.quality.mean_scaled_jacobian, 1e-7);
+      BOOST_CHECK_CLOSE(s.max_aspect_ratio_after, on.quality.max_aspect_ratio, 1e-7);
       BOOST_CHECK_CLOSE(s.edge_length_variation_after, on.edge_length_variation, 1e-7);
       // the acceptance rule, and the effect it is there for
-      BOOST_CHECK_GE(on.min_scaled_jacobian, std::min(off.min_scaled_jacobian, 0.9) - 1e-12);
+      BOOST_CHECK_GE(on.quality.min_scaled_jacobian, std::min(off.quality.min_scaled_jacobian, 0.9) - 1e-12);
       BOOST_CHECK_LT(on.edge_length_variation, off.edge_length_variation);
       BOOST_TEST_MESSAGE(name << ": edge CV " << off.edge_length_variation << " -> " << on.edge_length_variation
-                              << ", min SJ " << off.min_scaled_jacobian << " -> " << on.min_scaled_jacobian
-                              << ", max aspect " << off.max_aspect_ratio << " -> " << on.max_aspect_ratio);
+                              << ", min SJ " << off.quality.min_scaled_jacobian << " -> " << on.quality.min_scaled_jacobian
+                              << ", max aspect " << off.quality.max_aspect_ratio << " -> " << on.quality.max_aspect_ratio);
     }
 }
 
@@ -832,7 +832,7 @@ void check_contract(const std::string& name, const Mesh& tm, const Mesh& quads, 
   if(r.ok()) {
     const FQM::Quad_mesh_quality q = FQM::evaluate_quad_mesh_quality(quads, tm, r.method);
     BOOST_CHECK_MESSAGE(q.satisfies_output_contract(), name << ": OK but the checker says: " << q.failed_checks());
-    BOOST_CHECK(std::isfinite(r.min_scaled_jacobian) && r.min_scaled_jacobian > 0);
+    BOOST_CHECK(std::isfinite(r.quality.min_scaled_jacobian) && r.quality.min_scaled_jacobian > 0);
   } else if(r.status == Status::QUAD_MESH_CHECK_FAILED) {
     BOOST_CHECK_MESSAGE(!r.quality.satisfies_output_contract(), name);
     BOOST_CHECK(!r.quality.failed_checks().empty());
@@ -1001,13 +1001,14 @@ BOOST_AUTO_TEST_CASE(exact_constructions_kernel)
   BOOST_CHECK_EQUAL(er.number_of_singularities, r.number_of_singularities);
   BOOST_CHECK(er.quality.satisfies_output_contract());
   BOOST_CHECK_LT(std::abs(double(er.number_of_quads) - double(r.number_of_quads)), 0.1 * double(r.number_of_quads));
-  BOOST_CHECK_GT(er.min_scaled_jacobian, 0.8);
+  BOOST_CHECK_GT(er.quality.min_scaled_jacobian, 0.8);
 }
 #endif // FQM_NO_EXACT_KERNEL_TEST
 
 namespace {
 
-// A visitor that records every call (passed with std::ref, so the test's object sees them).
+// A visitor that records every call (passed with std::ref, so the test's object sees them), and
+// passes it on to the package's stage timer, whose sums check_visits() recomputes from the calls.
 struct Recording_visitor
 {
   struct Event
@@ -1020,12 +1021,22 @@ struct Recording_visitor
   std::vector<Event> events;
   std::vector<FQM::Tagging_candidate> candidates;
   std::vector<std::size_t> candidate_ends; // events.size() at each candidate_finished()
-  void stage_started(FQM::Stage s, int t) { events.push_back({true, s, t, 0.}); }
-  void stage_finished(FQM::Stage s, int t, double seconds) { events.push_back({false, s, t, seconds}); }
+  FQM::Foliation_quad_mesh_stage_timer timer;
+  void stage_started(FQM::Stage s, int t)
+  {
+    events.push_back({true, s, t, 0.});
+    timer.stage_started(s, t);
+  }
+  void stage_finished(FQM::Stage s, int t, double seconds)
+  {
+    events.push_back({false, s, t, seconds});
+    timer.stage_finished(s, t, seconds);
+  }
   void candidate_finished(const FQM::Tagging_candidate& c)
   {
     candidates.push_back(c);
     candidate_ends.push_back(events.size());
+    timer.candidate_finished(c);
   }
 };
 
@@ -1047,12 +1058,12 @@ double stage_seconds(const FQM::Foliation_quad_mesh_timings& t, FQM::Stage s)
 
 // The calls a recording visitor received against the result of the run: matched pairs, the
 // feasibility first, each configuration's stages in pipeline order, one candidate_finished()
-// per candidate, and each candidate's timings the sums of its stages' seconds (not with
-// `exact_sums == false`: for reflex corners, retries tried aside are seen but not kept). With
-// `sequential`, the configurations also come one after the other, in the result's order; else
-// (parallel_taggings) those of a round may interleave and end in any order.
+// per candidate, and the stage timer's sums those of the calls' seconds, per candidate (the
+// calls attributed to candidates here by the concept's rule, independently of the timer) and
+// over the call. With `sequential`, the configurations also come one after the other, in the
+// result's order; else (parallel_taggings) those of a round may interleave and end in any order.
 void check_visits(const std::string& name, const Recording_visitor& v, const FQM::Foliation_quad_mesh_result<Surface_mesh>& r,
-                  bool corner, bool sequential, bool exact_sums = true)
+                  bool corner, bool sequential)
 {
   typedef FQM::Stage S;
   const auto& e = v.events;
@@ -1067,8 +1078,8 @@ void check_visits(const std::string& name, const Recording_visitor& v, const FQM
   for(std::size_t i = 0; i < e.size(); i += 2)
     if(sequential || i == 0) matched(i, i + 1);
   BOOST_CHECK(e[0].stage == S::FEASIBILITY && e[0].tagging == -1);
-  // the result keeps one value for the feasibility: the very seconds the visitor got
-  BOOST_CHECK_EQUAL(e[1].seconds, r.timings.feasibility);
+  // the timer keeps the very seconds of the feasibility, and none in a candidate
+  BOOST_CHECK_EQUAL(e[1].seconds, v.timer.timings().feasibility);
   for(std::size_t i = 2; i < e.size(); ++i) BOOST_CHECK(e[i].stage != S::FEASIBILITY);
   // the configurations: one call per candidate, the same candidate as the result's. A round
   // tries each tagging once and the rounds follow each other, so the j-th candidate_finished()
@@ -1087,6 +1098,8 @@ void check_visits(const std::string& name, const Recording_visitor& v, const FQM
     in_result[c] = k;
     if(sequential) BOOST_CHECK_EQUAL(k, c);
   }
+  const std::vector<FQM::Foliation_quad_mesh_timings> timed = v.timer.candidate_timings(r.tagging_candidates);
+  BOOST_REQUIRE_EQUAL(timed.size(), n);
   std::vector<std::vector<std::size_t> > calls_of(n);
   for(std::size_t i = 2; i < e.size(); ++i) {
     std::size_t c = 0;
@@ -1113,10 +1126,11 @@ void check_visits(const std::string& name, const Recording_visitor& v, const FQM
       sum[e[i].stage] += e[calls[k + 1]].seconds; // in the order the entry point adds them
       first.emplace(e[i].stage, i);
     }
+    const FQM::Foliation_quad_mesh_timings& t = timed[in_result[c]];
+    BOOST_CHECK_EQUAL(t.feasibility, 0.);
     for(S s : {S::COVER, S::STAR_WEIGHTS, S::STAR_GRAPH, S::HARMONIC_MAP, S::FOLIATION, S::QUAD_EXTRACTION, S::SMOOTHING, S::QUALITY})
-      BOOST_CHECK_MESSAGE(!exact_sums || sum[s] == stage_seconds(b.timings, s),
-                          name << ", candidate " << c << ", " << FQM::stage_name(s) << ": visitor " << sum[s] << " s, timings "
-                               << stage_seconds(b.timings, s) << " s");
+      BOOST_CHECK_MESSAGE(sum[s] == stage_seconds(t, s), name << ", candidate " << c << ", " << FQM::stage_name(s)
+                                                               << ": visitor " << sum[s] << " s, timer " << stage_seconds(t, s) << " s");
     // pipeline order: each stage's first call after those of the stages before it
     std::size_t last = 0;
     for(S s : {S::COVER, S::STAR_WEIGHTS, S::STAR_GRAPH, S::HARMONIC_MAP, S::FOLIATION, S::QUAD_EXTRACTION, S::QUALITY}) {
@@ -1131,14 +1145,19 @@ void check_visits(const std::string& name, const Recording_visitor& v, const FQM
     }
   }
   BOOST_CHECK_EQUAL(v.candidate_ends.back(), e.size()); // nothing runs after the last candidate
-  // the result's totals over every candidate
-  for(S s : {S::STAR_WEIGHTS, S::SMOOTHING, S::QUALITY}) {
-    if(!exact_sums) break;
+  // the timer's sums over the call, and its wall clock, which covers every stage (in parallel,
+  // at least the longest)
+  double longest = 0;
+  for(S s : {S::COVER, S::STAR_WEIGHTS, S::STAR_GRAPH, S::HARMONIC_MAP, S::FOLIATION, S::QUAD_EXTRACTION, S::SMOOTHING, S::QUALITY}) {
     double total = 0;
     for(std::size_t i = 0; i < e.size(); ++i)
-      if(!e[i].started && e[i].stage == s) total += e[i].seconds;
-    BOOST_CHECK_LE(std::abs(total - stage_seconds(r.timings, s)), 1e-12 * (1 + total));
+      if(!e[i].started && e[i].stage == s) {
+        total += e[i].seconds;
+        longest = (std::max)(longest, e[i].seconds);
+      }
+    BOOST_CHECK_LE(std::abs(total - stage_seconds(v.timer.timings(), s)), 1e-12 * (1 + total));
   }
+  BOOST_CHECK_GE(v.timer.timings().total, (std::max)(longest, e[1].seconds));
   std::set<int> taggings;
   for(const auto& x : e) taggings.insert(x.tagging);
   if(corner) BOOST_CHECK(taggings.count(0) && taggings.count(1));
@@ -1186,7 +1205,7 @@ BOOST_AUTO_TEST_CASE(visitor_sees_every_stage)
     Surface_mesh out;
     const auto r = CGAL::corner_preserving_foliation_quad_mesh(l, out, FQMP::parallel_taggings(FQMP::visitor(std::ref(v)), parallel));
     BOOST_REQUIRE_MESSAGE(r.ok() && r.reflex_corners, r.message);
-    check_visits(parallel ? "reflex" : "reflex, sequential", v, r, true, !parallel, false);
+    check_visits(parallel ? "reflex" : "reflex, sequential", v, r, true, !parallel);
     for(const auto& x : v.events) BOOST_CHECK(x.stage != FQM::Stage::STAR_GRAPH);
   }
   // no corners: the corner entry point's feasibility, then the plain method's calls
@@ -1236,7 +1255,7 @@ void check_same_run(const std::string& name, const Result& rp, const Result& rs,
   BOOST_CHECK_EQUAL(rp.number_of_quads, rs.number_of_quads);
   BOOST_CHECK(rp.star_weights == rs.star_weights);
   BOOST_CHECK(rp.cylinder_heights == rs.cylinder_heights);
-  BOOST_CHECK_EQUAL(rp.min_scaled_jacobian, rs.min_scaled_jacobian);
+  BOOST_CHECK_EQUAL(rp.quality.min_scaled_jacobian, rs.quality.min_scaled_jacobian);
   BOOST_REQUIRE_EQUAL(rp.tagging_candidates.size(), rs.tagging_candidates.size());
   for(std::size_t i = 0; i < rp.tagging_candidates.size(); ++i) {
     const FQM::Tagging_candidate &p = rp.tagging_candidates[i], &s = rs.tagging_candidates[i];
@@ -1285,13 +1304,15 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(parallel_taggings_give_the_sequential_output, Mesh
   for(const auto& input : inputs) {
     const Mesh m = fqm_test::to_mesh<Mesh>(input.second);
     Mesh a, b;
-    const auto rp = CGAL::corner_preserving_foliation_quad_mesh(m, a);
-    const auto rs = CGAL::corner_preserving_foliation_quad_mesh(m, b, FQMP::parallel_taggings(false));
+    FQM::Foliation_quad_mesh_stage_timer tp, ts;
+    const auto rp = CGAL::corner_preserving_foliation_quad_mesh(m, a, FQMP::visitor(std::ref(tp)));
+    const auto rs =
+      CGAL::corner_preserving_foliation_quad_mesh(m, b, FQMP::parallel_taggings(FQMP::visitor(std::ref(ts)), false));
     BOOST_REQUIRE_MESSAGE(rp.ok() && rs.ok(), input.first << ": " << rp.message << " / " << rs.message);
     BOOST_CHECK_GE(rp.tagging_candidates.size(), input.first == "one hole" ? 2u : 4u);
     check_same_run(input.first, rp, rs, a, b);
-    BOOST_TEST_MESSAGE(input.first << ": " << rp.tagging_candidates.size() << " candidates, " << rp.timings.total
-                                   << " s at once, " << rs.timings.total << " s one after the other");
+    BOOST_TEST_MESSAGE(input.first << ": " << rp.tagging_candidates.size() << " candidates, " << tp.timings().total
+                                   << " s at once, " << ts.timings().total << " s one after the other");
   }
   // the plain method with three boundary loops: the equal-weight candidate alongside the search
   // and the automatic candidate, against the two one after the other
@@ -1299,12 +1320,13 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(parallel_taggings_give_the_sequential_output, Mesh
                            std::make_pair(std::string("two holes, saddle"), two_holes_on_saddle())}) {
     const Mesh m = fqm_test::to_mesh<Mesh>(input.second);
     Mesh a, b;
-    const auto rp = CGAL::foliation_quad_mesh(m, a);
-    const auto rs = CGAL::foliation_quad_mesh(m, b, FQMP::parallel_taggings(false));
+    FQM::Foliation_quad_mesh_stage_timer tp, ts;
+    const auto rp = CGAL::foliation_quad_mesh(m, a, FQMP::visitor(std::ref(tp)));
+    const auto rs = CGAL::foliation_quad_mesh(m, b, FQMP::parallel_taggings(FQMP::visitor(std::ref(ts)), false));
     BOOST_REQUIRE_MESSAGE(rp.ok() && rs.ok(), input.first << ": " << rp.message << " / " << rs.message);
     BOOST_CHECK_EQUAL(rp.tagging_candidates.size(), 2u);
     check_same_run(input.first + ", plain", rp, rs, a, b);
-    BOOST_TEST_MESSAGE(input.first << ", plain: " << rp.timings.total << " s at once, " << rs.timings.total
+    BOOST_TEST_MESSAGE(input.first << ", plain: " << tp.timings().total << " s at once, " << ts.timings().total
                                    << " s one after the other");
   }
 }

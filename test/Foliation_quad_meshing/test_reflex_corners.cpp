@@ -687,10 +687,10 @@ template <typename Result, typename Mesh>
 void print_row(const std::string& label, const Result& r, const Mesh& quads)
 {
   BOOST_TEST_MESSAGE("ROW | " << label << " | tagging " << r.tagging << " | " << r.number_of_quads << " quads | "
-                     << r.number_of_singularities << " singular | min SJ " << r.min_scaled_jacobian << " | mean SJ "
-                     << r.mean_scaled_jacobian << " | edge CV " << FQM::edge_length_variation(quads) << " | max aspect "
-                     << r.max_aspect_ratio << " | |c1| " << r.tree_harmonic_map.initial_max_abs_c1 << " -> "
-                     << r.tree_harmonic_map.max_abs_c1 << " | " << r.timings.total << " s | " << r.target_graph);
+                     << r.number_of_singularities << " singular | min SJ " << r.quality.min_scaled_jacobian << " | mean SJ "
+                     << r.quality.mean_scaled_jacobian << " | edge CV " << FQM::edge_length_variation(quads) << " | max aspect "
+                     << r.quality.max_aspect_ratio << " | |c1| " << r.tree_harmonic_map.initial_max_abs_c1 << " -> "
+                     << r.tree_harmonic_map.max_abs_c1 << " | " << r.target_graph);
 }
 
 // Every reflex corner of an entry point's result has its 3 quads, and there are as many as the shape has.
@@ -728,8 +728,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_gives_exact_grids, Mesh, fqm_test::Mes
       BOOST_CHECK(r.all_corners_preserved);
       check_reflex_corners(r, shape);
       BOOST_CHECK_LE(r.tree_harmonic_map.max_abs_c1, 1e-9);
-      BOOST_CHECK_GT(r.min_scaled_jacobian, 0.999);
-      BOOST_CHECK_LT(r.max_aspect_ratio, R > 0 ? 1.002 : 1.001); // bent: chords of arcs across, straight along
+      BOOST_CHECK_GT(r.quality.min_scaled_jacobian, 0.999);
+      BOOST_CHECK_LT(r.quality.max_aspect_ratio, R > 0 ? 1.002 : 1.001); // bent: chords of arcs across, straight along
       const auto q = FQM::evaluate_quad_mesh_quality(quads, m, FQM::Method::CORNER_PRESERVING, CGAL::parameters::default_values(),
                                                      FQMP::allow_concave_corners(true));
       BOOST_CHECK_MESSAGE(q.satisfies_output_contract(), label << ": " << q.failed_checks());
@@ -757,16 +757,16 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_on_curved_inputs, Mesh, fqm_test::Mesh
       BOOST_CHECK_MESSAGE(r.ok(), label << ": " << FQM::status_name(r.status) << ": " << r.message);
       if(!r.ok()) continue;
       BOOST_TEST_MESSAGE("ROW | " << label << " | tagging " << r.tagging << " | " << r.number_of_quads << " quads | "
-                         << r.number_of_singularities << " singular | min SJ " << r.min_scaled_jacobian << " | mean SJ "
-                         << r.mean_scaled_jacobian << " | edge CV " << FQM::edge_length_variation(quads) << " | max aspect "
-                         << r.max_aspect_ratio << " | |c1| " << r.tree_harmonic_map.initial_max_abs_c1 << " -> "
-                         << r.tree_harmonic_map.max_abs_c1 << " | " << r.timings.total << " s | " << r.target_graph
+                         << r.number_of_singularities << " singular | min SJ " << r.quality.min_scaled_jacobian << " | mean SJ "
+                         << r.quality.mean_scaled_jacobian << " | edge CV " << FQM::edge_length_variation(quads) << " | max aspect "
+                         << r.quality.max_aspect_ratio << " | |c1| " << r.tree_harmonic_map.initial_max_abs_c1 << " -> "
+                         << r.tree_harmonic_map.max_abs_c1 << " | " << r.target_graph
                          << " | " << r.tree_harmonic_map.message);
       BOOST_CHECK(r.reflex_corners);
       BOOST_CHECK(r.all_corners_preserved);
       BOOST_CHECK_EQUAL(r.number_of_singularities, 0u);
-      BOOST_CHECK_GE(r.min_scaled_jacobian, 0.5);
-      BOOST_CHECK_LE(r.max_aspect_ratio, 4.);
+      BOOST_CHECK_GE(r.quality.min_scaled_jacobian, 0.5);
+      BOOST_CHECK_LE(r.quality.max_aspect_ratio, 4.);
       check_reflex_corners(r, shape);
     }
 }
@@ -944,8 +944,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(entry_point_with_a_round_hole, Mesh, fqm_test::Mes
       // one cornered loop: as many conditions as unknowns, met exactly; with the rectangular hole two
       // more conditions than unknowns (the cover has genus 1, periods not solved): least squares
       BOOST_CHECK_LE(r.tree_harmonic_map.max_abs_c1, shape.other_holes.empty() ? 1e-9 : 0.05);
-      BOOST_CHECK_GE(r.min_scaled_jacobian, 0.5);
-      BOOST_CHECK_LE(r.max_aspect_ratio, 4.);
+      BOOST_CHECK_GE(r.quality.min_scaled_jacobian, 0.5);
+      BOOST_CHECK_LE(r.quality.max_aspect_ratio, 4.);
       const auto q = FQM::evaluate_quad_mesh_quality(quads, m, FQM::Method::CORNER_PRESERVING, CGAL::parameters::default_values(),
                                                      FQMP::allow_concave_corners(true));
       BOOST_CHECK_MESSAGE(q.satisfies_output_contract(), label << ": " << q.failed_checks());
@@ -965,7 +965,13 @@ BOOST_AUTO_TEST_CASE(adopted_second_attempt_alike_on_both_mesh_types)
   fqm_test::Surface_mesh sm, sm_quads;
   fqm_test::Polyhedron ph, ph_quads;
   BOOST_REQUIRE(CGAL::IO::read_polygon_mesh(file, sm) && CGAL::IO::read_polygon_mesh(file, ph));
-  const auto a = CGAL::corner_preserving_foliation_quad_mesh(sm, sm_quads);
+  // (counts the stages run, per tagging)
+  struct Stage_counter : FQM::Default_foliation_quad_mesh_visitor
+  {
+    std::map<std::pair<FQM::Stage, int>, int> runs;
+    void stage_started(FQM::Stage s, int tagging) { ++runs[{s, tagging}]; }
+  } stages;
+  const auto a = CGAL::corner_preserving_foliation_quad_mesh(sm, sm_quads, FQMP::visitor(std::ref(stages)));
   const auto b = CGAL::corner_preserving_foliation_quad_mesh(ph, ph_quads);
   BOOST_REQUIRE_MESSAGE(a.ok() && b.ok(), a.message << " / " << b.message);
   BOOST_TEST(a.reflex_corners);
@@ -974,8 +980,8 @@ BOOST_AUTO_TEST_CASE(adopted_second_attempt_alike_on_both_mesh_types)
   BOOST_TEST(b.tree_harmonic_map.message == a.tree_harmonic_map.message);
   BOOST_TEST(b.number_of_quads == a.number_of_quads);
   BOOST_TEST(b.tagging == a.tagging);
-  BOOST_TEST(b.min_scaled_jacobian == a.min_scaled_jacobian);
-  BOOST_TEST(b.max_aspect_ratio == a.max_aspect_ratio);
+  BOOST_TEST(b.quality.min_scaled_jacobian == a.quality.min_scaled_jacobian);
+  BOOST_TEST(b.quality.max_aspect_ratio == a.quality.max_aspect_ratio);
   BOOST_TEST(b.edge_length_variation == a.edge_length_variation);
   BOOST_TEST(b.tree_harmonic_map.hole_leg_lengths == a.tree_harmonic_map.hole_leg_lengths, boost::test_tools::per_element());
   auto sorted_points = [](const auto& q) {
@@ -988,7 +994,7 @@ BOOST_AUTO_TEST_CASE(adopted_second_attempt_alike_on_both_mesh_types)
     return p;
   };
   BOOST_TEST((sorted_points(sm_quads) == sorted_points(ph_quads)));
-  // the seconds of both attempts are counted (step 3 once)
-  BOOST_TEST(a.timings.harmonic_map > 0);
-  BOOST_TEST(a.timings.cover > 0);
+  // both attempts reach the visitor, on one cover
+  BOOST_TEST((stages.runs[{FQM::Stage::HARMONIC_MAP, a.tagging}]) >= 2);
+  BOOST_TEST((stages.runs[{FQM::Stage::COVER, a.tagging}]) == 1);
 }

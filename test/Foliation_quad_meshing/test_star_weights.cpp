@@ -348,16 +348,15 @@ BOOST_AUTO_TEST_CASE(entry_points_even_out_quad_sizes)
     BOOST_REQUIRE_MESSAGE(e.ok(), e.message);
     BOOST_REQUIRE_MESSAGE(a.ok(), a.message);
     const double cv_e = FQM::edge_length_variation(q_equal), cv_a = FQM::edge_length_variation(q_auto);
-    BOOST_TEST_MESSAGE(in.first << ", corner: equal CV " << cv_e << " (" << e.number_of_quads << " quads, " << e.timings.total
-                       << " s); automatic CV " << cv_a << " (" << a.number_of_quads << " quads, " << a.timings.total
-                       << " s); " << a.tagging_reason);
+    BOOST_TEST_MESSAGE(in.first << ", corner: equal CV " << cv_e << " (" << e.number_of_quads << " quads); automatic CV "
+                                << cv_a << " (" << a.number_of_quads << " quads); " << a.tagging_reason);
     BOOST_CHECK(!e.automatic_star_weights);
     BOOST_CHECK(a.automatic_star_weights);
     BOOST_CHECK_CLOSE(a.edge_length_variation, cv_a, 1e-9);
     BOOST_CHECK_LE(cv_a, 0.35);
     BOOST_CHECK_LE(cv_a, cv_e + 1e-12);
-    BOOST_CHECK_GE(a.min_scaled_jacobian, 0.5);
-    BOOST_CHECK_LE(a.max_aspect_ratio, 4.0);
+    BOOST_CHECK_GE(a.quality.min_scaled_jacobian, 0.5);
+    BOOST_CHECK_LE(a.quality.max_aspect_ratio, 4.0);
     BOOST_CHECK(a.quality.is_structurally_valid());
     BOOST_CHECK_EQUAL(faces(q_auto).size(), a.number_of_quads);
     BOOST_CHECK_LE(a.star_weight_objective, a.tagging_candidates[0].equal_weights_objective + 1e-12);
@@ -367,8 +366,7 @@ BOOST_AUTO_TEST_CASE(entry_points_even_out_quad_sizes)
       BOOST_TEST_MESSAGE("  candidate " << FQM::internal::ep_candidate_name(c) << ": CV " << c.edge_length_variation
                          << ", min SJ " << c.quality.min_scaled_jacobian << ", objective " << c.objective << " (equal "
                          << c.equal_weights_objective << "), " << c.number_of_weight_evaluations << " evaluations ("
-                         << c.number_of_weight_maps << " maps), "
-                         << c.timings.star_weights << " s");
+                         << c.number_of_weight_maps << " maps)");
       BOOST_CHECK(c.automatic_weights);
       BOOST_CHECK_GE(c.number_of_weight_evaluations, 1u);
       // the equal-weight map, 4 more of the scan at the default 5 points, one per model
@@ -393,13 +391,16 @@ BOOST_AUTO_TEST_CASE(explicit_weights_are_kept)
   const Surface_mesh p = fqm_test::to_mesh<Surface_mesh>(one_hole());
   Surface_mesh q;
   const std::vector<double> w = {1.0, 1.5, 0.5, 0.5};
-  const auto r = CGAL::corner_preserving_foliation_quad_mesh(p, q, FQMP::boundary_weights(FQMP::tagging(0), w));
+  FQM::Foliation_quad_mesh_stage_timer timer;
+  const auto r = CGAL::corner_preserving_foliation_quad_mesh(
+    p, q, FQMP::visitor(FQMP::boundary_weights(FQMP::tagging(0), w), std::ref(timer)));
   BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
   BOOST_CHECK(!r.automatic_star_weights);
   BOOST_CHECK(r.star_weights == w);
   BOOST_CHECK_EQUAL(r.tagging_candidates.size(), 1u);
   BOOST_CHECK_EQUAL(r.tagging_candidates[0].number_of_weight_evaluations, 0u);
-  BOOST_CHECK_EQUAL(r.timings.star_weights, 0.);
+  BOOST_CHECK_EQUAL(timer.timings().star_weights, 0.); // no search ran
+  BOOST_CHECK_GT(timer.timings().harmonic_map, 0.);
   const auto e = CGAL::corner_preserving_foliation_quad_mesh(p, q, FQMP::automatic_star_weights(false));
   BOOST_REQUIRE(e.ok());
   for(double x : e.star_weights) BOOST_CHECK_EQUAL(x, 1.);
@@ -430,7 +431,7 @@ void check_sizing_field_entry_point(const std::string& name)
   const double ratio_sized = fqm_test::mean_edge_length_in(sized, 2, 3) / fqm_test::mean_edge_length_in(sized, 0, 1);
   BOOST_TEST_MESSAGE(name << ": sizing field, " << rs.number_of_quads << " quads (tagging " << rs.tagging
                           << "), right / left third mean edge " << ratio_sized << " (target_edge_length 0.2: "
-                          << ratio_even << "), min SJ " << rs.min_scaled_jacobian << ", max aspect " << rs.max_aspect_ratio
+                          << ratio_even << "), min SJ " << rs.quality.min_scaled_jacobian << ", max aspect " << rs.quality.max_aspect_ratio
                           << "; with number_of_quads 300: " << rn.number_of_quads);
   BOOST_CHECK(rs.quality.satisfies_output_contract());
   BOOST_CHECK(rs.all_corners_preserved);
@@ -578,8 +579,7 @@ void check_vertex_sizing_map_entry_point(const std::string& name)
   const double ratio_map = fqm_test::mean_edge_length_in(by_map, 2, 3) / fqm_test::mean_edge_length_in(by_map, 0, 1);
   BOOST_TEST_MESSAGE(name << ": vertex_sizing_map, " << rm.number_of_quads << " quads (tagging " << rm.tagging
                           << "), right / left third mean edge " << ratio_map << "; sizing_field: " << rf.number_of_quads
-                          << " quads, ratio " << ratio_field << "; with number_of_quads 300: " << rn.number_of_quads
-                          << "; " << rm.timings.total << " s");
+                          << " quads, ratio " << ratio_field << "; with number_of_quads 300: " << rn.number_of_quads);
   // a linear function interpolated on flat triangles is the function: the callable's behaviour
   BOOST_CHECK(rm.quality.satisfies_output_contract());
   BOOST_CHECK(rm.all_corners_preserved);
@@ -594,16 +594,23 @@ void check_vertex_sizing_map_entry_point(const std::string& name)
   // refused before any work, never a mesh: both kinds of field, a map with target_edge_length,
   // a vertex value that is not a length (named by its vertex index), and interpolated values out
   // of range (the sizing field's own check at the face centroids)
+  // (counts the stages that started)
+  struct Stage_counter : FQM::Default_foliation_quad_mesh_visitor
+  {
+    std::size_t started = 0;
+    void stage_started(FQM::Stage, int) { ++started; }
+  };
   const auto refused = [&](const auto& np, const char* what, const std::string& expected, bool before_any_work) {
     Mesh out, plain_out;
-    const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, out, np);
-    const auto p = CGAL::foliation_quad_mesh(m, plain_out, np);
+    Stage_counter stages;
+    const auto r = CGAL::corner_preserving_foliation_quad_mesh(m, out, FQMP::visitor(np, std::ref(stages)));
+    const auto p = CGAL::foliation_quad_mesh(m, plain_out, FQMP::visitor(np, std::ref(stages)));
     BOOST_TEST_MESSAGE("  refused (" << what << "): " << r.message);
     for(const auto* x : {&r, &p}) {
       BOOST_CHECK_MESSAGE(x->status == FQM::Status::INVALID_PARAMETER, name << ", " << what << ": " << x->message);
       BOOST_CHECK_MESSAGE(x->message.find(expected) != std::string::npos, name << ", " << what << ": " << x->message);
-      if(before_any_work) BOOST_CHECK_EQUAL(x->timings.feasibility, 0.);
     }
+    if(before_any_work) BOOST_CHECK_EQUAL(stages.started, 0u);
     BOOST_CHECK_EQUAL(faces(out).size(), 0u);
     BOOST_CHECK_EQUAL(faces(plain_out).size(), 0u);
   };

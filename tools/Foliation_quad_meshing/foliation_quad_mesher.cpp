@@ -232,7 +232,7 @@ std::string jquality(const FQM::Quad_mesh_quality& q)
   return o.str();
 }
 
-bool write_json(const std::string& file, const Options& opt, const Result& r)
+bool write_json(const std::string& file, const Options& opt, const Result& r, const FQM::Foliation_quad_mesh_timings& t)
 {
   std::ofstream o(file);
   if(!o) return false;
@@ -309,9 +309,7 @@ bool write_json(const std::string& file, const Options& opt, const Result& r)
     << ", \"adjusted_edges\": " << x.number_of_adjusted_edges << ", \"unlocated_points\": " << x.number_of_unlocated_points
     << ", \"max_closure_error\": " << jn(x.max_closure_error) << "},\n";
   o << "  \"quality\": " << jquality(r.quality) << ",\n";
-  o << "  \"quads\": " << r.number_of_quads << ", \"singularities\": " << r.number_of_singularities
-    << ", \"min_scaled_jacobian\": " << jn(r.min_scaled_jacobian) << ", \"mean_scaled_jacobian\": " << jn(r.mean_scaled_jacobian)
-    << ", \"max_aspect_ratio\": " << jn(r.max_aspect_ratio) << ",\n";
+  o << "  \"quads\": " << r.number_of_quads << ", \"singularities\": " << r.number_of_singularities << ",\n";
   o << "  \"corners\": [";
   for(std::size_t i = 0; i < r.corners.size(); ++i) {
     const auto& c = r.corners[i];
@@ -321,7 +319,6 @@ bool write_json(const std::string& file, const Options& opt, const Result& r)
       << ", \"preserved\": " << (c.preserved ? "true" : "false") << "}";
   }
   o << "],\n  \"all_corners_preserved\": " << (r.all_corners_preserved ? "true" : "false") << ",\n";
-  const auto& t = r.timings;
   o << "  \"seconds\": {\"feasibility\": " << jn(t.feasibility) << ", \"cover\": " << jn(t.cover)
     << ", \"star_weights\": " << jn(t.star_weights) << ", \"star_graph\": " << jn(t.star_graph) << ", \"harmonic_map\": " << jn(t.harmonic_map)
     << ", \"foliation\": " << jn(t.foliation) << ", \"quad_extraction\": " << jn(t.quad_extraction)
@@ -334,12 +331,14 @@ bool write_json(const std::string& file, const Options& opt, const Result& r)
 // The entry points' visitor (FoliationQuadMeshVisitor): once the run has lasted a second, the
 // stage that starts, on stderr, so that a long run does not look hung; quick runs print nothing.
 // On a terminal one line is overwritten ('\r'), elsewhere (a log) each stage gets its own line.
+// Every call also goes to the package's stage timer, for the summary's and the report's seconds.
 class Progress
 {
 public:
   Progress(bool enabled, bool terminal) : enabled_(enabled), terminal_(terminal) {}
   void stage_started(FQM::Stage s, int tagging)
   {
+    timer_.stage_started(s, tagging);
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     if(!enabled_ || t <= 1) return;
     std::ostringstream line;
@@ -357,8 +356,9 @@ public:
       std::cerr << line.str() << std::endl;
     }
   }
-  void stage_finished(FQM::Stage, int, double) {}
-  void candidate_finished(const FQM::Tagging_candidate&) {}
+  void stage_finished(FQM::Stage s, int tagging, double seconds) { timer_.stage_finished(s, tagging, seconds); }
+  void candidate_finished(const FQM::Tagging_candidate& c) { timer_.candidate_finished(c); }
+  const FQM::Foliation_quad_mesh_timings& timings() const { return timer_.timings(); }
   // ends the overwritten line, before anything else goes to stderr
   void finish()
   {
@@ -371,6 +371,7 @@ private:
   bool open_line_ = false;
   std::size_t width_ = 0;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  FQM::Foliation_quad_mesh_stage_timer timer_;
 };
 
 // Calls the entry point with the size parameter the user chose (each choice is a different
@@ -387,7 +388,7 @@ Result run_with_size(const Mesh& mesh, Mesh& quads, const Options& opt, const NP
   return call(np);
 }
 
-void print_summary(const Options& opt, const Result& r)
+void print_summary(const Options& opt, const Result& r, const FQM::Foliation_quad_mesh_timings& t)
 {
   std::cout << "input:          " << opt.input << " (" << r.feasibility.number_of_vertices << " vertices, "
             << r.feasibility.number_of_faces << " faces, " << r.feasibility.boundary_loops.size() << " boundary loop(s))\n";
@@ -430,8 +431,8 @@ void print_summary(const Options& opt, const Result& r)
               << r.target_graph << "\n";
   }
   std::cout << "singularities:  " << r.number_of_singularities << " (" << r.number_of_zeros() << " zero(s) of the differential)\n";
-  std::cout << "scaled Jacobian: min " << r.min_scaled_jacobian << ", mean " << r.mean_scaled_jacobian << "\n";
-  std::cout << "max aspect:     " << r.max_aspect_ratio << "\n";
+  std::cout << "scaled Jacobian: min " << r.quality.min_scaled_jacobian << ", mean " << r.quality.mean_scaled_jacobian << "\n";
+  std::cout << "max aspect:     " << r.quality.max_aspect_ratio << "\n";
   const auto& s = r.smoothing;
   if(s.ran)
     std::cout << "smoothing:      edge CV " << s.edge_length_variation_before << " -> " << s.edge_length_variation_after
@@ -441,7 +442,7 @@ void print_summary(const Options& opt, const Result& r)
               << s.rejected_moves << " moves rejected, " << s.time << " s)\n";
   else
     std::cout << "smoothing:      off\n";
-  std::cout << "time:           " << r.timings.total << " s\n";
+  std::cout << "time:           " << t.total << " s\n";
 }
 
 // The quad mesh seen from the normal of its best-fit plane: quads in grey, interior vertices
@@ -499,9 +500,10 @@ bool write_svg(const std::string& file, const Mesh& quads)
 
 } // namespace
 
-int main(int argc, char** argv)
+// The options of the command line into `opt`, and the output files checked: -1 to go on, else
+// the exit code (after --help, or with a message on stderr).
+int parse_options(int argc, char** argv, Options& opt)
 {
-  Options opt;
   std::vector<std::string> positional;
   auto value = [&](int& i, const std::string& name) -> const char* {
     if(i + 1 >= argc) return nullptr;
@@ -560,6 +562,45 @@ int main(int argc, char** argv)
       return EXIT_FAILURE;
     }
 
+  return -1;
+}
+
+// The quad mesh in the output's format (with the cylinder and vertex-kind maps for .vtu, the
+// boundary tags for .msh) and its picture: -1 if both were written, else the exit code.
+template <typename Maps>
+int write_outputs(const Options& opt, const std::string& ext, const Mesh& mesh, const Mesh& quads, const Result& r,
+                  const Maps& maps, bool inspect)
+{
+  if(ext == "msh" || ext == "vtu") {
+    // r.method, not opt.plain: the corner entry point runs the plain method on an input without corners
+    const FQM::Quad_mesh_write_report w =
+      ext == "msh" ? FQM::write_gmsh(opt.output, quads, mesh, opt.msh22 ? FQM::Gmsh_format::ASCII_2_2 : FQM::Gmsh_format::ASCII_4_1,
+                                     r.method, CGAL::parameters::default_values(), FQMP::allow_concave_corners(opt.allow_concave))
+                   : FQM::write_vtu(opt.output, quads, mesh, maps);
+    if(!w.ok) {
+      std::cerr << "error: " << w.message << "\n";
+      return EXIT_FAILURE;
+    }
+  } else if(!CGAL::IO::write_polygon_mesh(opt.output, quads, CGAL::parameters::stream_precision(17))) {
+    std::cerr << "error: cannot write " << opt.output << "\n";
+    return EXIT_FAILURE;
+  }
+  std::cout << "output:         " << opt.output << (inspect ? " (fails the output contract; for inspection only)" : "") << "\n";
+  if(!write_svg(opt.svg, quads)) {
+    std::cerr << "error: cannot write " << opt.svg << "\n";
+    return EXIT_FAILURE;
+  }
+  std::cout << "picture:        " << opt.svg << "\n";
+  return -1;
+}
+
+int main(int argc, char** argv)
+{
+  Options opt;
+  const int parsed = parse_options(argc, argv, opt);
+  if(parsed >= 0) return parsed;
+  const std::string ext = extension(opt.output);
+
   Mesh mesh;
   if(extension(opt.input) == "msh") {
     const FQM::Gmsh_read_report gr = FQM::read_gmsh_triangle_mesh(opt.input, mesh);
@@ -600,9 +641,9 @@ int main(int argc, char** argv)
   const Result r = opt.tagging >= 0 ? run_with_size(mesh, quads, opt, FQMP::tagging(base, opt.tagging), maps)
                                     : run_with_size(mesh, quads, opt, base, maps);
   progress.finish();
-  print_summary(opt, r);
+  print_summary(opt, r, progress.timings());
 
-  if(!opt.report.empty() && !write_json(opt.report, opt, r)) {
+  if(!opt.report.empty() && !write_json(opt.report, opt, r, progress.timings())) {
     std::cerr << "error: cannot write the report " << opt.report << "\n";
     return EXIT_FAILURE;
   }
@@ -613,26 +654,8 @@ int main(int argc, char** argv)
     std::cerr << (refused ? "refused: " : "failed: ") << FQM::status_name(r.status) << ": " << r.message << "\n";
     return 2;
   }
-  if(ext == "msh" || ext == "vtu") {
-    // r.method, not opt.plain: the corner entry point runs the plain method on an input without corners
-    const FQM::Quad_mesh_write_report w =
-      ext == "msh" ? FQM::write_gmsh(opt.output, quads, mesh, opt.msh22 ? FQM::Gmsh_format::ASCII_2_2 : FQM::Gmsh_format::ASCII_4_1,
-                                     r.method, CGAL::parameters::default_values(), FQMP::allow_concave_corners(opt.allow_concave))
-                   : FQM::write_vtu(opt.output, quads, mesh, maps);
-    if(!w.ok) {
-      std::cerr << "error: " << w.message << "\n";
-      return EXIT_FAILURE;
-    }
-  } else if(!CGAL::IO::write_polygon_mesh(opt.output, quads, CGAL::parameters::stream_precision(17))) {
-    std::cerr << "error: cannot write " << opt.output << "\n";
-    return EXIT_FAILURE;
-  }
-  std::cout << "output:         " << opt.output << (inspect ? " (fails the output contract; for inspection only)" : "") << "\n";
-  if(!write_svg(opt.svg, quads)) {
-    std::cerr << "error: cannot write " << opt.svg << "\n";
-    return EXIT_FAILURE;
-  }
-  std::cout << "picture:        " << opt.svg << "\n";
+  const int written = write_outputs(opt, ext, mesh, quads, r, maps, inspect);
+  if(written >= 0) return written;
   if(inspect) {
     std::cerr << "failed: " << FQM::status_name(r.status) << ": " << r.message << "\n";
     return 2;

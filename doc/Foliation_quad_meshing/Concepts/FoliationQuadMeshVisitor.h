@@ -38,9 +38,8 @@ corner-preserving entry point runs the plain method: its calls follow the first 
 
 The tagging is that of the configuration (`0`, `1`, or with `k` cornered loops up to `2^k - 1`),
 `-1` for the plain method and for the feasibility analysis. The seconds of `stage_finished()` are
-those added to the field of `Foliation_quad_mesh_timings` of the same name, in the result
-(`feasibility`) or in the configuration's `Tagging_candidate::timings` (except for a reflex-corner
-graph that could not be made: the timings leave it out).
+the stage's wall clock, in the thread that ran it; the result holds no timings, and
+`CGAL::Foliation_quad_meshing::Foliation_quad_mesh_stage_timer` adds these seconds up.
 
 <b>Threads.</b> With `parallel_taggings(true)`, the default of
 `CGAL::corner_preserving_foliation_quad_mesh()`, the configurations of a round (the taggings,
@@ -66,6 +65,7 @@ a `std::reference_wrapper` (`std::ref(v)`) makes the calls reach `v` itself.
 \cgalRefines `CopyConstructible`
 
 \cgalHasModel `CGAL::Foliation_quad_meshing::Default_foliation_quad_mesh_visitor`
+\cgalHasModel `CGAL::Foliation_quad_meshing::Foliation_quad_mesh_stage_timer`
 */
 class FoliationQuadMeshVisitor
 {
