@@ -84,6 +84,19 @@ struct Star_point
   bool is_center() const { return edge == center_edge; }
 };
 
+namespace internal {
+// Vertex `i`'s point of the star in the solver's state (label -1: the centre).
+inline Star_point star_point_of(const Star_map_state& s, std::size_t i)
+{
+  Star_point p;
+  if(s.label[i] >= 0) {
+    p.edge = std::size_t(s.label[i]);
+    p.t = s.t[i];
+  }
+  return p;
+}
+} // namespace internal
+
 /// \ingroup PkgFoliationQuadMeshingRef
 /// returns the distance of two points of a star: `|a.t - b.t|` on one leg, `a.t + b.t` across legs.
 inline double star_distance(const Star_point& a, const Star_point& b)
@@ -599,11 +612,7 @@ Harmonic_map_report compute_graph_valued_harmonic_map(const TriangleMesh& tm, co
   internal::Star_map_state s;
   r = R.template solve<vertex_descriptor>(star, [&](std::size_t i) { return vd[i]; }, s, np);
   if(r.status == Status::OK || r.status == Status::NOT_CONVERGED)
-    for(std::size_t i = 0; i < vd.size(); ++i) {
-      Star_point p;
-      if(s.label[i] >= 0) { p.edge = std::size_t(s.label[i]); p.t = s.t[i]; }
-      put(out, vd[i], p);
-    }
+    for(std::size_t i = 0; i < vd.size(); ++i) put(out, vd[i], internal::star_point_of(s, i));
   r.time_total = internal::seconds_since(t0);
   return r;
 }
@@ -746,12 +755,7 @@ Harmonic_map_report compute_one_sheet_harmonic_map(const Partial_double_cover<Tr
   Harmonic_map_report rs = R.template solve<Vertex>(
     star, [](std::size_t i) { return Vertex(typename Vertex::size_type(i)); }, s, np);
   if(rs.status == Status::OK || rs.status == Status::NOT_CONVERGED)
-    for(Vertex v : vertices(cover.sheet())) {
-      Star_point p;
-      const std::size_t i = std::size_t(v);
-      if(s.label[i] >= 0) { p.edge = std::size_t(s.label[i]); p.t = s.t[i]; }
-      put(out, v, p);
-    }
+    for(Vertex v : vertices(cover.sheet())) put(out, v, internal::star_point_of(s, std::size_t(v)));
   rs.time_total = internal::seconds_since(t0);
   return rs;
 }
@@ -872,12 +876,7 @@ Harmonic_map_report compute_cover_harmonic_map(const Partial_double_cover<Triang
   Harmonic_map_report rs = R.template solve<Vertex>(
     star, [](std::size_t i) { return Vertex(typename Vertex::size_type(i)); }, s, np);
   if(rs.status == Status::OK || rs.status == Status::NOT_CONVERGED)
-    for(Vertex d : vertices(D)) {
-      Star_point p;
-      const std::size_t i = std::size_t(d);
-      if(s.label[i] >= 0) { p.edge = std::size_t(s.label[i]); p.t = s.t[i]; }
-      put(out, d, p);
-    }
+    for(Vertex d : vertices(D)) put(out, d, internal::star_point_of(s, std::size_t(d)));
   rs.time_total = internal::seconds_since(t0);
   return rs;
 }

@@ -534,6 +534,32 @@ compute_foliation_structure(const TriangleMesh& tm, const Metric_star_graph& sta
   return out;
 }
 
+namespace internal {
+// What the foliations of a map on a cover (to the star, to a metric tree) start with: the level
+// tolerance and verbosity of `np`, and `false`, the reason in `out`, if the cover is not usable.
+template <typename TriangleMesh, typename GeomTraits, typename NamedParameters, typename Point_3>
+bool cover_foliation_inputs(const Partial_double_cover<TriangleMesh, GeomTraits>& cover, const NamedParameters& np,
+                            double& tol, bool& verbose, Foliation_structure<Point_3>& out)
+{
+  tol = parameters::choose_parameter(parameters::get_parameter(np, fqm_np::level_tolerance), 1e-9);
+  verbose = parameters::choose_parameter(parameters::get_parameter(np, internal_np::verbose), false);
+  if(cover.status() == Status::OK) return true;
+  out.message = "the partial double cover is not usable: " + cover.message();
+  return false;
+}
+
+// The refinement's base mesh: the cover's mesh `D`, base indices its Surface_mesh indices.
+template <typename TriangleMesh, typename GeomTraits, typename Point_3>
+void set_cover_base(const Partial_double_cover<TriangleMesh, GeomTraits>& cover, Refined_foliation<Point_3>& W)
+{
+  typedef typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex Vertex;
+  const auto& D = cover.mesh();
+  setup_base(W, D.number_of_vertices(),
+             [&](std::size_t i) { return D.point(Vertex(typename CGAL::Surface_mesh<Point_3>::size_type(i))); });
+  W.R = D;
+}
+} // namespace internal
+
 /*!
   \ingroup PkgFoliationQuadMeshingRef
   \brief computes the foliation structure of a map on a partial double cover (the
@@ -565,27 +591,19 @@ compute_cover_foliation_structure(const Partial_double_cover<TriangleMesh, GeomT
                                   const Metric_star_graph& star, StarPointMap phi,
                                   const NamedParameters& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
   typedef typename GeomTraits::Point_3 Point_3;
   const auto t0 = std::chrono::steady_clock::now();
-  const double tol = choose_parameter(get_parameter(np, fqm_np::level_tolerance), 1e-9);
-  const bool verbose = choose_parameter(get_parameter(np, internal_np::verbose), false);
+  double tol = 0;
+  bool verbose = false;
   Foliation_structure<Point_3> out;
-  if(cover.status() != Status::OK) {
-    out.message = "the partial double cover is not usable: " + cover.message();
-    return out;
-  }
+  if(!internal::cover_foliation_inputs(cover, np, tol, verbose, out)) return out;
   if(star.status != Status::OK || star.number_of_edges() != cover.number_of_boundaries()) {
     out.message = "the star graph does not have one edge per boundary of the cover";
     return out;
   }
   const auto& D = cover.mesh();
   internal::Refined_foliation<Point_3> W;
-  internal::setup_base(W, D.number_of_vertices(),
-                       [&](std::size_t i) { return D.point(typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex(
-                                              typename CGAL::Surface_mesh<Point_3>::size_type(i))); });
-  W.R = D;
+  internal::set_cover_base(cover, W);
   for(auto d : vertices(D)) {
     const Star_point p = get(phi, d);
     W.leg.push_back(p.is_center() ? -1 : int(p.edge));
@@ -635,17 +653,12 @@ compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, 
                                        const Metric_tree& tree, const std::vector<Tree_point>& phi,
                                        const NamedParameters& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
   typedef typename GeomTraits::Point_3 Point_3;
   const auto t0 = std::chrono::steady_clock::now();
-  const double tol = choose_parameter(get_parameter(np, fqm_np::level_tolerance), 1e-9);
-  const bool verbose = choose_parameter(get_parameter(np, internal_np::verbose), false);
+  double tol = 0;
+  bool verbose = false;
   Foliation_structure<Point_3> out;
-  if(cover.status() != Status::OK) {
-    out.message = "the partial double cover is not usable: " + cover.message();
-    return out;
-  }
+  if(!internal::cover_foliation_inputs(cover, np, tol, verbose, out)) return out;
   const auto& D = cover.mesh();
   if(tree.status != Status::OK || !tree.is_connected() || tree.boundary_node.size() != cover.number_of_boundaries() ||
      phi.size() != D.number_of_vertices()) {
@@ -659,9 +672,8 @@ compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, 
     out.message = "the graph has no internal node whose legs each lie on one side of its height: " + tree.describe();
     return out;
   }
-  std::vector<std::size_t> partner(branch_length.size());
-  for(std::size_t e = 0; e < partner.size(); ++e) partner[e] = e;
-  const Metric_star_graph star = make_metric_star_graph(partner, parameters::boundary_weights(branch_length));
+  const Metric_star_graph star =
+    make_metric_star_graph(internal::identity_partners(branch_length.size()), parameters::boundary_weights(branch_length));
   if(star.status != Status::OK) {
     out.message = "the tree's edge lengths are unusable: " + star.message;
     return out;
@@ -669,10 +681,7 @@ compute_cover_tree_foliation_structure(const Partial_double_cover<TriangleMesh, 
   double range = 0;
   for(double w : branch_length) range = (std::max)(range, w);
   internal::Refined_foliation<Point_3> W;
-  internal::setup_base(W, D.number_of_vertices(),
-                       [&](std::size_t i) { return D.point(typename Partial_double_cover<TriangleMesh, GeomTraits>::Vertex(
-                                              typename CGAL::Surface_mesh<Point_3>::size_type(i))); });
-  W.R = D;
+  internal::set_cover_base(cover, W);
   std::vector<char> pinned(D.number_of_vertices(), 0);
   if(!internal::set_tree_star_values(cover, tree, phi, centre, branch, range, W, pinned)) {
     out.message = "a vertex is mapped to an edge outside the tree";

@@ -515,10 +515,7 @@ public:
     sweeps += r.sweeps;
     ++maps;
     if(r.status != Status::OK && r.status != Status::NOT_CONVERGED) { last_w_.clear(); label_.clear(); basis_.clear(); return r.status; }
-    for(std::size_t i = 0; i < R.P.n; ++i) {
-      phi_[i] = Star_point();
-      if(s.label[i] >= 0) { phi_[i].edge = std::size_t(s.label[i]); phi_[i].t = s.t[i]; }
-    }
+    for(std::size_t i = 0; i < R.P.n; ++i) phi_[i] = star_point_of(s, i);
     if(s.label != label_) { label_.swap(s.label); basis_.clear(); }
     last_w_ = w;
     value = G.objective(phi_, floored);
@@ -550,9 +547,8 @@ public:
       for(const auto& bo : basis_) t += P.leg_length[bo.first] * bo.second[Eigen::Index(c)];
       s.t[i] = (std::min)(t, P.leg_length[std::size_t(label_[i])]);
     }
-    model_.assign(P.n, Star_point());
-    for(std::size_t i = 0; i < P.n; ++i)
-      if(s.label[i] >= 0) { model_[i].edge = std::size_t(s.label[i]); model_[i].t = s.t[i]; }
+    model_.resize(P.n);
+    for(std::size_t i = 0; i < P.n; ++i) model_[i] = star_point_of(s, i);
     ++superposed;
     value = G.objective(model_, floored);
     return true;

@@ -31,6 +31,7 @@
 #include <memory>
 #include <numeric>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -168,8 +169,10 @@ public:
     t = std::min(se, P.leg_length[std::size_t(best)]);
   }
 
-  // One Gauss-Seidel sweep; returns the largest displacement.
-  double sweep(Star_map_state& s) const
+  // The largest distance of a free vertex's value to its exact one-vertex update, each update
+  // applied before the next vertex (Gauss-Seidel) when `State` is mutable, none when it is const.
+  template <typename State>
+  double largest_update(State& s) const
   {
     double maxd = 0;
     for(std::size_t i = 0; i < P.n; ++i) {
@@ -177,23 +180,19 @@ public:
       int l; double t;
       exact_update(i, s, l, t);
       maxd = std::max(maxd, distance(l, t, s.label[i], s.t[i]));
-      s.label[i] = l; s.t[i] = t;
+      if constexpr(!std::is_const<State>::value) {
+        s.label[i] = l;
+        s.t[i] = t;
+      }
     }
     return maxd;
   }
 
+  // One Gauss-Seidel sweep; returns the largest displacement.
+  double sweep(Star_map_state& s) const { return largest_update(s); }
+
   // max over free vertices of d(phi_i, update_i(phi)) / max leg length, without moving.
-  double residual(const Star_map_state& s) const
-  {
-    double r = 0;
-    for(std::size_t i = 0; i < P.n; ++i) {
-      if(P.fixed[i] >= 0) continue;
-      int l; double t;
-      exact_update(i, s, l, t);
-      r = std::max(r, distance(l, t, s.label[i], s.t[i]));
-    }
-    return r / P.max_leg;
-  }
+  double residual(const Star_map_state& s) const { return largest_update(s) / P.max_leg; }
 
   double energy(const Star_map_state& s) const
   {
