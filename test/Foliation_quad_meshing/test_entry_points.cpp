@@ -1294,6 +1294,36 @@ struct Thread_visitor : FQM::Default_foliation_quad_mesh_visitor
 // the same candidates, the same one kept for the same reason, the same mesh point for point and
 // face for face, on both mesh types; with two taggings (corners) and with four (a plate with a
 // rectangular hole: reflex corners, two cornered loops).
+namespace {
+// The stage timer of a finished call, on any mesh type: every stage but the feasibility analysis
+// belongs to one candidate, so the candidates' sums make the call's; every candidate that made a
+// mesh had a map and an extraction; with `sequential`, the stages ran one at a time inside the
+// timer's window, so their seconds add up to at most its wall clock.
+template <typename Result>
+void check_timer(const std::string& name, const FQM::Foliation_quad_mesh_stage_timer& timer, const Result& r, bool sequential)
+{
+  typedef FQM::Stage S;
+  const std::vector<FQM::Foliation_quad_mesh_timings> per = timer.candidate_timings(r.tagging_candidates);
+  BOOST_REQUIRE_EQUAL(per.size(), r.tagging_candidates.size());
+  double all = timer.timings().feasibility;
+  for(S s : {S::COVER, S::STAR_WEIGHTS, S::STAR_GRAPH, S::HARMONIC_MAP, S::FOLIATION, S::QUAD_EXTRACTION, S::SMOOTHING, S::QUALITY}) {
+    double sum = 0;
+    for(const auto& t : per) sum += stage_seconds(t, s);
+    const double total = stage_seconds(timer.timings(), s);
+    BOOST_CHECK_MESSAGE(std::abs(sum - total) <= 1e-12 * (1 + total),
+                        name << ", " << FQM::stage_name(s) << ": candidates " << sum << " s, call " << total << " s");
+    all += total;
+  }
+  for(std::size_t c = 0; c < per.size(); ++c) {
+    BOOST_CHECK_EQUAL(per[c].feasibility, 0.);
+    if(r.tagging_candidates[c].number_of_quads > 0)
+      BOOST_CHECK_MESSAGE(per[c].harmonic_map > 0 && per[c].quad_extraction > 0, name << ", candidate " << c);
+  }
+  BOOST_CHECK_GT(timer.timings().total, 0.);
+  if(sequential) BOOST_CHECK_LE(all, timer.timings().total);
+}
+} // namespace
+
 BOOST_AUTO_TEST_CASE_TEMPLATE(parallel_taggings_give_the_sequential_output, Mesh, fqm_test::Mesh_types)
 {
   typedef fqm_test::Point_2 P;
@@ -1311,6 +1341,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(parallel_taggings_give_the_sequential_output, Mesh
     BOOST_REQUIRE_MESSAGE(rp.ok() && rs.ok(), input.first << ": " << rp.message << " / " << rs.message);
     BOOST_CHECK_GE(rp.tagging_candidates.size(), input.first == "one hole" ? 2u : 4u);
     check_same_run(input.first, rp, rs, a, b);
+    check_timer(input.first + ", at once", tp, rp, false);
+    check_timer(input.first + ", one after the other", ts, rs, true);
     BOOST_TEST_MESSAGE(input.first << ": " << rp.tagging_candidates.size() << " candidates, " << tp.timings().total
                                    << " s at once, " << ts.timings().total << " s one after the other");
   }
@@ -1326,6 +1358,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(parallel_taggings_give_the_sequential_output, Mesh
     BOOST_REQUIRE_MESSAGE(rp.ok() && rs.ok(), input.first << ": " << rp.message << " / " << rs.message);
     BOOST_CHECK_EQUAL(rp.tagging_candidates.size(), 2u);
     check_same_run(input.first + ", plain", rp, rs, a, b);
+    check_timer(input.first + ", plain, at once", tp, rp, false);
+    check_timer(input.first + ", plain, one after the other", ts, rs, true);
     BOOST_TEST_MESSAGE(input.first << ", plain: " << tp.timings().total << " s at once, " << ts.timings().total
                                    << " s one after the other");
   }
